@@ -1,0 +1,10 @@
+# Benchmarks, not tests: each reports against a baseline measured in the same run.
+find_package(benchmark REQUIRED)
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${bench_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${STARLING_WARNINGS})
+  target_link_libraries(${name} PRIVATE starling_drivers starling_attack benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE STARLING_SOURCE_DIR="${STARLING_SOURCE_DIR}")
+endforeach()

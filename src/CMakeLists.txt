@@ -1,0 +1,60 @@
+# One static library per layer; the dependency arrows below are the architecture.
+#   core <- geom <- sim (libsumo) <- scenario <- env <- drivers, attack <- store (SQLite) <- learn (LibTorch) <- cli
+function(starling_layer name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(srcs)
+    add_library(starling_${name} STATIC ${srcs})
+  else()
+    add_library(starling_${name} INTERFACE)
+  endif()
+  get_target_property(kind starling_${name} TYPE)
+  if(kind STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(starling_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  else()
+    target_include_directories(starling_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(starling_${name} PRIVATE ${STARLING_WARNINGS})
+  endif()
+endfunction()
+
+starling_layer(core)
+target_link_libraries(starling_core INTERFACE Eigen3::Eigen)
+
+starling_layer(geom)
+target_link_libraries(starling_geom PUBLIC starling_core)
+
+# The bridge is the only code that includes libsumo.
+starling_layer(sim)
+target_link_libraries(starling_sim PUBLIC starling_geom PRIVATE SUMO::libsumocpp)
+
+starling_layer(scenario)
+target_link_libraries(starling_scenario PUBLIC starling_sim Boost::program_options)
+
+starling_layer(env)
+target_link_libraries(starling_env PUBLIC starling_scenario starling_geom)
+
+starling_layer(drivers)
+target_link_libraries(starling_drivers PUBLIC starling_env)
+
+starling_layer(attack)
+target_link_libraries(starling_attack PUBLIC starling_core)
+
+# The run store is the only code that includes SQLite.
+starling_layer(store)
+target_link_libraries(starling_store PUBLIC starling_core PRIVATE SQLite::SQLite3)
+
+if(STARLING_WITH_TORCH)
+  find_package(Torch REQUIRED)
+  # The learning layer is the only code that includes LibTorch.
+  starling_layer(learn)
+  target_link_libraries(starling_learn PUBLIC starling_env starling_attack starling_store PRIVATE ${TORCH_LIBRARIES})
+  target_include_directories(starling_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+endif()
+
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(starling ${cli_srcs})
+target_compile_options(starling PRIVATE ${STARLING_WARNINGS})
+target_link_libraries(starling PRIVATE starling_drivers starling_attack starling_store Boost::program_options)
+if(STARLING_WITH_TORCH)
+  target_link_libraries(starling PRIVATE starling_learn)
+  target_compile_definitions(starling PRIVATE STARLING_WITH_TORCH=1)
+endif()

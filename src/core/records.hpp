@@ -1,0 +1,57 @@
+// core: the rows Starling records. Produced by env/attack/learn, persisted by store.
+// Plain data only; docs/results-schema.md documents each field as a column.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace starling {
+
+// One agent's life from spawn to its outcome (SPEC section 7).
+struct AgentEpisodeRecord {
+  int iteration = -1;             // training iteration it ended in; -1 outside training
+  int env_episode = 0;            // 0-based env episode within the run
+  std::int64_t agent_id = -1;     // unique within the env episode
+  int spawn_index = -1;           // 0-based spawn order within the env episode
+  bool is_target = false;         // was an attack target during this agent-episode
+  EpisodeOutcome outcome = EpisodeOutcome::Timeout;
+  double episode_return = 0.0;    // undiscounted sum of the agent's own rewards
+  int length_steps = 0;           // env steps the agent acted
+  double distance_m = 0.0;        // path length driven
+  double route_progress_m = 0.0;  // longitudinal progress along its route reference line
+  int attacked_steps = 0;         // steps on which its action was replaced by the attacker
+  int steps_near_attacker = 0;    // steps it was a neighbour of a triggered attacker
+  std::string spawn_lane;         // SUMO lane id it spawned on
+  std::string exit_edge;          // SUMO edge id of its destination
+  int spawn_step = 0;             // env step it spawned at
+};
+
+// One triggered attack step (SPEC section 6): the attacker replaced the target's action.
+struct AttackStepRecord {
+  int env_episode = 0;
+  int step = 0;
+  std::int64_t target_agent = -1;
+  int neighbour_count = 0;
+  Action mean_neighbour_action;  // mean of the neighbours' proposed actions this step
+  Action clean_action;           // the target's own proposed action
+  Action applied_action;         // what the simulator executed
+};
+
+// One training iteration (filled by the learning layer).
+struct IterationRecord {
+  int iteration = 0;
+  std::int64_t env_steps = 0;      // cumulative
+  std::int64_t agent_steps = 0;    // cumulative
+  int agent_episodes = 0;          // ended in this iteration
+  double success_rate = 0.0, crash_rate = 0.0, out_rate = 0.0, timeout_rate = 0.0;
+  double mean_return = 0.0;
+  double policy_loss = 0.0, value_loss = 0.0, entropy = 0.0;
+  double approx_kl = 0.0, clip_fraction = 0.0, explained_variance = 0.0;
+  double lcf_mean = 0.0, lcf_std = 0.0;  // CoPO only; 0 otherwise
+  double agent_steps_per_s = 0.0;
+  double sim_s = 0.0, inference_s = 0.0, update_s = 0.0;  // wall time split of this iteration
+};
+
+}  // namespace starling

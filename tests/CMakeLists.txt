@@ -1,0 +1,34 @@
+# Tests mirror the source tree: tests/<layer>/*_test.cpp become one GoogleTest binary per layer.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(starling_test_layer layer)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${layer} ${srcs})
+  target_compile_options(test_${layer} PRIVATE ${STARLING_WARNINGS})
+  target_link_libraries(test_${layer} PRIVATE ${ARGN} GTest::gtest_main Threads::Threads)
+  target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${layer} PRIVATE
+    STARLING_SOURCE_DIR="${STARLING_SOURCE_DIR}"
+    STARLING_BINARY="$<TARGET_FILE:starling>")
+  add_dependencies(test_${layer} starling)
+  # Each SUMO-backed test runs in its own process: libsumo holds one simulation per process.
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 300)
+endfunction()
+
+starling_test_layer(core starling_core)
+starling_test_layer(geom starling_geom)
+starling_test_layer(sim starling_sim)
+starling_test_layer(scenario starling_scenario)
+starling_test_layer(env starling_env)
+starling_test_layer(drivers starling_drivers)
+starling_test_layer(attack starling_attack)
+starling_test_layer(store starling_store)
+starling_test_layer(cli starling_core)
+if(STARLING_WITH_TORCH)
+  starling_test_layer(learn starling_learn)
+endif()
