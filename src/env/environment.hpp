@@ -8,6 +8,8 @@
 #include "core/types.hpp"
 #include "env/batch.hpp"
 #include "env/vehicle.hpp"
+#include "geom/geometry.hpp"
+#include "geom/neighbour_grid.hpp"
 #include "scenario/scenario.hpp"
 
 #include <cstdint>
@@ -20,29 +22,29 @@
 namespace starling {
 
 class SumoBridge;
-class RoadGeometry;
 
 // Settings of one environment, validated once by validate(). Units in names.
 struct EnvDef {
-  int agents = 0;                  // agents at reset and population kept until the horizon; 0 = manifest
+  int agents = 0;                  // agents at reset, population kept until the horizon; 0 = manifest
   int horizon_steps = 0;           // respawning stops after this step; 0 = manifest (1000)
   int max_agent_steps = 1000;      // an agent-episode times out after this many steps
   int hard_stop_steps = 5000;      // the env episode is cut here whatever happens
-  int wreck_steps = 25;            // a crashed / out / timed-out car stays as an obstacle this long
+  int wreck_steps = 25;            // a crashed, out or timed-out car stays as an obstacle this long
   double neighbour_radius_m = 10;  // neighbourhood radius (strictly within, centre to centre)
   double lidar_range_m = 40;       // LiDAR ray length
-  double success_tolerance_m = 5;  // success when within this of the end of the route's last lane
-  double spawn_jitter_long_m = 1.0;   // initial spawns: longitudinal jitter, uniform +-
-  double spawn_jitter_lat_m = 0.25;   // initial spawns: lateral jitter, uniform +-
-  double background_vph = 0;       // SUMO background traffic, vehicles per hour per spawn edge (0 = off)
-  std::uint64_t seed = 0;          // run seed; episode e uses seed + e
-  std::vector<std::string> sumo_options;  // extra options passed to SUMO verbatim
+  double success_tolerance_m = 5;  // success within this of the end of the route's last lane
+  double spawn_jitter_long_m = 1.0;  // initial spawns: longitudinal jitter, uniform +-
+  double spawn_jitter_lat_m = 0.25;  // initial spawns: lateral jitter, uniform +-
+  double background_vph = 0;       // SUMO background traffic, vehicles/hour per spawn edge (0 = off)
+  std::uint64_t seed = 0;          // run seed; env episode e is seeded with seed + e
   VehicleDef vehicle;              // dynamics and footprint
 
+  int resolved_agents(const Scenario& s) const { return agents > 0 ? agents : s.manifest().agents; }
+  int resolved_horizon(const Scenario& s) const { return horizon_steps > 0 ? horizon_steps : s.manifest().horizon_steps; }
   void validate(const Scenario& scenario) const;  // throws InputError
 };
 
-// The observation layout (all values in [0, 1]); docs/observation.md documents each field.
+// The observation layout; every value is in [0, 1]. docs/observation.md documents each field.
 struct ObservationLayout {
   static constexpr int kEgo = 6, kBoundary = 2, kLateral = 1, kNavigation = 10, kLidar = 72;
   static constexpr int kEgoOffset = 0;
@@ -51,20 +53,9 @@ struct ObservationLayout {
   static constexpr int kNavigationOffset = kLateralOffset + kLateral;
   static constexpr int kLidarOffset = kNavigationOffset + kNavigation;
   static constexpr int kDim = kLidarOffset + kLidar;  // 91
-};
-
-// A route's reference line: the centre line of the lane sequence from spawn lane to exit lane.
-struct RouteLine {
-  std::vector<Vec2> points;            // polyline
-  std::vector<double> s_m;             // cumulative arc length at each point
-  std::vector<int> lane_of_segment;    // index into lane_ids for each segment
-  std::vector<std::string> lane_ids;   // SUMO lanes in order (normal and internal)
-  std::vector<double> lane_end_s_m;    // arc length at the end of each lane
-  std::vector<double> lane_width_m;
-  std::vector<int> lanes_in_edge;      // lane count of each lane's edge (1 for internal lanes)
-  std::vector<int> lane_index;         // index of each lane within its edge (0 = rightmost)
-  std::string exit_edge;
-  double length_m() const { return s_m.empty() ? 0.0 : s_m.back(); }
+  static constexpr double kLidarStepRad = 5.0 * kPi / 180.0;
+  static constexpr double kBoundaryNormM = 20.0;
+  static constexpr double kNavigationNormM = 50.0;
 };
 
 // Where a car is relative to its route line.
@@ -74,81 +65,100 @@ struct RouteProjection {
   double lateral_m = 0;  // signed, positive = left of the line
   double tangent_rad = 0;
 };
+RouteProjection project_on_route(const RouteLine& route, const Vec2& p, int hint_segment);
 
-// One active agent, for scripted drivers, tests and diagnostics (policies see only obs).
+// One live agent as scripted drivers and tests see it (policies see only observations).
 struct AgentInfo {
-  std::int64_t agent_id;
-  int slot;
-  const VehicleState& state;
-  const RouteLine& route;
-  const RouteProjection& projection;
-  int age_steps;
+  std::int64_t agent_id = -1;
+  int row = -1;
+  VehicleState state;
+  const RouteLine* route = nullptr;
+  RouteProjection projection;
+  int age_steps = 0;
 };
 
 class Environment {
  public:
-  Environment(const Scenario& scenario, const EnvDef& def);
+  // The bridge must outlive the environment; the environment drives it exclusively.
+  Environment(const Scenario& scenario, const EnvDef& def, SumoBridge& bridge);
   ~Environment();
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
 
   int obs_dim() const { return ObservationLayout::kDim; }
   int capacity() const { return capacity_; }  // batch rows: agents + spawn lanes
+  int agents() const { return agents_; }
   const EnvDef& def() const { return def_; }
   const Scenario& scenario() const { return scenario_; }
 
-  // Starts env episode `episode` (0-based), seeding it with def.seed + episode, and writes the
-  // initial agents' observations into out (rows with spawned = alive = 1).
+  // Starts env episode `episode` (0-based) seeded with def.seed + episode; resizes out if needed and
+  // writes the initial agents' observations (rows with spawned = alive = 1).
   void reset(int episode, StepBatch& out);
 
-  // Executes actions[row] for every alive row (other rows are ignored), advances SUMO one 0.1 s
-  // step and writes rewards, done flags, outcomes, neighbourhoods and observations into out.
+  // Executes actions[row] for every alive row (other rows are ignored; actions has capacity()
+  // entries), advances SUMO one step and writes rewards, done flags, outcomes, neighbourhoods and
+  // observations into out. Throws SimulationError if the episode is done.
   void step(std::span<const Action> actions, StepBatch& out);
 
   bool episode_done() const { return episode_done_; }
   int episode() const { return episode_; }
   int step_count() const { return step_; }
 
-  // Active agents (alive rows) as the simulator exposes them: the black-box view's raw material.
+  // Live agents as the simulator exposes them (the black-box view's raw material), row order.
   std::span<const CarState> cars() const { return cars_; }
-  // Agent-episodes that ended during the last reset/step, complete except for the attack fields.
+  // Agent-episodes that ended during the last step, complete but for the attack fields.
   std::span<const AgentEpisodeRecord> finished() const { return finished_; }
-  // Info on the agent in an alive row (privileged: for scripted drivers and tests).
+  // Privileged view of the agent in an alive row, for scripted drivers and tests.
   AgentInfo agent(int row) const;
-  // All obstacle footprints other than the agent in `row` (other agents, wrecks, background cars).
+  // Footprints of everything but the agent in `row`: other agents, wrecks, background cars.
   void obstacles_except(int row, std::vector<Box>& out) const;
+  int wreck_count() const { return static_cast<int>(wrecks_.size()); }
 
-  // Test hooks: put the agent in `row` at a pose (rear-axle reference) and speed.
+  // Test hook: puts the agent in `row` at a pose and speed (rear-axle reference).
   void teleport_agent(int row, const VehicleState& state);
 
  private:
   struct Agent;
-  struct Wreck;
-  void spawn_agent(int lane, double s_m, double lateral_m, int row);
-  void respawn();
-  void write_observations(StepBatch& out);
-  void write_observation(const Agent& agent, float* row) const;
-  void update_cars();
+  struct Wreck {
+    std::string sumo_id;
+    Box box;
+    int steps_left = 0;
+    int owner_row = -1;  // the row whose agent became this wreck this step, else -1
+  };
+  void spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, int row, StepBatch& out);
+  void respawn(StepBatch& out);
+  bool slot_free(const SpawnSlot& slot) const;
+  void collect_boxes();
+  void write_observation(int row, float* obs) const;
+  void refresh_cars();
   int free_row() const;
 
   const Scenario& scenario_;
   EnvDef def_;
+  int agents_ = 0;
+  int horizon_ = 0;
   int capacity_ = 0;
-  std::unique_ptr<SumoBridge> bridge_;
+  SumoBridge& bridge_;
   std::mt19937_64 rng_;
   int episode_ = -1;
   int step_ = 0;
   bool episode_done_ = true;
   std::int64_t next_agent_id_ = 0;
+  int background_count_ = 0;
   std::vector<std::unique_ptr<Agent>> rows_;  // [capacity]; null = free
-  std::vector<std::uint8_t> row_busy_;        // freed this step: not reusable until next step
+  std::vector<std::uint8_t> row_busy_;        // freed this step: not reusable until the next
   std::vector<Wreck> wrecks_;
   std::vector<CarState> cars_;
   std::vector<AgentEpisodeRecord> finished_;
-  // scratch, reused every step
+  // Every footprint this step (agents, wrecks, background) and the grid over their centres.
   std::vector<Box> boxes_;
   std::vector<Vec2> centres_;
-  std::vector<int> box_owner_;
+  std::vector<int> box_row_;  // owning row, or -1
+  NeighbourGrid grid_;
+  mutable std::vector<int> scratch_;
+  std::vector<Vec2> agent_centres_;
+  std::vector<int> agent_rows_;
+  NeighbourGrid agent_grid_;
 };
 
 }  // namespace starling

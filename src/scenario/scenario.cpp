@@ -1,0 +1,249 @@
+// scenario: validating a manifest against its net and precomputing slots, routes and the
+// drivable area.
+#include "scenario/scenario.hpp"
+
+#include "core/errors.hpp"
+#include "geom/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <set>
+#include <sstream>
+
+namespace starling {
+namespace {
+
+// Arc-length helpers on a polyline.
+std::vector<double> cumulative_length(const std::vector<Vec2>& pts) {
+  std::vector<double> s(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) s[i] = s[i - 1] + (pts[i] - pts[i - 1]).norm();
+  return s;
+}
+
+void point_on_polyline(const std::vector<Vec2>& pts, const std::vector<double>& s, double at, Vec2& p, double& heading) {
+  at = std::clamp(at, 0.0, s.back());
+  std::size_t i = 1;
+  while (i + 1 < pts.size() && s[i] < at) ++i;
+  const double seg = s[i] - s[i - 1];
+  const double t = seg > 0 ? (at - s[i - 1]) / seg : 0.0;
+  p = pts[i - 1] + t * (pts[i] - pts[i - 1]);
+  const Vec2 d = pts[i] - pts[i - 1];
+  heading = std::atan2(d.y(), d.x());
+}
+
+}  // namespace
+
+Vec2 RouteLine::point_at(double s) const {
+  Vec2 p;
+  double h;
+  point_on_polyline(points, s_m, s, p, h);
+  return p;
+}
+
+double RouteLine::tangent_at(double s) const {
+  Vec2 p;
+  double h;
+  point_on_polyline(points, s_m, s, p, h);
+  return h;
+}
+
+// ---- drivable area --------------------------------------------------------------------------
+
+std::int64_t DrivableArea::key(const Vec2& p) const {
+  const auto cx = static_cast<std::int64_t>(std::floor(p.x() / cell_m_));
+  const auto cy = static_cast<std::int64_t>(std::floor(p.y() / cell_m_));
+  return (cx << 32) ^ (cy & 0xffffffff);
+}
+
+void DrivableArea::build(const NetGeometry& net, double cell_m) {
+  cell_m_ = cell_m;
+  capsules_.clear();
+  polygons_.clear();
+  cells_.clear();
+  const auto add_bbox = [&](Vec2 lo, Vec2 hi, int id) {
+    const auto x0 = static_cast<std::int64_t>(std::floor(lo.x() / cell_m_));
+    const auto x1 = static_cast<std::int64_t>(std::floor(hi.x() / cell_m_));
+    const auto y0 = static_cast<std::int64_t>(std::floor(lo.y() / cell_m_));
+    const auto y1 = static_cast<std::int64_t>(std::floor(hi.y() / cell_m_));
+    for (auto x = x0; x <= x1; ++x)
+      for (auto y = y0; y <= y1; ++y) cells_[(x << 32) ^ (y & 0xffffffff)].push_back(id);
+  };
+  for (const LaneGeometry& lane : net.lanes) {
+    const double r = 0.5 * lane.width_m;
+    for (std::size_t i = 1; i < lane.shape.size(); ++i) {
+      const Vec2 a = lane.shape[i - 1], b = lane.shape[i];
+      const int id = static_cast<int>(capsules_.size());
+      capsules_.push_back({a, b, r * r});
+      add_bbox(a.cwiseMin(b) - Vec2(r, r), a.cwiseMax(b) + Vec2(r, r), id);
+    }
+  }
+  for (const auto& poly : net.junction_shapes) {
+    const int id = -1 - static_cast<int>(polygons_.size());
+    polygons_.push_back(poly);
+    Vec2 lo = poly[0], hi = poly[0];
+    for (const Vec2& p : poly) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    add_bbox(lo, hi, id);
+  }
+}
+
+bool DrivableArea::contains(const Vec2& p) const {
+  const auto it = cells_.find(key(p));
+  if (it == cells_.end()) return false;
+  for (int id : it->second) {
+    if (id >= 0) {
+      const Capsule& c = capsules_[static_cast<std::size_t>(id)];
+      if (squared_distance_to_segment(p, c.a, c.b) <= c.r2) return true;
+    } else if (point_in_polygon(p, polygons_[static_cast<std::size_t>(-1 - id)])) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// ---- scenario -------------------------------------------------------------------------------
+
+int Scenario::lane_index(const std::string& id) const {
+  const auto it = lane_by_id_.find(id);
+  return it == lane_by_id_.end() ? -1 : it->second;
+}
+
+Scenario::Scenario(ManifestDef manifest, const NetGeometry& net) : manifest_(std::move(manifest)), lanes_(net.lanes) {
+  for (int i = 0; i < static_cast<int>(lanes_.size()); ++i) lane_by_id_[lanes_[i].id] = i;
+  std::vector<std::string> problems;
+  const std::string where = (manifest_.dir / "scenario.ini").string();
+
+  std::set<std::string> edges;
+  for (const auto& lane : lanes_) edges.insert(lane.edge_id);
+  for (const auto& e : manifest_.exit_edges) {
+    if (!edges.count(e)) problems.push_back("exit edge '" + e + "' is not in the net " + manifest_.net_file.filename().string());
+  }
+  std::set<std::string> seen;
+  for (const auto& id : manifest_.spawn_lanes) {
+    if (!seen.insert(id).second) {
+      problems.push_back("spawn lane '" + id + "' is listed twice");
+      continue;
+    }
+    const int li = lane_index(id);
+    if (li < 0) {
+      problems.push_back("spawn lane '" + id + "' is not in the net (lane ids are <edge>_<index>, e.g. in_n_0)");
+      continue;
+    }
+    if (lanes_[li].internal) {
+      problems.push_back("spawn lane '" + id + "' is a junction-internal lane; spawn on a normal lane");
+      continue;
+    }
+    const double need = manifest_.first_slot_m + (manifest_.slots_per_lane - 1) * manifest_.slot_spacing_m + 3.0;
+    if (lanes_[li].length_m < need) {
+      std::ostringstream msg;
+      msg << "spawn lane '" << id << "' is " << lanes_[li].length_m << " m long but its " << manifest_.slots_per_lane
+          << " slots need " << need << " m (first_slot_m + (slots_per_lane-1)*slot_spacing_m + 3 m); "
+          << "lengthen the lane or use fewer slots";
+      problems.push_back(msg.str());
+      continue;
+    }
+    spawn_lanes_.push_back(li);
+  }
+
+  // Routes: shortest lane path (by length) from each spawn lane to each exit edge.
+  std::set<std::string> exits(manifest_.exit_edges.begin(), manifest_.exit_edges.end());
+  routes_.resize(spawn_lanes_.size());
+  for (std::size_t k = 0; k < spawn_lanes_.size(); ++k) {
+    const int start = spawn_lanes_[k];
+    std::vector<double> dist(lanes_.size(), std::numeric_limits<double>::infinity());
+    std::vector<int> prev(lanes_.size(), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    dist[start] = 0;
+    queue.push({0, start});
+    while (!queue.empty()) {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if (d > dist[u]) continue;
+      if (u != start && exits.count(lanes_[u].edge_id)) continue;  // a route ends on its exit lane
+      for (const auto& next : lanes_[u].successors) {
+        const int v = lane_index(next);
+        if (v < 0) continue;
+        const double nd = d + lanes_[u].length_m;
+        if (nd < dist[v]) {
+          dist[v] = nd;
+          prev[v] = u;
+          queue.push({nd, v});
+        }
+      }
+    }
+    for (const auto& exit : manifest_.exit_edges) {
+      int best = -1;
+      for (int v = 0; v < static_cast<int>(lanes_.size()); ++v) {
+        if (lanes_[v].edge_id == exit && v != start && std::isfinite(dist[v]) && (best < 0 || dist[v] < dist[best])) best = v;
+      }
+      if (best < 0) continue;
+      std::vector<int> path;
+      for (int v = best; v >= 0; v = prev[v]) path.push_back(v);
+      std::reverse(path.begin(), path.end());
+      routes_[k].push_back(build_route(path));
+    }
+    if (routes_[k].empty()) {
+      problems.push_back("spawn lane '" + lanes_[start].id + "' reaches no exit edge by SUMO connections; add connections "
+                         "in the .con.xml or list other exits");
+    }
+  }
+
+  // Slots.
+  for (int li : spawn_lanes_) {
+    const auto& lane = lanes_[li];
+    const auto s = cumulative_length(lane.shape);
+    for (int k = 0; k < manifest_.slots_per_lane; ++k) {
+      SpawnSlot slot;
+      slot.lane = li;
+      slot.slot = k;
+      slot.s_m = manifest_.first_slot_m + k * manifest_.slot_spacing_m;
+      point_on_polyline(lane.shape, s, slot.s_m, slot.centre_m, slot.heading_rad);
+      slots_.push_back(slot);
+    }
+  }
+  if (static_cast<int>(slots_.size()) < manifest_.agents && problems.empty()) {
+    problems.push_back("agents = " + std::to_string(manifest_.agents) + " but the spawn lanes hold only " +
+                       std::to_string(slots_.size()) + " slots; lower agents or add spawn lanes");
+  }
+  if (!problems.empty()) {
+    std::string msg = "scenario '" + manifest_.name + "' (" + where + ") is invalid:";
+    for (const auto& p : problems) msg += "\n  - " + p;
+    throw InputError(msg);
+  }
+  drivable_.build(net);
+}
+
+RouteLine Scenario::build_route(const std::vector<int>& lane_path) const {
+  RouteLine r;
+  r.lanes = lane_path;
+  for (std::size_t k = 0; k < lane_path.size(); ++k) {
+    const auto& lane = lanes_[lane_path[k]];
+    if (!lane.internal && (r.edges.empty() || r.edges.back() != lane.edge_id)) r.edges.push_back(lane.edge_id);
+    for (const Vec2& p : lane.shape) {
+      if (!r.points.empty() && (p - r.points.back()).norm() < 0.05) continue;
+      if (!r.points.empty()) r.lane_of_segment.push_back(static_cast<int>(k));
+      r.points.push_back(p);
+    }
+    r.s_m = cumulative_length(r.points);
+    r.lane_end_s_m.push_back(r.s_m.back());
+    double turn = 0;
+    for (std::size_t i = 2; i < lane.shape.size(); ++i) {
+      const Vec2 a = lane.shape[i - 1] - lane.shape[i - 2], b = lane.shape[i] - lane.shape[i - 1];
+      turn += wrap_angle(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()));
+    }
+    r.lane_turn_rad.push_back(turn);
+  }
+  const auto& last = lanes_[lane_path.back()];
+  r.exit_edge = last.edge_id;
+  for (const auto& lane : lanes_) {
+    if (lane.edge_id == last.edge_id) r.exit_width_m += lane.width_m;
+  }
+  return r;
+}
+
+}  // namespace starling

@@ -1,0 +1,89 @@
+// sim: the SUMO bridge, the only code in Starling that includes libsumo. It owns the one SUMO
+// simulation a process may hold (libsumo allows one; parallelism means processes): starting it
+// headless with fixed options, reading the road geometry, mirroring the testbed's cars into SUMO
+// with moveToXY(keepRoute=2) + setSpeed, stepping, and SUMO background traffic. It decides
+// nothing about outcomes: the environment's own geometry does.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace starling {
+
+struct LaneGeometry {
+  std::string id;
+  std::string edge_id;
+  int index = 0;            // within its edge, 0 = rightmost
+  int lanes_in_edge = 1;
+  bool internal = false;    // a junction-internal lane (id starts with ':')
+  double width_m = 0;
+  double length_m = 0;
+  double speed_mps = 0;
+  std::vector<Vec2> shape;  // centre line, upstream to downstream
+  std::vector<std::string> successors;  // lanes reachable by SUMO links (internal lane if any)
+};
+
+struct NetGeometry {
+  std::vector<LaneGeometry> lanes;
+  std::vector<std::vector<Vec2>> junction_shapes;  // polygons of every non-internal junction
+};
+
+struct SumoStartDef {
+  std::filesystem::path sumocfg;   // the scenario's .sumocfg
+  std::uint64_t seed = 0;
+  double step_length_s = 0.1;
+  std::vector<std::string> extra_options;  // passed to SUMO verbatim, after the fixed ones
+};
+
+// A car SUMO drives itself (background traffic), as seen this step.
+struct BackgroundCar {
+  std::string id;
+  Vec2 centre_m;
+  double heading_rad;
+  double speed_mps;
+  double length_m;
+  double width_m;
+};
+
+class SumoBridge {
+ public:
+  // Starts SUMO in process. Throws InputError when SUMO rejects the files or options (with SUMO's
+  // own message), SimulationError when a simulation is already running in this process.
+  explicit SumoBridge(const SumoStartDef& def);
+  ~SumoBridge();
+  SumoBridge(const SumoBridge&) = delete;
+  SumoBridge& operator=(const SumoBridge&) = delete;
+
+  std::string sumo_version() const;  // e.g. "SUMO v1_15_0+0000-..." as SUMO reports it
+  NetGeometry read_geometry() const;
+
+  // Controlled cars. route_edges is the SUMO edge list of the car's route.
+  void add_car(const std::string& id, const std::vector<std::string>& route_edges, double length_m, double width_m);
+  // Places the car with its geometric centre at centre_m, heading (world frame, ccw from +x).
+  void place_car(const std::string& id, const Vec2& centre_m, double heading_rad, double speed_mps, double length_m);
+  void remove_car(const std::string& id);
+  void remove_all();
+
+  // Background traffic: a SUMO-driven car on route_edges, departing now from the first lane.
+  void add_background(const std::string& id, const std::vector<std::string>& route_edges);
+  void read_background(std::vector<BackgroundCar>& out) const;
+
+  void step();
+  double time_s() const;
+
+ private:
+  std::vector<std::string> route_for(const std::vector<std::string>& edges);
+  std::string route_id(const std::vector<std::string>& edges);
+  std::vector<std::string> controlled_;
+  std::vector<std::string> background_;
+  std::vector<std::string> known_routes_;
+};
+
+// Converts between the world heading (radians, ccw from +x) and SUMO's angle (degrees, cw from north).
+double sumo_angle_from_heading(double heading_rad);
+double heading_from_sumo_angle(double angle_deg);
+
+}  // namespace starling
