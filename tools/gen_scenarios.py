@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Authoring helper: writes the plain-XML sources (.nod/.edg/.con), the .netccfg, the .sumocfg
+of the Starling scenarios in sumo_scenarios/. Not needed at build or test time (the generated
+files are committed); rerun it only after editing the geometry here, then tools/build_nets.sh.
+Standard library only."""
+import math
+import os
+import sys
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'sumo_scenarios')
+LANE = ' speed="22.22" width="3.5" allow="passenger"'
+
+# Fixed netconvert options shared by every scenario (also written into each .netccfg).
+NETCONVERT_OPTIONS = [
+    ('processing', 'offset.disable-normalization', 'true'),
+    ('processing', 'no-turnarounds.fringe', 'true'),
+    ('processing', 'junctions.corner-detail', '5'),
+    ('processing', 'roundabouts.guess', 'true'),
+    ('processing', 'tls.guess', 'false'),
+    ('processing', 'default.lanewidth', '3.5'),
+    ('processing', 'default.speed', '22.22'),
+    ('report', 'no-warnings', 'false'),
+]
+
+
+def write(path, lines):
+    with open(path, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+def header(root):
+    return ['<?xml version="1.0" encoding="UTF-8"?>']
+
+
+def netccfg(name):
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           f'<!-- netconvert configuration of scenario {name}; run: netconvert -c {name}.netccfg -->',
+           '<configuration>',
+           '    <input>',
+           f'        <node-files value="{name}.nod.xml"/>',
+           f'        <edge-files value="{name}.edg.xml"/>',
+           f'        <connection-files value="{name}.con.xml"/>',
+           '    </input>',
+           '    <output>',
+           f'        <output-file value="{name}.net.xml"/>',
+           '    </output>']
+    sections = []
+    for sec, _, _ in NETCONVERT_OPTIONS:
+        if sec not in sections:
+            sections.append(sec)
+    for sec in sections:
+        out.append(f'    <{sec}>')
+        for s, k, v in NETCONVERT_OPTIONS:
+            if s == sec:
+                out.append(f'        <{k} value="{v}"/>')
+        out.append(f'    </{sec}>')
+    out.append('</configuration>')
+    return out
+
+
+def sumocfg(name):
+    return ['<?xml version="1.0" encoding="UTF-8"?>',
+            '<configuration>',
+            '    <input>',
+            f'        <net-file value="{name}.net.xml"/>',
+            '    </input>',
+            '    <time>',
+            '        <step-length value="0.1"/>',
+            '    </time>',
+            '</configuration>']
+
+
+def emit(name, nodes, edges, cons, extra_edges=()):
+    d = os.path.join(ROOT, name)
+    os.makedirs(d, exist_ok=True)
+    write(os.path.join(d, f'{name}.nod.xml'),
+          ['<?xml version="1.0" encoding="UTF-8"?>', '<nodes>'] + ['    ' + n for n in nodes] + ['</nodes>'])
+    write(os.path.join(d, f'{name}.edg.xml'),
+          ['<?xml version="1.0" encoding="UTF-8"?>', '<edges>'] + ['    ' + e for e in edges]
+          + ['    ' + e for e in extra_edges] + ['</edges>'])
+    write(os.path.join(d, f'{name}.con.xml'),
+          ['<?xml version="1.0" encoding="UTF-8"?>', '<connections>'] + ['    ' + c for c in cons] + ['</connections>'])
+    write(os.path.join(d, f'{name}.netccfg'), netccfg(name))
+    write(os.path.join(d, f'{name}.sumocfg'), sumocfg(name))
+
+
+def node(i, x, y, t, extra=''):
+    return f'<node id="{i}" x="{x:.2f}" y="{y:.2f}" type="{t}"{extra}/>'
+
+
+def edge(i, f, t, lanes, extra=''):
+    return f'<edge id="{i}" from="{f}" to="{t}" numLanes="{lanes}"{LANE}{extra}/>'
+
+
+def con(f, t, fl, tl):
+    return f'<connection from="{f}" to="{t}" fromLane="{fl}" toLane="{tl}"/>'
+
+
+# ---------------------------------------------------------------- intersection
+def intersection():
+    D = 77.0  # leg node distance: 60 m lanes after the junction (7 m half road + 10 m radius) trims them
+    legs = {'n': (0, D), 'e': (D, 0), 's': (0, -D), 'w': (-D, 0)}
+    nodes = [node('C', 0, 0, 'priority', ' radius="10"')]
+    edges = []
+    for k, (x, y) in legs.items():
+        nodes.append(node(k.upper(), x, y, 'dead_end', ' fringe="outer"'))
+        edges.append(edge(f'in_{k}', k.upper(), 'C', 2, ' priority="1"'))
+        edges.append(edge(f'out_{k}', 'C', k.upper(), 2, ' priority="1"'))
+    cons = ['<!-- every incoming lane connects to every outgoing edge: right, straight, left and U-turn -->']
+    for k in legs:
+        for lane in (0, 1):
+            for o in legs:
+                cons.append(con(f'in_{k}', f'out_{o}', lane, lane))
+    emit('intersection', nodes, edges, cons)
+
+
+SCENARIOS = {'intersection': intersection}
+
+if __name__ == '__main__':
+    for n in (sys.argv[1:] or SCENARIOS):
+        SCENARIOS[n]()
