@@ -114,7 +114,51 @@ def intersection():
     emit('intersection', nodes, edges, cons)
 
 
-SCENARIOS = {'intersection': intersection}
+# ---------------------------------------------------------------- roundabout
+def arc(r, a0, a1, step=7.5):
+    """Points of a counterclockwise arc of radius r from angle a0 to a1 (degrees)."""
+    n = max(2, int(round((a1 - a0) / step)))
+    pts = []
+    for i in range(n + 1):
+        a = math.radians(a0 + (a1 - a0) * i / n)
+        pts.append(f'{r * math.cos(a):.2f},{r * math.sin(a):.2f}')
+    return ' '.join(pts)
+
+
+def roundabout(D=None):
+    R = 30.0   # ring edge line = inner ring border; 2 lanes spread outwards: centres at 31.75 and 35.25 m
+    if D is None:
+        D = RB_LEG
+    ring = [('e', 0), ('n', 90), ('w', 180), ('s', 270)]
+    nodes, edges, cons = [], [], ['<!-- entry lane i -> ring lane i; ring lane i -> next ring lane i and exit lane i,'
+                                  ' so every entry lane reaches every exit (U-turn = full lap) -->']
+    for k, a in ring:
+        x, y = R * math.cos(math.radians(a)), R * math.sin(math.radians(a))
+        nodes.append(node(f'r{k.upper()}', x, y, 'priority'))
+        fx, fy = D * math.cos(math.radians(a)), D * math.sin(math.radians(a))
+        nodes.append(node(k.upper(), fx, fy, 'dead_end', ' fringe="outer"'))
+        edges.append(edge(f'in_{k}', k.upper(), f'r{k.upper()}', 2, ' priority="1"'))
+        edges.append(edge(f'out_{k}', f'r{k.upper()}', k.upper(), 2, ' priority="1"'))
+    ids = []
+    for i, (k, a) in enumerate(ring):
+        k2, a2 = ring[(i + 1) % 4]
+        a2 = a + 90
+        eid = f'ring_{k}{k2}'
+        ids.append(eid)
+        edges.append(edge(eid, f'r{k.upper()}', f'r{k2.upper()}', 2, f' priority="2" shape="{arc(R, a, a2)}"'))
+    for i, (k, a) in enumerate(ring):
+        into, outof = ids[i - 1], ids[i]
+        for lane in (0, 1):
+            cons.append(con(f'in_{k}', outof, lane, lane))
+            cons.append(con(into, outof, lane, lane))
+            cons.append(con(into, f'out_{k}', lane, lane))
+    extra = [f'<roundabout nodes="{" ".join("r" + k.upper() for k, _ in ring)}" edges="{" ".join(ids)}"/>']
+    emit('roundabout', nodes, edges, cons, extra)
+
+
+RB_LEG = 100.0
+
+SCENARIOS = {'intersection': intersection, 'roundabout': roundabout}
 
 if __name__ == '__main__':
     for n in (sys.argv[1:] or SCENARIOS):
