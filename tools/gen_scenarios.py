@@ -158,7 +158,37 @@ def roundabout(D=None):
 
 RB_LEG = 100.0
 
-SCENARIOS = {'intersection': intersection, 'roundabout': roundabout}
+# ---------------------------------------------------------------- bottleneck
+def bottleneck():
+    """Straight road along x: 4+4 lanes (60 m), 20 m taper junction, 1+1 lane neck (20 m), 20 m taper
+    junction, 4+4 lanes (60 m). The taper junctions carry explicit trapezoid shapes."""
+    L4, T, N = 60.0, 20.0, 20.0
+    xa = L4 + T / 2            # node in the middle of the west taper
+    xb = L4 + T + N + T / 2    # node in the middle of the east taper
+    xe = 2 * L4 + 2 * T + N
+    W4, W1 = 4 * 3.5, 3.5       # half widths of the 4+4 and 1+1 cross sections
+
+    def trapezoid(x_wide, x_narrow):
+        pts = [(x_wide, -W4), (x_narrow, -W1), (x_narrow, W1), (x_wide, W4)]
+        return ' '.join(f'{x:.2f},{y:.2f}' for x, y in pts)
+    nodes = [node('W', 0, 0, 'dead_end', ' fringe="outer"'),
+             node('A', xa, 0, 'priority', f' shape="{trapezoid(L4, L4 + T)}"'),
+             node('B', xb, 0, 'priority', f' shape="{trapezoid(xe - L4, xe - L4 - T)}"'),
+             node('E', xe, 0, 'dead_end', ' fringe="outer"')]
+    edges = [edge('in_w', 'W', 'A', 4), edge('out_w', 'A', 'W', 4),
+             edge('neck_e', 'A', 'B', 1), edge('neck_w', 'B', 'A', 1),
+             edge('out_e', 'B', 'E', 4), edge('in_e', 'E', 'B', 4)]
+    cons = ['<!-- all 4 lanes merge into the neck lane; the neck lane fans out to all 4 lanes; no U-turns -->']
+    for lane in range(4):
+        cons.append(con('in_w', 'neck_e', lane, 0))
+        cons.append(con('in_e', 'neck_w', lane, 0))
+    for lane in range(4):
+        cons.append(con('neck_e', 'out_e', 0, lane))
+        cons.append(con('neck_w', 'out_w', 0, lane))
+    emit('bottleneck', nodes, edges, cons)
+
+
+SCENARIOS = {'intersection': intersection, 'roundabout': roundabout, 'bottleneck': bottleneck}
 
 if __name__ == '__main__':
     for n in (sys.argv[1:] or SCENARIOS):
