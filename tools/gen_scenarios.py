@@ -188,7 +188,69 @@ def bottleneck():
     emit('bottleneck', nodes, edges, cons)
 
 
-SCENARIOS = {'intersection': intersection, 'roundabout': roundabout, 'bottleneck': bottleneck}
+# ---------------------------------------------------------------- grid
+GRID_LEG = 71.0  # fringe node distance from the boundary junction: 60 m lanes after trimming
+
+
+def grid(F=None):
+    """4x4 priority junctions J<col><row> at (100*col, 100*row), 2+2 lanes everywhere, one fringe leg
+    (in_<side><k> / out_<side><k>) per boundary junction and side: 16 legs."""
+    F = GRID_LEG if F is None else F
+    n, B = 4, 100.0
+    nodes, edges = [], []
+    pos = {}
+    for c in range(n):
+        for r in range(n):
+            pos[f'J{c}{r}'] = (c * B, r * B)
+            nodes.append(node(f'J{c}{r}', c * B, r * B, 'priority'))
+    links = []  # (edge id, from, to)
+    for c in range(n):
+        for r in range(n):
+            for dc, dr in ((1, 0), (0, 1)):
+                if c + dc < n and r + dr < n:
+                    a, b = f'J{c}{r}', f'J{c + dc}{r + dr}'
+                    links += [(f'{a}_{b}', a, b), (f'{b}_{a}', b, a)]
+    fringe = []
+    for k in range(n):
+        fringe += [('n', k, f'J{k}{n - 1}', (k * B, (n - 1) * B + F)),
+                   ('s', k, f'J{k}0', (k * B, -F)),
+                   ('w', k, f'J0{k}', (-F, k * B)),
+                   ('e', k, f'J{n - 1}{k}', ((n - 1) * B + F, k * B))]
+    for side, k, j, (x, y) in fringe:
+        fid = f'{side.upper()}{k}'
+        pos[fid] = (x, y)
+        nodes.append(node(fid, x, y, 'dead_end', ' fringe="outer"'))
+        links += [(f'in_{side}{k}', fid, j), (f'out_{side}{k}', j, fid)]
+    for eid, a, b in links:
+        edges.append(edge(eid, a, b, 2))
+    # explicit connections at every junction: lane 0 -> right (both lanes) and straight (both lanes);
+    # lane 1 -> straight (lane 1), left (both lanes) and U-turn (lane 1). Lanes mix, so every lane
+    # reaches every exit.
+    cons = ['<!-- lane 0: right turn + straight (each to both lanes); lane 1: straight (lane 1),'
+            ' left turn (to both lanes), U-turn (lane 1) -->']
+    for j in sorted(k for k in pos if k.startswith('J')):
+        inc = [(e, a) for e, a, b in links if b == j]
+        out = [(e, b) for e, a, b in links if a == j]
+        jx, jy = pos[j]
+        for ein, a in inc:
+            ax, ay = pos[a]
+            hin = math.atan2(jy - ay, jx - ax)
+            for eout, b in out:
+                bx, by = pos[b]
+                turn = math.degrees(math.atan2(by - jy, bx - jx) - hin)
+                turn = (turn + 180) % 360 - 180  # left positive
+                if abs(turn) < 1:
+                    cons += [con(ein, eout, 0, 0), con(ein, eout, 0, 1), con(ein, eout, 1, 1)]
+                elif abs(abs(turn) - 180) < 1:
+                    cons.append(con(ein, eout, 1, 1))
+                elif turn < 0:
+                    cons += [con(ein, eout, 0, 0), con(ein, eout, 0, 1)]
+                else:
+                    cons += [con(ein, eout, 1, 0), con(ein, eout, 1, 1)]
+    emit('grid', nodes, edges, cons)
+
+
+SCENARIOS = {'intersection': intersection, 'roundabout': roundabout, 'bottleneck': bottleneck, 'grid': grid}
 
 if __name__ == '__main__':
     for n in (sys.argv[1:] or SCENARIOS):
