@@ -32,3 +32,9 @@ starling_test_layer(cli starling_core)
 if(STARLING_WITH_TORCH)
   starling_test_layer(learn starling_learn)
 endif()
+
+# Committed scenario nets must equal a fresh netconvert build of their plain-XML sources.
+foreach(s intersection roundabout bottleneck grid)
+  add_test(NAME scenario_net_rebuild_${s}
+    COMMAND ${STARLING_SOURCE_DIR}/tools/check_net_rebuild.sh ${STARLING_SOURCE_DIR}/sumo_scenarios/${s})
+endforeach()

@@ -19,5 +19,5 @@ for d in "${dirs[@]}"; do
     exit 1
   fi
   echo "build_nets: $name"
-  netconvert -c "$cfg" --output-file "$d/$name.net.xml" >/dev/null
+  (cd "$d" && netconvert -c "$name.netccfg" >/dev/null)
 done

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 04:26:33 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-13 04:27:00 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="sumo_scenarios/grid/grid.nod.xml"/>
-        <edge-files value="sumo_scenarios/grid/grid.edg.xml"/>
-        <connection-files value="sumo_scenarios/grid/grid.con.xml"/>
+        <node-files value="grid.nod.xml"/>
+        <edge-files value="grid.edg.xml"/>
+        <connection-files value="grid.con.xml"/>
     </input>
 
     <output>
-        <output-file value="sumo_scenarios/grid/grid.net.xml"/>
+        <output-file value="grid.net.xml"/>
     </output>
 
     <processing>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 04:25:16 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-13 04:27:00 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="sumo_scenarios/roundabout/roundabout.nod.xml"/>
-        <edge-files value="sumo_scenarios/roundabout/roundabout.edg.xml"/>
-        <connection-files value="sumo_scenarios/roundabout/roundabout.con.xml"/>
+        <node-files value="roundabout.nod.xml"/>
+        <edge-files value="roundabout.edg.xml"/>
+        <connection-files value="roundabout.con.xml"/>
     </input>
 
     <output>
-        <output-file value="sumo_scenarios/roundabout/roundabout.net.xml"/>
+        <output-file value="roundabout.net.xml"/>
     </output>
 
     <processing>
