@@ -26,14 +26,15 @@ if ! netconvert -c "$cfg" --output-file "$tmp/$name.net.xml" >"$tmp/netconvert.l
   cat "$tmp/netconvert.log" >&2
   exit 2
 fi
-strip() { perl -0777 -pe 's/<!--.*?-->//gs' "$1"; }
+# keep the comments' newlines so that line numbers match the original files
+strip() { perl -0777 -pe 's/<!--(.*?)-->/"\n" x ($1 =~ tr{\n}{})/gse' "$1"; }
 strip "$net" >"$tmp/committed.xml"
 strip "$tmp/$name.net.xml" >"$tmp/rebuilt.xml"
 if ! cmp -s "$tmp/committed.xml" "$tmp/rebuilt.xml"; then
   first="$(diff "$tmp/committed.xml" "$tmp/rebuilt.xml" | head -n 4)"
   line="$(cmp "$tmp/committed.xml" "$tmp/rebuilt.xml" | sed -n 's/.* line \([0-9]*\).*/\1/p')"
   echo "check_net_rebuild: scenario '$name': committed $net differs from a fresh netconvert build" >&2
-  echo "  first differing line (after stripping comments): $line" >&2
+  echo "  first differing line: $line" >&2
   echo "  committed: $(sed -n "${line}p" "$tmp/committed.xml")" >&2
   echo "  rebuilt:   $(sed -n "${line}p" "$tmp/rebuilt.xml")" >&2
   echo "  rebuild with tools/build_nets.sh $d and commit the result" >&2
