@@ -16,37 +16,48 @@ function(starling_layer name)
   endif()
 endfunction()
 
+# target_link_libraries that also works while a layer has no sources yet (an INTERFACE library).
+function(starling_link name)
+  get_target_property(kind starling_${name} TYPE)
+  if(kind STREQUAL "INTERFACE_LIBRARY")
+    list(REMOVE_ITEM ARGN PUBLIC PRIVATE)
+    target_link_libraries(starling_${name} INTERFACE ${ARGN})
+  else()
+    target_link_libraries(starling_${name} ${ARGN})
+  endif()
+endfunction()
+
 starling_layer(core)
-target_link_libraries(starling_core INTERFACE Eigen3::Eigen)
+starling_link(core PUBLIC Eigen3::Eigen)
 
 starling_layer(geom)
-target_link_libraries(starling_geom PUBLIC starling_core)
+starling_link(geom PUBLIC starling_core)
 
 # The bridge is the only code that includes libsumo.
 starling_layer(sim)
-target_link_libraries(starling_sim PUBLIC starling_geom PRIVATE SUMO::libsumocpp)
+starling_link(sim PUBLIC starling_geom PRIVATE SUMO::libsumocpp)
 
 starling_layer(scenario)
-target_link_libraries(starling_scenario PUBLIC starling_sim Boost::program_options)
+starling_link(scenario PUBLIC starling_sim Boost::program_options)
 
 starling_layer(env)
-target_link_libraries(starling_env PUBLIC starling_scenario starling_geom)
+starling_link(env PUBLIC starling_scenario starling_geom)
 
 starling_layer(drivers)
-target_link_libraries(starling_drivers PUBLIC starling_env)
+starling_link(drivers PUBLIC starling_env)
 
 starling_layer(attack)
-target_link_libraries(starling_attack PUBLIC starling_core)
+starling_link(attack PUBLIC starling_core)
 
 # The run store is the only code that includes SQLite.
 starling_layer(store)
-target_link_libraries(starling_store PUBLIC starling_core PRIVATE SQLite::SQLite3)
+starling_link(store PUBLIC starling_core PRIVATE SQLite::SQLite3)
 
 if(STARLING_WITH_TORCH)
   find_package(Torch REQUIRED)
   # The learning layer is the only code that includes LibTorch.
   starling_layer(learn)
-  target_link_libraries(starling_learn PUBLIC starling_env starling_attack starling_store PRIVATE ${TORCH_LIBRARIES})
+  starling_link(learn PUBLIC starling_env starling_attack starling_store PRIVATE ${TORCH_LIBRARIES})
   target_include_directories(starling_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 endif()
 
