@@ -1,0 +1,52 @@
+#include "cli/world.hpp"
+
+#include "core/errors.hpp"
+
+namespace starling::cli {
+
+void add_environment_options(po::options_description& desc, EnvDef& def, std::string& scenario_dir,
+                             std::vector<std::string>& sumo_options) {
+  desc.add_options()
+      ("scenario", po::value(&scenario_dir)->required(), "scenario folder holding scenario.ini and its SUMO files, e.g. sumo_scenarios/intersection")
+      ("seed", po::value(&def.seed)->default_value(0), "run seed; env episode e is seeded with seed + e")
+      ("agents", po::value(&def.agents)->default_value(0), "agents at reset and the population kept until the horizon (0 = the manifest's)")
+      ("horizon", po::value(&def.horizon_steps)->default_value(0), "env steps during which agents respawn (0 = the manifest's, 1000)")
+      ("max-agent-steps", po::value(&def.max_agent_steps)->default_value(1000), "an agent-episode times out after this many steps")
+      ("hard-stop", po::value(&def.hard_stop_steps)->default_value(5000), "an env episode is cut after this many steps")
+      ("wreck-steps", po::value(&def.wreck_steps)->default_value(25), "steps a crashed, out or timed-out car stays as an obstacle")
+      ("neighbour-radius", po::value(&def.neighbour_radius_m)->default_value(10.0), "neighbourhood radius in metres (strictly within, centre to centre)")
+      ("background-vph", po::value(&def.background_vph)->default_value(0.0), "SUMO-driven background traffic in vehicles per hour per spawn lane (0 = off)")
+      ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml");
+}
+
+World open_world(const std::string& scenario_dir, const EnvDef& def, const std::vector<std::string>& sumo_options) {
+  World w;
+  ManifestDef manifest = read_manifest(scenario_dir);
+  SumoStartDef start;
+  start.sumocfg = manifest.sumocfg_file;
+  start.seed = def.seed;
+  // "--a=b" is split into "--a" "b" so SUMO's own parser sees the usual form.
+  for (const std::string& opt : sumo_options) {
+    const auto eq = opt.find('=');
+    if (opt.rfind("--", 0) == 0 && eq != std::string::npos) {
+      start.extra_options.push_back(opt.substr(0, eq));
+      start.extra_options.push_back(opt.substr(eq + 1));
+    } else {
+      start.extra_options.push_back(opt);
+    }
+  }
+  w.bridge = std::make_unique<SumoBridge>(start);
+  w.scenario = std::make_unique<Scenario>(manifest, w.bridge->read_geometry());
+  w.env = std::make_unique<Environment>(*w.scenario, def, *w.bridge);
+  return w;
+}
+
+std::string git_commit() {
+#ifdef STARLING_GIT_COMMIT
+  return STARLING_GIT_COMMIT;
+#else
+  return "unknown";
+#endif
+}
+
+}  // namespace starling::cli
