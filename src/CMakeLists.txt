@@ -1,5 +1,6 @@
 # One static library per layer; the dependency arrows below are the architecture.
-#   core <- geom <- sim (libsumo) <- scenario <- env <- drivers, attack <- store (SQLite) <- learn (LibTorch) <- cli
+#   core <- geom <- sim (libsumo) <- scenario <- env <- drivers
+#   core <- attack;  env + attack <- seam;  core <- store (SQLite);  seam + store <- learn (LibTorch) <- cli
 function(starling_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(srcs)
@@ -49,6 +50,10 @@ starling_link(drivers PUBLIC starling_env)
 starling_layer(attack)
 starling_link(attack PUBLIC starling_core)
 
+# The seam: propose, attack, execute.
+starling_layer(seam)
+starling_link(seam PUBLIC starling_env starling_attack)
+
 # The run store is the only code that includes SQLite.
 starling_layer(store)
 starling_link(store PUBLIC starling_core PRIVATE SQLite::SQLite3)
@@ -57,14 +62,14 @@ if(STARLING_WITH_TORCH)
   find_package(Torch REQUIRED)
   # The learning layer is the only code that includes LibTorch.
   starling_layer(learn)
-  starling_link(learn PUBLIC starling_env starling_attack starling_store PRIVATE ${TORCH_LIBRARIES})
+  starling_link(learn PUBLIC starling_seam starling_store PRIVATE ${TORCH_LIBRARIES})
   target_include_directories(starling_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 endif()
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(starling ${cli_srcs})
 target_compile_options(starling PRIVATE ${STARLING_WARNINGS})
-target_link_libraries(starling PRIVATE starling_drivers starling_attack starling_store Boost::program_options)
+target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store Boost::program_options)
 if(STARLING_WITH_TORCH)
   target_link_libraries(starling PRIVATE starling_learn)
   target_compile_definitions(starling PRIVATE STARLING_WITH_TORCH=1)

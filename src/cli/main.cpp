@@ -1,8 +1,41 @@
-// cli: the `starling` command. Parses arguments and configs, validates them at the boundary,
-// and wires the layers together. It owns no simulation, storage or learning logic itself.
-#include <iostream>
+// cli: the `starling` command. Parses arguments and configs, validates them at the boundary, and
+// wires the layers together; it owns no simulation, storage or learning logic itself.
+#include "cli/commands.hpp"
 
-int main() {
-  std::cout << "starling\n";
-  return 0;
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: starling <command> [options]\n\n"
+    "Starling: a SUMO co-simulation testbed for action-poisoning attacks on multi-agent RL driving.\n\n"
+    "commands:\n"
+    "  simulate         drive a scenario with scripted drivers (random, idle, lane-keeper), optionally attacked\n"
+    "  scenario check   validate a scenario folder (manifest, net, spawn lanes, exits, routes)\n"
+    "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
+    "  eval             evaluate a trained checkpoint\n\n"
+    "`starling <command> --help` explains each command's options.";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage << "\n";
+    return 2;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage << "\n";
+    return 0;
+  }
+  if (command == "simulate") return starling::cli::simulate_command(args);
+  if (command == "scenario") return starling::cli::scenario_command(args);
+  if (command == "train") return starling::cli::train_command(args);
+  if (command == "eval") return starling::cli::eval_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval "
+            << "(see `starling --help`)\n";
+  return 2;
 }

@@ -1,0 +1,14 @@
+// cli: the subcommands. Each takes the arguments after its name and returns the exit status.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace starling::cli {
+
+int simulate_command(const std::vector<std::string>& args);
+int scenario_command(const std::vector<std::string>& args);
+int train_command(const std::vector<std::string>& args);
+int eval_command(const std::vector<std::string>& args);
+
+}  // namespace starling::cli

@@ -1,0 +1,106 @@
+// cli: `starling simulate`, scripted drivers (optionally attacked) through a scenario, every
+// agent-episode recorded in the run store, and a success/crash/out/timeout summary at the end.
+#include "cli/attack_options.hpp"
+#include "cli/commands.hpp"
+#include "cli/summary.hpp"
+#include "cli/world.hpp"
+#include "core/errors.hpp"
+#include "drivers/drivers.hpp"
+#include "seam/attacked_env.hpp"
+#include "store/run_store.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace starling::cli {
+
+int simulate_command(const std::vector<std::string>& args) {
+  return guarded("simulate", [&]() -> int {
+    EnvDef env_def;
+    std::string scenario_dir, driver_name, db_path;
+    std::vector<std::string> sumo_options;
+    int episodes = 1;
+    bool quiet = false;
+    AttackFlags attack;
+    po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
+    desc.add_options()
+        ("help,h", "show this help")
+        ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
+        ("driver", po::value(&driver_name)->default_value("lane-keeper"), "scripted driver of every agent: random, idle, lane-keeper")
+        ("episodes", po::value(&episodes)->default_value(1), "env episodes to run (>= 1)")
+        ("db", po::value(&db_path)->default_value("results/simulate.sqlite"), "SQLite run store the run is recorded in (created if missing)")
+        ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines");
+    add_environment_options(desc, env_def, scenario_dir, sumo_options);
+    add_attack_options(desc, attack);
+    po::variables_map vm;
+    const std::string usage =
+        "usage: starling simulate --scenario DIR [--driver random|idle|lane-keeper] [--episodes N] [--seed K] [--db FILE]\n"
+        "                         [--attack benign|random|anti-correlated|human-like ...] [--sumo-option=--fcd-output=x.xml]\n\n"
+        "Drives every agent of the scenario with a scripted driver for N env episodes, optionally with an attacker\n"
+        "controlling target cars, records every agent-episode in the run store and prints the outcome rates.";
+    if (!parse_with_config("simulate", usage, args, desc, nullptr, vm)) return 0;
+    if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
+    auto driver = make_driver(driver_name, env_def.seed);
+    World world = open_world(scenario_dir, env_def, sumo_options);
+    Environment& env = *world.env;
+    auto attacker = make_attacker(attack, env.agents(), env_def.seed);
+    if (db_path.empty()) throw InputError("--db must name a file");
+    const auto db_dir = std::filesystem::path(db_path).parent_path();
+    if (!db_dir.empty() && !std::filesystem::is_directory(db_dir)) {
+      throw InputError("--db directory '" + db_dir.string() + "' does not exist; create it or pick another path");
+    }
+
+    RunStore store(db_path);
+    RunInfo info;
+    info.command = "simulate";
+    info.scenario = world.scenario->manifest().name;
+    info.config_ini = "[simulate]\n" + resolved_config_ini(desc, vm);
+    info.seed = env_def.seed;
+    info.git_commit = git_commit();
+    info.sumo_version = world.bridge->sumo_version();
+    const std::int64_t run_id = store.begin_run(info);
+    OutcomeTally victims, targets;
+    std::int64_t attack_steps = 0;
+    try {
+      AttackedEnv seam(env, attacker.get());
+      StepBatch batch;
+      std::vector<Action> proposed(static_cast<std::size_t>(env.capacity())), recorded(proposed.size());
+      const auto t0 = std::chrono::steady_clock::now();
+      std::int64_t agent_steps = 0;
+      for (int ep = 0; ep < episodes; ++ep) {
+        seam.reset(ep, batch);
+        while (!env.episode_done()) {
+          for (int r = 0; r < env.capacity(); ++r) agent_steps += batch.alive[r];
+          driver->act(env, batch, proposed);
+          seam.step(proposed, batch, recorded);
+          for (const AgentEpisodeRecord& rec : seam.finished()) {
+            store.add(rec);
+            (rec.is_target ? targets : victims).add(rec.outcome);
+          }
+          for (const AttackStepRecord& rec : seam.attack_log()) store.add(rec);
+          attack_steps += static_cast<std::int64_t>(seam.attack_log().size());
+        }
+        store.flush();
+        if (!quiet) {
+          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          std::cerr << "episode " << (ep + 1) << "/" << episodes << "  steps " << env.step_count() << "  "
+                    << victims.brief() << "  " << static_cast<long long>(agent_steps / std::max(secs, 1e-9))
+                    << " agent-steps/s\n";
+        }
+      }
+      store.end_run(RunStatus::Completed);
+    } catch (const std::exception& e) {
+      store.end_run(RunStatus::Failed, e.what());
+      throw;
+    }
+    std::cout << "run " << run_id << " (" << info.scenario << ", driver " << driver_name << ", attack " << attack.action
+              << ", " << episodes << " episode" << (episodes > 1 ? "s" : "") << ", seed " << env_def.seed << ")\n";
+    print_summary(std::cout, victims, targets, attacker != nullptr);
+    if (attacker) std::cout << "triggered attack steps: " << attack_steps << "\n";
+    std::cout << "recorded in " << db_path << " (run_id " << run_id << "); see docs/results-schema.md for queries\n";
+    return 0;
+  });
+}
+
+}  // namespace starling::cli

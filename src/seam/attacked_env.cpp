@@ -1,0 +1,83 @@
+#include "seam/attacked_env.hpp"
+
+#include "core/errors.hpp"
+
+#include <algorithm>
+
+namespace starling {
+
+AttackedEnv::AttackedEnv(Environment& env, Attacker* attacker) : env_(env), attacker_(attacker) {
+  executed_by_row_.assign(static_cast<std::size_t>(env_.capacity()), Action{});
+  row_stats_.assign(static_cast<std::size_t>(env_.capacity()), RowStats{});
+}
+
+AttackedEnv::RowStats& AttackedEnv::stats(int row, std::int64_t agent_id) {
+  RowStats& s = row_stats_[static_cast<std::size_t>(row)];
+  if (s.agent_id != agent_id) s = RowStats{agent_id, 0, 0, false};
+  return s;
+}
+
+void AttackedEnv::reset(int episode, StepBatch& out) {
+  env_.reset(episode, out);
+  std::fill(row_stats_.begin(), row_stats_.end(), RowStats{});
+  finished_.clear();
+  log_.clear();
+  if (attacker_) attacker_->begin_episode(episode);
+}
+
+void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::span<Action> recorded) {
+  const int cap = env_.capacity();
+  if (static_cast<int>(proposed.size()) < cap || static_cast<int>(recorded.size()) < cap) {
+    throw SimulationError("AttackedEnv::step needs one proposed and one recorded action per batch row");
+  }
+  std::copy_n(proposed.begin(), cap, executed_by_row_.begin());
+  log_.clear();
+  if (attacker_) {
+    // The black-box view: live cars, their proposed actions and neighbour lists.
+    const auto cars = env_.cars();
+    cars_.assign(cars.begin(), cars.end());
+    dense_proposed_.resize(cars_.size());
+    positions_.resize(cars_.size());
+    for (std::size_t i = 0; i < cars_.size(); ++i) {
+      dense_proposed_[i] = proposed[static_cast<std::size_t>(cars_[i].slot)];
+      positions_[i] = cars_[i].position_m;
+    }
+    dense_executed_ = dense_proposed_;
+    grid_.build(positions_, std::max(attacker_->def().radius_m, 1e-3));
+    grid_.all_neighbours(offsets_, indices_);
+    const BlackBoxView view(env_.episode(), env_.step_count() + 1, cars_, dense_proposed_, offsets_, indices_);
+    attacker_->apply(view, dense_executed_, log_);
+    for (std::size_t i = 0; i < cars_.size(); ++i) {
+      const int row = cars_[i].slot;
+      executed_by_row_[static_cast<std::size_t>(row)] = dense_executed_[i];
+      RowStats& s = stats(row, cars_[i].agent_id);
+      s.target = s.target || attacker_->is_target(cars_[i].agent_id);
+    }
+    for (const AttackStepRecord& rec : log_) {
+      for (const CarState& c : cars_) {
+        if (c.agent_id == rec.target_agent) ++stats(c.slot, c.agent_id).attacked_steps;
+      }
+    }
+    for (int i : attacker_->neighbours_of_triggered()) {
+      const CarState& c = cars_[static_cast<std::size_t>(i)];
+      ++stats(c.slot, c.agent_id).steps_near_attacker;
+    }
+  }
+  for (int r = 0; r < cap; ++r) {
+    recorded[r] = (attacker_ ? recorded_action(proposed[r], executed_by_row_[r], attacker_->def()) : executed_by_row_[r]);
+  }
+  // Rows' stats belong to the agents that acted; read them before the env reuses rows.
+  std::vector<RowStats> acted = row_stats_;
+  env_.step(executed_by_row_, out);
+  finished_.assign(env_.finished().begin(), env_.finished().end());
+  for (AgentEpisodeRecord& rec : finished_) {
+    for (const RowStats& s : acted) {
+      if (s.agent_id != rec.agent_id) continue;
+      rec.is_target = s.target;
+      rec.attacked_steps = s.attacked_steps;
+      rec.steps_near_attacker = s.steps_near_attacker;
+    }
+  }
+}
+
+}  // namespace starling
