@@ -2,10 +2,15 @@
 // runs, agent-episodes, attack steps and training iterations (docs/results-schema.md).
 // WAL journal, prepared statements, rows buffered in memory and written by flush() in one
 // transaction, so a killed run leaves a valid database holding everything flushed so far.
+//
+// Not thread-safe: one RunStore per thread (several processes may share one file; WAL and the
+// busy timeout serialise their writes). A run left 'running' with no live process was
+// interrupted (killed, or the store destroyed without end_run).
 #pragma once
 
 #include "core/records.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,23 +31,37 @@ enum class RunStatus { Running, Completed, Failed };
 
 class RunStore {
  public:
+  // Stored in PRAGMA user_version; a database of any other version is refused.
+  static constexpr int kSchemaVersion = 1;
+
   // Opens (creating if needed) the database at path and its schema. Throws InputError when the
   // path cannot be opened or holds a database of another schema.
   explicit RunStore(const std::string& path);
+  // Flushes if it can (a failure is reported on stderr, never thrown). Does not end the run: a
+  // run without end_run stays 'running', exactly as if the process had been killed.
   ~RunStore();
   RunStore(const RunStore&) = delete;
   RunStore& operator=(const RunStore&) = delete;
 
-  // Inserts the run row (status running, start time now) and returns its run_id.
+  // Flushes rows still buffered for a previous run, then inserts and commits the run row
+  // (status running, start time now) and returns its run_id. The seed is stored as a signed
+  // 64-bit integer (seeds >= 2^63 wrap to negative values; cast back to uint64 to recover).
   std::int64_t begin_run(const RunInfo& info);
-  void add(const AgentEpisodeRecord& row);  // buffered for run begun last
+  // Buffered in memory for the run begun last; nothing is written until flush(). Throws
+  // SimulationError (and buffers nothing) if no run is open or a double is NaN/inf, naming it.
+  void add(const AgentEpisodeRecord& row);
   void add(const AttackStepRecord& row);
   void add(const IterationRecord& row);
-  void flush();  // writes buffered rows in one transaction
-  // Flushes, then sets status, end time and message.
+  // Writes all buffered rows in one transaction (BEGIN IMMEDIATE ... COMMIT). On error rolls
+  // back, keeps the rows buffered and throws SimulationError with SQLite's message.
+  void flush();
+  // Flushes, then sets status (Completed or Failed), end time and message. If the flush fails
+  // the run is recorded as failed with the flush error appended to the message; that error is
+  // rethrown for Completed and swallowed for Failed (the caller is already handling a failure).
   void end_run(RunStatus status, const std::string& message = "");
 
-  std::int64_t run_id() const;
+  std::int64_t run_id() const;        // of the run begun last; -1 before begin_run
+  std::size_t pending_rows() const;   // rows buffered and not yet flushed
 
  private:
   struct Impl;
