@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <initializer_list>
 #include <iostream>
 #include <string_view>
 #include <utility>
@@ -41,7 +42,7 @@ CREATE TABLE runs (
 );
 
 CREATE TABLE agent_episodes (
-  run_id              INTEGER NOT NULL REFERENCES runs (run_id),
+  run_id              INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
   iteration           INTEGER NOT NULL CHECK (iteration >= -1),
   env_episode         INTEGER NOT NULL CHECK (env_episode >= 0),
   agent_id            INTEGER NOT NULL,
@@ -62,7 +63,7 @@ CREATE TABLE agent_episodes (
 );
 
 CREATE TABLE attack_steps (
-  run_id               INTEGER NOT NULL REFERENCES runs (run_id),
+  run_id               INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
   env_episode          INTEGER NOT NULL CHECK (env_episode >= 0),
   step                 INTEGER NOT NULL CHECK (step >= 0),
   target_agent         INTEGER NOT NULL,
@@ -76,7 +77,7 @@ CREATE TABLE attack_steps (
 );
 
 CREATE TABLE iterations (
-  run_id             INTEGER NOT NULL REFERENCES runs (run_id),
+  run_id             INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
   iteration          INTEGER NOT NULL CHECK (iteration >= 0),
   env_steps          INTEGER NOT NULL CHECK (env_steps >= 0),
   agent_steps        INTEGER NOT NULL CHECK (agent_steps >= 0),
@@ -257,9 +258,11 @@ struct RunStore::Impl {
 
   explicit Impl(std::string p) : path(std::move(p)) {}
   ~Impl() {
-    // Statements must be finalized before the connection closes.
-    begin = {}, commit = {}, rollback = {}, insert_run = {}, end_run = {};
-    insert_episode = {}, insert_attack = {}, insert_iteration = {};
+    // Statements are finalized before the connection closes.
+    for (Statement* stmt : {&begin, &commit, &rollback, &insert_run, &end_run, &insert_episode,
+                            &insert_attack, &insert_iteration}) {
+      *stmt = Statement();
+    }
     sqlite3_close_v2(db);
   }
   Impl(const Impl&) = delete;
@@ -342,7 +345,7 @@ struct RunStore::Impl {
     int version = 0;
     int tables = 0;
     if (query_int("PRAGMA user_version", &version) != SQLITE_OK ||
-        query_int("SELECT COUNT(*) FROM sqlite_schema", &tables) != SQLITE_OK) {
+        query_int("SELECT COUNT(*) FROM sqlite_master", &tables) != SQLITE_OK) {
       const std::string msg = sqlite3_errmsg(db);
       exec("ROLLBACK");
       input_error("cannot read its schema: " + msg);

@@ -594,6 +594,35 @@ TEST(store, ReopenKeepsRunsAndBeginRunFlushesThePreviousRun) {
   EXPECT_EQ(db.text("SELECT status FROM runs WHERE run_id = " + std::to_string(a)), "running");
 }
 
+TEST(store, DeletingARunCascadesToItsRows) {
+  TempDir tmp;
+  const std::string path = tmp.file("cascade.sqlite");
+  std::int64_t keep = 0, drop = 0;
+  {
+    RunStore store(path);
+    drop = store.begin_run(info());
+    store.add(episode(0, 0, EpisodeOutcome::Success));
+    store.add(attack(0, 1, 0));
+    store.add(iteration_row(0, 1.0));
+    store.end_run(RunStatus::Completed);
+    keep = store.begin_run(info());
+    store.add(episode(0, 0, EpisodeOutcome::Crash));
+    store.end_run(RunStatus::Completed);
+  }
+  Db db(path);
+  ASSERT_EQ(sqlite3_exec(db.get(),
+                         ("PRAGMA foreign_keys=ON; DELETE FROM runs WHERE run_id = " +
+                          std::to_string(drop)).c_str(),
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM runs"), 1);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes WHERE run_id = " + std::to_string(keep)),
+            1);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes"), 1);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM attack_steps"), 0);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations"), 0);
+}
+
 TEST(store, NonFiniteValuesAreRejectedNamingTheField) {
   TempDir tmp;
   const std::string path = tmp.file("nan.sqlite");
@@ -931,7 +960,7 @@ TEST(store, DocEveryTableViewAndColumnIsDocumented) {
   { RunStore store(path); }
   Db db(path);
   const auto objects =
-      db.rows("SELECT name FROM sqlite_schema WHERE type IN ('table', 'view', 'index')"
+      db.rows("SELECT name FROM sqlite_master WHERE type IN ('table', 'view', 'index')"
               " AND name NOT LIKE 'sqlite_%'");
   ASSERT_EQ(objects.size(), 9u);  // 4 tables, 3 views, 2 indexes
   for (const auto& object : objects) {
