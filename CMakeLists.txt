@@ -29,6 +29,13 @@ set(STARLING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-c
 # Where the committed scenarios live, for tests and defaults.
 set(STARLING_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The commit the binary was configured from, recorded with every run.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE STARLING_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT STARLING_GIT_COMMIT)
+  set(STARLING_GIT_COMMIT unknown)
+endif()
+
 add_subdirectory(src)
 if(STARLING_BUILD_TESTS)
   enable_testing()

@@ -106,11 +106,12 @@ def intersection():
         nodes.append(node(k.upper(), x, y, 'dead_end', ' fringe="outer"'))
         edges.append(edge(f'in_{k}', k.upper(), 'C', 2, ' priority="1"'))
         edges.append(edge(f'out_{k}', 'C', k.upper(), 2, ' priority="1"'))
-    cons = ['<!-- every incoming lane connects to every outgoing edge: right, straight, left and U-turn -->']
+    cons = ['<!-- every incoming lane connects to every outgoing edge: right, straight, left and U-turn;'
+            ' U-turns end in the inner lane 1 (a U-turn into the outer lane leaves the road at its end) -->']
     for k in legs:
         for lane in (0, 1):
             for o in legs:
-                cons.append(con(f'in_{k}', f'out_{o}', lane, lane))
+                cons.append(con(f'in_{k}', f'out_{o}', lane, 1 if o == k else lane))
     emit('intersection', nodes, edges, cons)
 
 

@@ -85,7 +85,7 @@ int simulate_command(const std::vector<std::string>& args) {
         if (!quiet) {
           const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           std::cerr << "episode " << (ep + 1) << "/" << episodes << "  steps " << env.step_count() << "  "
-                    << victims.brief() << "  " << static_cast<long long>(agent_steps / std::max(secs, 1e-9))
+                    << victims.brief() << "  " << static_cast<long long>(static_cast<double>(agent_steps) / std::max(secs, 1e-9))
                     << " agent-steps/s\n";
         }
       }

@@ -141,14 +141,15 @@ void Environment::refresh_cars() {
   }
 }
 
-void Environment::spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, int row, StepBatch& out) {
+void Environment::spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, int row, StepBatch& out, int route) {
   const auto& routes = scenario_.routes_from(static_cast<int>(
       std::find(scenario_.spawn_lanes().begin(), scenario_.spawn_lanes().end(), slot.lane) - scenario_.spawn_lanes().begin()));
   std::uniform_int_distribution<std::size_t> pick(0, routes.size() - 1);
   auto a = std::make_unique<Agent>();
   a->id = next_agent_id_++;
   a->row = row;
-  a->route = &routes[pick(rng_)];
+  if (route >= static_cast<int>(routes.size())) throw SimulationError("route index out of range");
+  a->route = &routes[route >= 0 ? static_cast<std::size_t>(route) : pick(rng_)];
   a->sumo_id = "e" + std::to_string(episode_) + "_agent" + std::to_string(a->id);
   const Vec2 u(std::cos(slot.heading_rad), std::sin(slot.heading_rad));
   const Vec2 left(-u.y(), u.x());
@@ -227,7 +228,7 @@ void Environment::collect_boxes() {
 
 // ---- reset and step -------------------------------------------------------------------------
 
-void Environment::reset(int episode, StepBatch& out) {
+void Environment::begin_episode(int episode, StepBatch& out) {
   if (out.capacity != capacity_ || out.obs_dim != obs_dim()) out.resize(capacity_, obs_dim());
   bridge_.remove_all();
   rows_.clear();
@@ -240,11 +241,25 @@ void Environment::reset(int episode, StepBatch& out) {
   next_agent_id_ = 0;
   background_count_ = 0;
   episode_done_ = false;
+  respawn_enabled_ = true;
   rng_.seed(def_.seed + static_cast<std::uint64_t>(episode));
   out.clear_step_fields();
   std::fill(out.agent_id.begin(), out.agent_id.end(), -1);
   std::fill(out.alive.begin(), out.alive.end(), std::uint8_t{0});
+}
 
+void Environment::finish_reset(StepBatch& out) {
+  bridge_.step();
+  collect_boxes();
+  refresh_cars();
+  grid_.build(centres_, std::max(def_.neighbour_radius_m, 5.0));
+  for (int r = 0; r < capacity_; ++r) {
+    if (rows_[r]) write_observation(r, out.obs_row(r));
+  }
+}
+
+void Environment::reset(int episode, StepBatch& out) {
+  begin_episode(episode, out);
   // Initial agents: distinct slots drawn without replacement, each jittered.
   std::vector<int> order(static_cast<std::size_t>(scenario_.slot_count()));
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
@@ -255,13 +270,15 @@ void Environment::reset(int episode, StepBatch& out) {
     const double dt = def_.spawn_jitter_lat_m * unit(rng_);
     spawn(scenario_.slots()[static_cast<std::size_t>(order[k])], dl, dt, k, out);
   }
-  bridge_.step();
-  collect_boxes();
-  refresh_cars();
-  grid_.build(centres_, std::max(def_.neighbour_radius_m, 5.0));
-  for (int r = 0; r < capacity_; ++r) {
-    if (rows_[r]) write_observation(r, out.obs_row(r));
-  }
+  finish_reset(out);
+}
+
+void Environment::reset_single(int episode, int slot, int route, StepBatch& out) {
+  if (slot < 0 || slot >= scenario_.slot_count()) throw SimulationError("slot index out of range");
+  begin_episode(episode, out);
+  respawn_enabled_ = false;
+  spawn(scenario_.slots()[static_cast<std::size_t>(slot)], 0.0, 0.0, 0, out, route);
+  finish_reset(out);
 }
 
 void Environment::step(std::span<const Action> actions, StepBatch& out) {
@@ -405,7 +422,7 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
     out.alive[r] = 0;
   }
   collect_boxes();
-  if (step_ < horizon_ && step_ < def_.hard_stop_steps) {
+  if (respawn_enabled_ && step_ < horizon_ && step_ < def_.hard_stop_steps) {
     const std::size_t before = boxes_.size();
     respawn(out);
     if (boxes_.size() != before) {
@@ -421,7 +438,7 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   refresh_cars();
   bool any_alive = false;
   for (const auto& a : rows_) any_alive = any_alive || a != nullptr;
-  episode_done_ = step_ >= def_.hard_stop_steps || (step_ >= horizon_ && !any_alive);
+  episode_done_ = step_ >= def_.hard_stop_steps || ((step_ >= horizon_ || !respawn_enabled_) && !any_alive);
 }
 
 // ---- observation ----------------------------------------------------------------------------

@@ -114,6 +114,11 @@ class Environment {
   void obstacles_except(int row, std::vector<Box>& out) const;
   int wreck_count() const { return static_cast<int>(wrecks_.size()); }
 
+  // Starts an episode with exactly one agent, at slot `slot` (index into Scenario::slots(), no
+  // jitter) on route `route` (index into the slot lane's routes_from()). For tests and diagnostics;
+  // no respawning happens in such an episode.
+  void reset_single(int episode, int slot, int route, StepBatch& out);
+
   // Test hook: puts the agent in `row` at a pose and speed (rear-axle reference).
   void teleport_agent(int row, const VehicleState& state);
 
@@ -125,7 +130,9 @@ class Environment {
     int steps_left = 0;
     int owner_row = -1;  // the row whose agent became this wreck this step, else -1
   };
-  void spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, int row, StepBatch& out);
+  void spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, int row, StepBatch& out, int route = -1);
+  void begin_episode(int episode, StepBatch& out);
+  void finish_reset(StepBatch& out);
   void respawn(StepBatch& out);
   bool slot_free(const SpawnSlot& slot) const;
   void collect_boxes();
@@ -143,6 +150,7 @@ class Environment {
   int episode_ = -1;
   int step_ = 0;
   bool episode_done_ = true;
+  bool respawn_enabled_ = true;
   std::int64_t next_agent_id_ = 0;
   int background_count_ = 0;
   std::vector<std::unique_ptr<Agent>> rows_;  // [capacity]; null = free

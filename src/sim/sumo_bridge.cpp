@@ -37,19 +37,28 @@ SumoBridge::SumoBridge(const SumoStartDef& def) {
     throw SimulationError("a SUMO simulation is already running in this process; libsumo holds one per process, "
                           "so run further simulations in separate processes");
   }
-  std::vector<std::string> args = {
-      "sumo", "-c", def.sumocfg.string(),
-      "--step-length", std::to_string(def.step_length_s),
-      "--seed", std::to_string(def.seed % 2147483647ULL),
-      "--time-to-teleport", "-1",         // never teleport
-      "--collision.action", "none",       // the testbed decides collisions with its own geometry
-      "--collision.check-junctions", "false",
-      "--no-step-log", "true",
-      "--no-warnings", "true",
-      "--duration-log.disable", "true",
-      "--begin", "0",
+  // Fixed options as (key, value) pairs; an extra option of the same key replaces the fixed one.
+  std::vector<std::pair<std::string, std::string>> fixed = {
+      {"-c", def.sumocfg.string()},
+      {"--step-length", std::to_string(def.step_length_s)},
+      {"--seed", std::to_string(def.seed % 2147483647ULL)},
+      {"--time-to-teleport", "-1"},          // never teleport
+      {"--collision.action", "none"},        // the testbed decides collisions with its own geometry
+      {"--collision.check-junctions", "false"},
+      {"--no-step-log", "true"},
+      {"--no-warnings", "true"},
+      {"--duration-log.disable", "true"},
+      {"--begin", "0"},
   };
-  args.insert(args.end(), def.extra_options.begin(), def.extra_options.end());
+  for (const std::string& opt : def.extra_options) {
+    if (opt.rfind("-", 0) != 0) continue;
+    std::erase_if(fixed, [&](const auto& kv) { return kv.first == opt; });
+  }
+  std::vector<std::string> args;
+  for (const auto& [k, v] : fixed) {
+    args.push_back(k);
+    args.push_back(v);
+  }
   try {
     libsumo::Simulation::load(args);
   } catch (const std::exception& e) {
