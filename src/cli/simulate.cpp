@@ -57,6 +57,7 @@ int simulate_command(const std::vector<std::string>& args) {
     info.scenario = world.scenario->manifest().name;
     info.config_ini = "[simulate]\n" + resolved_config_ini(desc, vm);
     info.seed = env_def.seed;
+    info.attack = attack.action;
     info.git_commit = git_commit();
     info.sumo_version = world.bridge->sumo_version();
     const std::int64_t run_id = store.begin_run(info);

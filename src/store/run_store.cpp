@@ -33,6 +33,8 @@ CREATE TABLE runs (
   git_commit    TEXT    NOT NULL,
   sumo_version  TEXT    NOT NULL,
   torch_version TEXT    NOT NULL,
+  attack        TEXT    NOT NULL DEFAULT 'none',
+  algorithm     TEXT    NOT NULL DEFAULT '',
   started_at    TEXT    NOT NULL,
   ended_at      TEXT,
   status        TEXT    NOT NULL DEFAULT 'running'
@@ -137,6 +139,8 @@ SELECT r.run_id,
        r.command,
        r.scenario,
        r.seed,
+       r.attack,
+       r.algorithm,
        r.status,
        r.started_at,
        r.ended_at,
@@ -317,7 +321,7 @@ struct RunStore::Impl {
     rollback = Statement(db, "ROLLBACK");
     insert_run = Statement(db,
         "INSERT INTO runs (command, scenario, seed, config_ini, git_commit, sumo_version,"
-        " torch_version, started_at, status, message) VALUES (?,?,?,?,?,?,?,?,'running','')");
+        " torch_version, started_at, attack, algorithm, status, message) VALUES (?,?,?,?,?,?,?,?,?,?,'running','')");
     end_run = Statement(db, "UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE run_id = ?");
     insert_episode = Statement(db,
         "INSERT INTO agent_episodes (run_id, iteration, env_episode, agent_id, spawn_index,"
@@ -473,7 +477,7 @@ std::int64_t RunStore::begin_run(const RunInfo& info) {
   s.insert_run.bind(1, info.command).bind(2, info.scenario)
       .bind(3, static_cast<std::int64_t>(info.seed)).bind(4, info.config_ini)
       .bind(5, info.git_commit).bind(6, info.sumo_version).bind(7, info.torch_version)
-      .bind(8, now_utc_iso8601());
+      .bind(8, now_utc_iso8601()).bind(9, info.attack).bind(10, info.algorithm);
   if (s.insert_run.run() != SQLITE_DONE) s.fail("cannot insert the run row");
   s.run_id = sqlite3_last_insert_rowid(s.db);
   s.run_open = true;

@@ -25,6 +25,8 @@ struct RunInfo {
   std::string git_commit;      // of the starling build
   std::string sumo_version;
   std::string torch_version;   // empty when built without LibTorch
+  std::string attack = "none"; // target action of the attacker: none, benign, random, anti-correlated, human-like
+  std::string algorithm;       // victim algorithm of train/eval runs; empty for simulate
 };
 
 enum class RunStatus { Running, Completed, Failed };
