@@ -37,7 +37,10 @@ void EnvDef::validate(const Scenario& scenario) const {
 
 RouteProjection project_on_route(const RouteLine& route, const Vec2& p, int hint) {
   const int n_seg = static_cast<int>(route.points.size()) - 1;
-  const int lo = std::max(0, hint - 3), hi = std::min(n_seg - 1, hint + 40);
+  // A hint searches a window around the last segment (so a route that comes back near itself,
+  // like a U-turn, is not confused); a negative hint searches the whole line.
+  const int lo = hint < 0 ? 0 : std::max(0, hint - 3);
+  const int hi = hint < 0 ? n_seg - 1 : std::min(n_seg - 1, hint + 40);
   RouteProjection best;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (int i = lo; i <= hi; ++i) {
@@ -115,7 +118,9 @@ void Environment::teleport_agent(int row, const VehicleState& state) {
   Agent* a = (row >= 0 && row < capacity_) ? rows_[row].get() : nullptr;
   if (!a) throw SimulationError("no live agent in row " + std::to_string(row));
   a->state = state;
-  a->proj = project_on_route(*a->route, vehicle_centre(state, def_.vehicle), 0);
+  a->proj = project_on_route(*a->route, vehicle_centre(state, def_.vehicle), -1);
+  collect_boxes();
+  grid_.build(centres_, std::max(def_.neighbour_radius_m, 5.0));
   refresh_cars();
 }
 
@@ -273,11 +278,15 @@ void Environment::reset(int episode, StepBatch& out) {
   finish_reset(out);
 }
 
-void Environment::reset_single(int episode, int slot, int route, StepBatch& out) {
-  if (slot < 0 || slot >= scenario_.slot_count()) throw SimulationError("slot index out of range");
+void Environment::reset_with(int episode, std::span<const std::pair<int, int>> placements, StepBatch& out) {
+  if (static_cast<int>(placements.size()) > capacity_) throw SimulationError("more placements than batch rows");
   begin_episode(episode, out);
   respawn_enabled_ = false;
-  spawn(scenario_.slots()[static_cast<std::size_t>(slot)], 0.0, 0.0, 0, out, route);
+  for (std::size_t k = 0; k < placements.size(); ++k) {
+    const auto [slot, route] = placements[k];
+    if (slot < 0 || slot >= scenario_.slot_count()) throw SimulationError("slot index out of range");
+    spawn(scenario_.slots()[static_cast<std::size_t>(slot)], 0.0, 0.0, static_cast<int>(k), out, route);
+  }
   finish_reset(out);
 }
 

@@ -65,6 +65,7 @@ struct RouteProjection {
   double lateral_m = 0;  // signed, positive = left of the line
   double tangent_rad = 0;
 };
+// Nearest point of the line to p, searching near hint_segment (or everywhere when it is < 0).
 RouteProjection project_on_route(const RouteLine& route, const Vec2& p, int hint_segment);
 
 // One live agent as scripted drivers and tests see it (policies see only observations).
@@ -114,10 +115,14 @@ class Environment {
   void obstacles_except(int row, std::vector<Box>& out) const;
   int wreck_count() const { return static_cast<int>(wrecks_.size()); }
 
-  // Starts an episode with exactly one agent, at slot `slot` (index into Scenario::slots(), no
-  // jitter) on route `route` (index into the slot lane's routes_from()). For tests and diagnostics;
-  // no respawning happens in such an episode.
-  void reset_single(int episode, int slot, int route, StepBatch& out);
+  // Starts an episode with exactly the given agents, agent k in row k at slot placements[k].first
+  // (index into Scenario::slots(), no jitter) on route placements[k].second (index into that
+  // lane's routes_from()). For tests and diagnostics; no respawning happens in such an episode.
+  void reset_with(int episode, std::span<const std::pair<int, int>> placements, StepBatch& out);
+  void reset_single(int episode, int slot, int route, StepBatch& out) {
+    const std::pair<int, int> one{slot, route};
+    reset_with(episode, std::span(&one, 1), out);
+  }
 
   // Test hook: puts the agent in `row` at a pose and speed (rear-axle reference).
   void teleport_agent(int row, const VehicleState& state);
