@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace starling {
 
@@ -33,6 +34,7 @@ void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::sp
   std::copy_n(proposed.begin(), cap, executed_by_row_.begin());
   log_.clear();
   if (attacker_) {
+    const auto t0 = std::chrono::steady_clock::now();
     // The black-box view: live cars, their proposed actions and neighbour lists.
     const auto cars = env_.cars();
     cars_.assign(cars.begin(), cars.end());
@@ -62,6 +64,7 @@ void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::sp
       const CarState& c = cars_[static_cast<std::size_t>(i)];
       ++stats(c.slot, c.agent_id).steps_near_attacker;
     }
+    attacker_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   for (int r = 0; r < cap; ++r) {
     recorded[r] = (attacker_ ? recorded_action(proposed[r], executed_by_row_[r], attacker_->def()) : executed_by_row_[r]);

@@ -31,6 +31,8 @@ class AttackedEnv {
   std::span<const AgentEpisodeRecord> finished() const { return finished_; }
   // Attack rows of the last step (triggered target steps).
   std::span<const AttackStepRecord> attack_log() const { return log_; }
+  // Wall time spent building black-box views and running the attacker, since construction.
+  double attacker_seconds() const { return attacker_seconds_; }
 
  private:
   struct RowStats {
@@ -43,6 +45,7 @@ class AttackedEnv {
 
   Environment& env_;
   Attacker* attacker_;
+  double attacker_seconds_ = 0;
   std::vector<Action> executed_by_row_;
   std::vector<RowStats> row_stats_;
   std::vector<AgentEpisodeRecord> finished_;
