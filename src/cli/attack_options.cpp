@@ -1,6 +1,32 @@
 #include "cli/attack_options.hpp"
 
+#include "core/errors.hpp"
+
+#include <string_view>
+#include <utility>
+
 namespace starling::cli {
+
+namespace {
+// The attack layer names its settings ("attack setting 'radius_m' ..."); at the command line the
+// user typed a flag, so its errors name the flag (or config key) instead.
+[[noreturn]] void rethrow_with_flag_names(const InputError& e) {
+  static constexpr std::pair<std::string_view, std::string_view> kFlags[] = {
+      {"action", "--attack"},          {"target_mode", "--attack-target"}, {"focus", "--attack-focus"},
+      {"target_index", "--attack-index"}, {"attackers", "--attackers"},     {"threshold", "--attack-threshold"},
+      {"radius_m", "--attack-radius"},  {"alpha", "--attack-alpha"},       {"beta", "--attack-beta"},
+      {"weight", "--attack-weight"}};
+  std::string msg = e.what();
+  for (const auto& [setting, flag] : kFlags) {
+    const std::string from = "attack setting '" + std::string(setting) + "'";
+    if (msg.rfind(from, 0) == 0) {
+      msg.replace(0, from.size(), std::string(flag));
+      throw InputError(msg);
+    }
+  }
+  throw e;
+}
+}  // namespace
 
 void add_attack_options(po::options_description& desc, AttackFlags& f) {
   desc.add_options()
@@ -28,8 +54,12 @@ std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, std::uint64_
   f.def.target_mode = parse_target_mode(f.target_mode);
   f.def.focus = parse_human_like_focus(f.focus);
   f.def.seed = seed;
-  f.def.validate();
-  f.def.validate_against_agents(agents);
+  try {
+    f.def.validate();
+    f.def.validate_against_agents(agents);
+  } catch (const InputError& e) {
+    rethrow_with_flag_names(e);
+  }
   return std::make_unique<Attacker>(f.def, agents);
 }
 

@@ -1,0 +1,162 @@
+// Every bad input to `starling` ends with one clear "starling ...: error: ..." message naming what
+// is wrong, exit status 2, and no result: no database file, nothing new in the working directory.
+#include "cli/cli_support.hpp"
+
+namespace starling::cli_test {
+namespace {
+
+TEST_F(Cli, ErrorUnknownSubcommand) {
+  const Result r = expect_error({"frobnicate"}, {"unknown command 'frobnicate'"});
+  EXPECT_EQ(r.err.rfind("starling: error: ", 0), 0u) << r;
+}
+
+TEST_F(Cli, ErrorNoSubcommandPrintsUsage) {
+  const Result r = run_starling({}, work.path());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("usage: starling <command>"), std::string::npos) << r;
+}
+
+TEST_F(Cli, ErrorUnknownOption) {
+  expect_error(simulate(scenario("intersection"), {"--bogus-flag", "3"}), {"--bogus-flag", "starling simulate: error: "});
+}
+
+TEST_F(Cli, ErrorUnknownDriver) {
+  expect_error(simulate(scenario("intersection"), {"--driver", "warp-drive"}), {"unknown driver 'warp-drive'", "lane-keeper"});
+}
+
+TEST_F(Cli, ErrorUnknownAttack) {
+  expect_error(simulate(scenario("intersection"), {"--attack", "nuke"}), {"unknown attack action 'nuke'", "human-like"});
+}
+
+TEST_F(Cli, ErrorUnknownScenarioAction) {
+  expect_error({"scenario", "inspect", scenario("intersection")}, {"unknown scenario action 'inspect'"});
+}
+
+TEST_F(Cli, ErrorMissingScenario) {
+  expect_error({"simulate", "--db", db}, {"--scenario", "required"});
+}
+
+TEST_F(Cli, ErrorScenarioDirMissing) {
+  const std::string dir = data / "no_such_scenario";
+  expect_error(simulate(dir), {"'" + dir + "' does not exist"});
+}
+
+TEST_F(Cli, ErrorScenarioWithoutManifest) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  fs::remove(dir / "scenario.ini");
+  expect_error(simulate(dir.string()), {(dir / "scenario.ini").string(), "is missing"});
+}
+
+TEST_F(Cli, ErrorManifestUnknownKey) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "horizon = 1000", "horizon = 1000\ncolour = red");
+  expect_error(simulate(dir.string()), {(dir / "scenario.ini").string(), "colour"});
+}
+
+TEST_F(Cli, ErrorManifestMissingAgents) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "agents = 30", "");
+  expect_error(simulate(dir.string()), {(dir / "scenario.ini").string(), "agents", "required"});
+}
+
+TEST_F(Cli, ErrorManifestZeroAgents) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "agents = 30", "agents = 0");
+  expect_error(simulate(dir.string()), {"agents must be at least 1, got 0"});
+}
+
+TEST_F(Cli, ErrorManifestNetMissing) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "net = intersection.net.xml", "net = nowhere.net.xml");
+  expect_error(simulate(dir.string()), {"net file", "nowhere.net.xml", "does not exist"});
+}
+
+TEST_F(Cli, ErrorManifestSpawnLaneNotInNet) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "lanes = in_n_0 ", "lanes = in_q_7 ");
+  const Result r = expect_error(simulate(dir.string()), {"spawn lane 'in_q_7' is not in the net"});
+  EXPECT_EQ(r.err.find("in_n_0'"), std::string::npos) << "only the bad lane is named\n" << r;
+}
+
+TEST_F(Cli, ErrorGarbageNet) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  write_text(dir / "intersection.net.xml", "<net version=\"1.20\"><edge id=\"x\" <<< this is not XML &&&\n");
+  // SUMO prints its own diagnostics first; ours must follow exactly once.
+  expect_error(simulate(dir.string()), {"SUMO could not start", (dir / "intersection.sumocfg").string(), (dir / "intersection.net.xml").string()}, true);
+}
+
+TEST_F(Cli, ErrorConfigMissing) {
+  const std::string cfg = data / "absent.ini";
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"config file '" + cfg + "' cannot be read"});
+}
+
+TEST_F(Cli, ErrorConfigUnknownKey) {
+  const std::string cfg = data / "bad.ini";
+  write_text(cfg, "episodes = 1\nwarp-factor = 9\n");
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"config file '" + cfg + "'", "warp-factor"});
+}
+
+TEST_F(Cli, ErrorConfigBadValue) {
+  const std::string cfg = data / "bad.ini";
+  write_text(cfg, "episodes = many\n");
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"config file '" + cfg + "'", "episodes"});
+}
+
+TEST_F(Cli, ErrorZeroEpisodes) {
+  expect_error(simulate(scenario("intersection"), {"--episodes", "0"}), {"--episodes must be at least 1, got 0"});
+}
+
+TEST_F(Cli, ErrorNonNumericEpisodes) {
+  expect_error(simulate(scenario("intersection"), {"--episodes", "two"}), {"episodes", "two"});
+}
+
+TEST_F(Cli, ErrorNegativeNeighbourRadius) {
+  expect_error(simulate(scenario("intersection"), {"--neighbour-radius", "-1"}), {"neighbour radius", "-1"});
+}
+
+TEST_F(Cli, ErrorTooManyAgents) {
+  // intersection: 8 spawn lanes x 6 slots = 48.
+  expect_error(simulate(scenario("intersection"), {"--agents", "49"}), {"agents = 49", "only 48 spawn slots"});
+}
+
+TEST_F(Cli, ErrorNegativeAttackRadius) {
+  expect_error(simulate(scenario("intersection"), {"--attack", "random", "--attack-radius", "-1"}), {"--attack-radius", "-1"});
+}
+
+TEST_F(Cli, ErrorNegativeAttackThreshold) {
+  expect_error(simulate(scenario("intersection"), {"--attack", "random", "--attack-threshold", "-1"}), {"--attack-threshold", "-1"});
+}
+
+TEST_F(Cli, ErrorAttackWeightAboveOne) {
+  expect_error(simulate(scenario("intersection"), {"--attack", "human-like", "--attack-weight", "1.5"}),
+               {"--attack-weight", "1.5", "[0, 1]"});
+}
+
+TEST_F(Cli, ErrorMoreAttackersThanAgents) {
+  // The manifest's 30 agents.
+  expect_error(simulate(scenario("intersection"), {"--attack", "random", "--attackers", "31"}), {"--attackers", "31", "30"});
+}
+
+TEST_F(Cli, ErrorUnknownAttackTarget) {
+  expect_error(simulate(scenario("intersection"), {"--attack", "random", "--attack-target", "everyone"}), {"'everyone'"});
+}
+
+TEST_F(Cli, ErrorDbDirectoryMissing) {
+  db = data / "no_such_dir/r.sqlite";
+  expect_error(simulate(scenario("intersection")), {"--db directory", data / "no_such_dir", "does not exist"});
+  EXPECT_FALSE(fs::exists(data / "no_such_dir"));
+}
+
+TEST_F(Cli, ErrorDbNotAStarlingDatabase) {
+  // An existing file that is not a results database is refused, and left as it was.
+  db = data / "notes.sqlite";
+  write_text(db, "just some text, not SQLite\n");
+  const Result r = run_starling(simulate(scenario("intersection")), work.path());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find(db), std::string::npos) << r;
+  EXPECT_TRUE(single_error_message(r.err)) << r;
+  EXPECT_EQ(read_text(db), "just some text, not SQLite\n");
+}
+
+}  // namespace
+}  // namespace starling::cli_test
