@@ -9,6 +9,33 @@
 
 namespace starling::cli {
 
+namespace {
+// A config file may hold its keys at the top or under a [<command>] section (the form stored in
+// runs.config_ini, so a recorded configuration can be fed back with --config). Section headers are
+// resolved here: keys of the own section become the plain option names, keys of any other section
+// become "section.key" and are refused as unknown options.
+std::string without_own_section(std::istream& in, const std::string& command) {
+  std::ostringstream out;
+  std::string prefix;  // "" at the top and in the own section
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') {
+      out << line << "\n";
+      continue;
+    }
+    if (line[first] == '[') {
+      const auto close = line.find(']', first);
+      const std::string name = close == std::string::npos ? line.substr(first + 1) : line.substr(first + 1, close - first - 1);
+      prefix = name == command ? "" : name + ".";
+      out << "\n";  // keep line numbers
+      continue;
+    }
+    out << prefix << line.substr(first) << "\n";
+  }
+  return out.str();
+}
+}  // namespace
+
 bool parse_with_config(const std::string& command, const std::string& usage, const std::vector<std::string>& args,
                        po::options_description& desc, po::positional_options_description* positional,
                        po::variables_map& vm) {
@@ -26,7 +53,8 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
       std::ifstream in(file);
       if (!in) throw InputError("config file '" + file + "' cannot be read; check the path (e.g. configs/simulate.ini)");
       try {
-        po::store(po::parse_config_file(in, desc, false), vm);
+        std::istringstream text(without_own_section(in, command));
+        po::store(po::parse_config_file(text, desc, false), vm);
       } catch (const po::error& e) {
         throw InputError("config file '" + file + "': " + e.what() + " (keys are the long option names of `starling " +
                          command + " --help`)");

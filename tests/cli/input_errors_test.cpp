@@ -102,6 +102,19 @@ TEST_F(Cli, ErrorConfigBadValue) {
   expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"config file '" + cfg + "'", "episodes"});
 }
 
+TEST_F(Cli, ErrorConfigKeyOfAnotherSection) {
+  // Keys under [simulate] are simulate's; keys under another section are not.
+  const std::string cfg = data / "sections.ini";
+  write_text(cfg, "[simulate]\nepisodes = 1\n[train]\niterations = 5\n");
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"config file '" + cfg + "'", "train.iterations"});
+}
+
+TEST_F(Cli, ErrorConfigSectionValueChecked) {
+  const std::string cfg = data / "sections.ini";
+  write_text(cfg, "# own section\n[simulate]\nepisodes = 0\n");
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"--episodes must be at least 1, got 0"});
+}
+
 TEST_F(Cli, ErrorZeroEpisodes) {
   expect_error(simulate(scenario("intersection"), {"--episodes", "0"}), {"--episodes must be at least 1, got 0"});
 }
