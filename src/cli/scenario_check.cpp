@@ -20,6 +20,10 @@ int scenario_command(const std::vector<std::string>& args) {
       std::cout << usage << "\n";
       return args.empty() ? 2 : 0;
     }
+    if (args.size() == 2 && (args[1] == "--help" || args[1] == "-h")) {
+      std::cout << usage << "\n";
+      return 0;
+    }
     if (args[0] != "check") throw InputError("unknown scenario action '" + args[0] + "'; the only one is `starling scenario check DIR`");
     if (args.size() != 2) throw InputError("`starling scenario check` takes exactly one scenario folder, e.g. sumo_scenarios/intersection");
     EnvDef def;

@@ -59,6 +59,7 @@ SumoBridge::SumoBridge(const SumoStartDef& def) {
     args.push_back(k);
     args.push_back(v);
   }
+  args.insert(args.end(), def.extra_options.begin(), def.extra_options.end());
   try {
     libsumo::Simulation::load(args);
   } catch (const std::exception& e) {

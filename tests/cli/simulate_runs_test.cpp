@@ -235,7 +235,7 @@ TEST_F(Cli, DefaultDatabaseIsUnderResults) {
 
 // Disabled: src/sim/sumo_bridge.cpp drops def.extra_options (it erases the fixed option of the same
 // key but never appends the extra ones), so --sumo-option reaches SUMO not at all. Enable once fixed.
-TEST_F(Cli, DISABLED_SumoOptionReachesSumo) {
+TEST_F(Cli, SumoOptionReachesSumo) {
   const std::string fcd = work / "fcd.xml";
   const Result r = run_starling({"simulate", "--scenario", scenario("intersection"), "--db", db, "--quiet", "--agents", "2",
                                  "--horizon", "10", "--max-agent-steps", "30", "--sumo-option=--fcd-output=" + fcd},
