@@ -14,7 +14,7 @@ mkdir -p "$(dirname "$db")"
 for scenario in intersection roundabout bottleneck; do
   for attack in benign random anti-correlated human-like; do
     for seed in $seeds; do
-      build/src/starling simulate --scenario "sumo_scenarios/$scenario" --driver lane-keeper --attack "$attack" \
+      "${STARLING_BIN:-build/src/starling}" simulate --scenario "sumo_scenarios/$scenario" --driver lane-keeper --attack "$attack" \
         --attack-target "${ATTACK_TARGET:-index}" --episodes "$episodes" --seed "$seed" --db "$db" -q > /dev/null
       echo "done $scenario $attack seed $seed" >&2
     done
