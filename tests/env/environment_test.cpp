@@ -220,3 +220,34 @@ TEST(Environment, SameSeedSameEpisodeDifferentSeedDifferent) {
 
 }  // namespace
 }  // namespace starling
+
+namespace starling {
+namespace {
+
+TEST(Environment, BackgroundTrafficIsOffByDefaultAndSeenAsObstaclesWhenOn) {
+  const auto obstacles_after = [](double vph) {
+    EnvDef def;
+    def.background_vph = vph;
+    def.seed = 2;
+    testing::TestWorld w("roundabout", def);
+    const std::pair<int, int> placements[] = {{0, 0}};
+    StepBatch batch;
+    w.env->reset_with(0, placements, batch);
+    std::vector<Action> idle(static_cast<std::size_t>(w.env->capacity()));
+    std::vector<Box> boxes;
+    std::size_t most = 0;
+    for (int k = 0; k < 150 && !w.env->episode_done(); ++k) {
+      w.env->step(idle, batch);
+      if (!batch.alive[0]) break;
+      w.env->obstacles_except(0, boxes);
+      most = std::max(most, boxes.size());
+    }
+    return most;
+  };
+  EXPECT_EQ(obstacles_after(0.0), 0u);  // a lone agent, nothing else on the road
+  // 1800 vehicles/hour on each of 8 spawn lanes = one every 2 s per lane on average.
+  EXPECT_GT(obstacles_after(1800.0), 5u);
+}
+
+}  // namespace
+}  // namespace starling
