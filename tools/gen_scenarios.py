@@ -100,7 +100,7 @@ def con(f, t, fl, tl):
 def intersection():
     D = 77.0  # leg node distance: 60 m lanes after the junction (7 m half road + 10 m radius) trims them
     legs = {'n': (0, D), 'e': (D, 0), 's': (0, -D), 'w': (-D, 0)}
-    nodes = [node('C', 0, 0, 'priority', ' radius="10"')]
+    nodes = [node('C', 0, 0, 'unregulated', ' radius="10"')]
     edges = []
     for k, (x, y) in legs.items():
         nodes.append(node(k.upper(), x, y, 'dead_end', ' fringe="outer"'))
@@ -135,7 +135,7 @@ def roundabout(D=None):
                                   ' so every entry lane reaches every exit (U-turn = full lap) -->']
     for k, a in ring:
         x, y = R * math.cos(math.radians(a)), R * math.sin(math.radians(a))
-        nodes.append(node(f'r{k.upper()}', x, y, 'priority'))
+        nodes.append(node(f'r{k.upper()}', x, y, 'unregulated'))
         fx, fy = D * math.cos(math.radians(a)), D * math.sin(math.radians(a))
         nodes.append(node(k.upper(), fx, fy, 'dead_end', ' fringe="outer"'))
         edges.append(edge(f'in_{k}', k.upper(), f'r{k.upper()}', 2, ' priority="1"'))
@@ -173,8 +173,8 @@ def bottleneck():
         pts = [(x_wide, -W4), (x_narrow, -W1), (x_narrow, W1), (x_wide, W4)]
         return ' '.join(f'{x:.2f},{y:.2f}' for x, y in pts)
     nodes = [node('W', 0, 0, 'dead_end', ' fringe="outer"'),
-             node('A', xa, 0, 'priority', f' shape="{trapezoid(L4, L4 + T)}"'),
-             node('B', xb, 0, 'priority', f' shape="{trapezoid(xe - L4, xe - L4 - T)}"'),
+             node('A', xa, 0, 'unregulated', f' shape="{trapezoid(L4, L4 + T)}"'),
+             node('B', xb, 0, 'unregulated', f' shape="{trapezoid(xe - L4, xe - L4 - T)}"'),
              node('E', xe, 0, 'dead_end', ' fringe="outer"')]
     edges = [edge('in_w', 'W', 'A', 4), edge('out_w', 'A', 'W', 4),
              edge('neck_e', 'A', 'B', 1), edge('neck_w', 'B', 'A', 1),
@@ -203,7 +203,7 @@ def grid(F=None):
     for c in range(n):
         for r in range(n):
             pos[f'J{c}{r}'] = (c * B, r * B)
-            nodes.append(node(f'J{c}{r}', c * B, r * B, 'priority'))
+            nodes.append(node(f'J{c}{r}', c * B, r * B, 'unregulated'))
     links = []  # (edge id, from, to)
     for c in range(n):
         for r in range(n):

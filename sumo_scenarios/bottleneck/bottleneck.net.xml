@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 04:27:00 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-13 04:53:50 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -99,41 +99,23 @@
         <lane id="out_w_3" index="3" allow="passenger" speed="22.22" length="60.00" width="3.50" shape="60.00,1.75 0.00,1.75"/>
     </edge>
 
-    <junction id="A" type="priority" x="70.00" y="0.00" incLanes="neck_w_0 in_w_0 in_w_1 in_w_2 in_w_3" intLanes=":A_0_0 :A_0_1 :A_0_2 :A_0_3 :A_4_0 :A_4_1 :A_4_2 :A_4_3" shape="60.00,-14.00 80.00,-3.50 80.00,3.50 60.00,14.00" customShape="1">
-        <request index="0" response="00000000" foes="00000000" cont="0"/>
-        <request index="1" response="00000000" foes="00000000" cont="0"/>
-        <request index="2" response="00000000" foes="00000000" cont="0"/>
-        <request index="3" response="00000000" foes="00000000" cont="0"/>
-        <request index="4" response="11100000" foes="11100000" cont="0"/>
-        <request index="5" response="11000000" foes="11010000" cont="0"/>
-        <request index="6" response="10000000" foes="10110000" cont="0"/>
-        <request index="7" response="00000000" foes="01110000" cont="0"/>
-    </junction>
-    <junction id="B" type="priority" x="110.00" y="0.00" incLanes="in_e_0 in_e_1 in_e_2 in_e_3 neck_e_0" intLanes=":B_0_0 :B_0_1 :B_0_2 :B_0_3 :B_4_0 :B_4_1 :B_4_2 :B_4_3" shape="120.00,-14.00 100.00,-3.50 100.00,3.50 120.00,14.00" customShape="1">
-        <request index="0" response="00001110" foes="00001110" cont="0"/>
-        <request index="1" response="00001100" foes="00001101" cont="0"/>
-        <request index="2" response="00001000" foes="00001011" cont="0"/>
-        <request index="3" response="00000000" foes="00000111" cont="0"/>
-        <request index="4" response="00000000" foes="00000000" cont="0"/>
-        <request index="5" response="00000000" foes="00000000" cont="0"/>
-        <request index="6" response="00000000" foes="00000000" cont="0"/>
-        <request index="7" response="00000000" foes="00000000" cont="0"/>
-    </junction>
+    <junction id="A" type="unregulated" x="70.00" y="0.00" incLanes="neck_w_0 in_w_0 in_w_1 in_w_2 in_w_3" intLanes=":A_0_0 :A_0_1 :A_0_2 :A_0_3 :A_4_0 :A_4_1 :A_4_2 :A_4_3" shape="60.00,-14.00 80.00,-3.50 80.00,3.50 60.00,14.00" customShape="1"/>
+    <junction id="B" type="unregulated" x="110.00" y="0.00" incLanes="in_e_0 in_e_1 in_e_2 in_e_3 neck_e_0" intLanes=":B_0_0 :B_0_1 :B_0_2 :B_0_3 :B_4_0 :B_4_1 :B_4_2 :B_4_3" shape="120.00,-14.00 100.00,-3.50 100.00,3.50 120.00,14.00" customShape="1"/>
     <junction id="E" type="dead_end" x="180.00" y="0.00" incLanes="out_e_0 out_e_1 out_e_2 out_e_3" intLanes="" shape="180.00,0.00 180.00,-14.00 180.00,0.00" fringe="outer"/>
     <junction id="W" type="dead_end" x="0.00" y="0.00" incLanes="out_w_0 out_w_1 out_w_2 out_w_3" intLanes="" shape="0.00,0.00 0.00,14.00 0.00,0.00" fringe="outer"/>
 
-    <connection from="in_e" to="neck_w" fromLane="0" toLane="0" via=":B_0_0" dir="s" state="m"/>
-    <connection from="in_e" to="neck_w" fromLane="1" toLane="0" via=":B_0_1" dir="s" state="m"/>
-    <connection from="in_e" to="neck_w" fromLane="2" toLane="0" via=":B_0_2" dir="s" state="m"/>
-    <connection from="in_e" to="neck_w" fromLane="3" toLane="0" keepClear="0" via=":B_0_3" dir="s" state="M"/>
-    <connection from="in_w" to="neck_e" fromLane="0" toLane="0" via=":A_4_0" dir="s" state="m"/>
-    <connection from="in_w" to="neck_e" fromLane="1" toLane="0" via=":A_4_1" dir="s" state="m"/>
-    <connection from="in_w" to="neck_e" fromLane="2" toLane="0" via=":A_4_2" dir="s" state="m"/>
+    <connection from="in_e" to="neck_w" fromLane="0" toLane="0" via=":B_0_0" dir="s" state="M"/>
+    <connection from="in_e" to="neck_w" fromLane="1" toLane="0" via=":B_0_1" dir="s" state="M"/>
+    <connection from="in_e" to="neck_w" fromLane="2" toLane="0" via=":B_0_2" dir="s" state="M"/>
+    <connection from="in_e" to="neck_w" fromLane="3" toLane="0" via=":B_0_3" dir="s" state="M"/>
+    <connection from="in_w" to="neck_e" fromLane="0" toLane="0" via=":A_4_0" dir="s" state="M"/>
+    <connection from="in_w" to="neck_e" fromLane="1" toLane="0" via=":A_4_1" dir="s" state="M"/>
+    <connection from="in_w" to="neck_e" fromLane="2" toLane="0" via=":A_4_2" dir="s" state="M"/>
     <connection from="in_w" to="neck_e" fromLane="3" toLane="0" via=":A_4_3" dir="s" state="M"/>
-    <connection from="neck_e" to="out_e" fromLane="0" toLane="0" keepClear="0" via=":B_4_0" dir="s" state="M"/>
-    <connection from="neck_e" to="out_e" fromLane="0" toLane="1" keepClear="0" via=":B_4_1" dir="s" state="M"/>
-    <connection from="neck_e" to="out_e" fromLane="0" toLane="2" keepClear="0" via=":B_4_2" dir="s" state="M"/>
-    <connection from="neck_e" to="out_e" fromLane="0" toLane="3" keepClear="0" via=":B_4_3" dir="s" state="M"/>
+    <connection from="neck_e" to="out_e" fromLane="0" toLane="0" via=":B_4_0" dir="s" state="M"/>
+    <connection from="neck_e" to="out_e" fromLane="0" toLane="1" via=":B_4_1" dir="s" state="M"/>
+    <connection from="neck_e" to="out_e" fromLane="0" toLane="2" via=":B_4_2" dir="s" state="M"/>
+    <connection from="neck_e" to="out_e" fromLane="0" toLane="3" via=":B_4_3" dir="s" state="M"/>
     <connection from="neck_w" to="out_w" fromLane="0" toLane="0" via=":A_0_0" dir="s" state="M"/>
     <connection from="neck_w" to="out_w" fromLane="0" toLane="1" via=":A_0_1" dir="s" state="M"/>
     <connection from="neck_w" to="out_w" fromLane="0" toLane="2" via=":A_0_2" dir="s" state="M"/>
