@@ -1,0 +1,216 @@
+// learn: networks, PPO loss terms, and the probe entry points that expose them to tests.
+#include "learn/nets.hpp"
+
+#include "core/errors.hpp"
+#include "learn/probe.hpp"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace starling::learn {
+
+void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen) {
+  torch::NoGradGuard no_grad;
+  const std::int64_t rows = weight.size(0);
+  const std::int64_t cols = weight.numel() / rows;
+  torch::Tensor flat = torch::randn({rows, cols}, gen, torch::kFloat32);
+  if (rows < cols) flat = flat.t();
+  auto [q, r] = at::linalg_qr(flat);
+  q = q * torch::sign(torch::diagonal(r, 0, -2, -1));
+  if (rows < cols) q = q.t();
+  weight.view({rows, cols}).copy_(q * gain);
+}
+
+MlpImpl::MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen)
+    : fc1(register_module("fc1", torch::nn::Linear(in, hidden))),
+      fc2(register_module("fc2", torch::nn::Linear(hidden, hidden))),
+      head(register_module("head", torch::nn::Linear(hidden, out))) {
+  const double hidden_gain = std::sqrt(2.0);
+  orthogonal_init(fc1->weight, hidden_gain, gen);
+  orthogonal_init(fc2->weight, hidden_gain, gen);
+  orthogonal_init(head->weight, head_gain, gen);
+  torch::NoGradGuard no_grad;
+  fc1->bias.zero_();
+  fc2->bias.zero_();
+  head->bias.zero_();
+}
+
+torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
+  return head->forward(torch::tanh(fc2->forward(torch::tanh(fc1->forward(x)))));
+}
+
+GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std,
+                                       torch::Generator& gen)
+    : net(register_module("net", Mlp(obs_dim, hidden, action_dim, 0.01, gen))),
+      log_std(register_parameter("log_std", torch::full({action_dim}, init_log_std))) {}
+
+ValueNetImpl::ValueNetImpl(int in, int hidden, torch::Generator& gen)
+    : net(register_module("net", Mlp(in, hidden, 1, 1.0, gen))) {}
+
+torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                     const torch::Tensor& action) {
+  const double half_log_2pi = 0.5 * std::log(2.0 * std::numbers::pi);
+  const torch::Tensor z = (action - mean) * torch::exp(-log_std);
+  return (-0.5 * z * z - log_std - half_log_2pi).sum(-1);
+}
+
+torch::Tensor diag_gaussian_entropy(const torch::Tensor& log_std) {
+  const double c = 0.5 * (1.0 + std::log(2.0 * std::numbers::pi));
+  return (log_std + c).sum();
+}
+
+Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
+                            const torch::Tensor& advantages, double clip) {
+  const torch::Tensor log_ratio = logp_new - logp_old;
+  const torch::Tensor ratio = torch::exp(log_ratio);
+  const torch::Tensor unclipped = ratio * advantages;
+  const torch::Tensor clipped = torch::clamp(ratio, 1.0 - clip, 1.0 + clip) * advantages;
+  Surrogate out;
+  out.loss = -torch::min(unclipped, clipped).mean();
+  torch::NoGradGuard no_grad;
+  out.clip_fraction = ((ratio - 1.0).abs() > clip).to(torch::kFloat32).mean();
+  out.approx_kl = ((ratio - 1.0) - log_ratio).mean();
+  return out;
+}
+
+torch::Tensor clipped_value_loss(const torch::Tensor& v, const torch::Tensor& v_old,
+                                 const torch::Tensor& returns, double vf_clip) {
+  const torch::Tensor unclipped = (v - returns).pow(2);
+  if (vf_clip <= 0.0) return 0.5 * unclipped.mean();
+  const torch::Tensor v_clipped = v_old + torch::clamp(v - v_old, -vf_clip, vf_clip);
+  const torch::Tensor clipped = (v_clipped - returns).pow(2);
+  return 0.5 * torch::max(unclipped, clipped).mean();
+}
+
+torch::Tensor normalize_advantages(const torch::Tensor& advantages) {
+  const torch::Tensor mean = advantages.mean();
+  const torch::Tensor std = advantages.std(/*unbiased=*/false);
+  return (advantages - mean) / (std + 1e-8);
+}
+
+std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, torch::Generator& gen) {
+  std::vector<torch::Tensor> out;
+  if (n <= 0) return out;
+  const std::int64_t k = std::max<std::int64_t>(1, std::llround(static_cast<double>(n) / static_cast<double>(size)));
+  const torch::Tensor perm = torch::randperm(n, gen, torch::kLong);
+  std::int64_t start = 0;
+  for (std::int64_t i = 0; i < k; ++i) {
+    const std::int64_t len = n / k + (i < n % k ? 1 : 0);
+    out.push_back(perm.slice(0, start, start + len));
+    start += len;
+  }
+  return out;
+}
+
+double clip_grad_norm(const std::vector<torch::Tensor>& params, double max_norm) {
+  torch::NoGradGuard no_grad;
+  double sq = 0.0;
+  for (const auto& p : params) {
+    if (p.grad().defined()) sq += p.grad().pow(2).sum().item<double>();
+  }
+  const double norm = std::sqrt(sq);
+  if (max_norm > 0.0 && norm > max_norm) {
+    const double scale = max_norm / (norm + 1e-6);
+    for (const auto& p : params) {
+      if (p.grad().defined()) p.grad().mul_(scale);
+    }
+  }
+  return norm;
+}
+
+torch::Tensor to_tensor(const float* data, std::int64_t rows, std::int64_t cols) {
+  return torch::from_blob(const_cast<float*>(data), {rows, cols}, torch::kFloat32).clone();
+}
+
+torch::Tensor to_tensor(const float* data, std::int64_t n) {
+  return torch::from_blob(const_cast<float*>(data), {n}, torch::kFloat32).clone();
+}
+
+// ------------------------------------------------------------------------------------------
+namespace probe {
+namespace {
+
+torch::Tensor vec(std::span<const float> x) { return to_tensor(x.data(), static_cast<std::int64_t>(x.size())); }
+
+std::vector<float> out_vec(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+torch::Generator make_gen(std::uint64_t seed) { return at::detail::createCPUGenerator(seed); }
+
+void add_layer(std::vector<Layer>& out, const torch::nn::Linear& lin) {
+  Layer layer;
+  layer.out = static_cast<int>(lin->weight.size(0));
+  layer.in = static_cast<int>(lin->weight.size(1));
+  layer.weight = out_vec(lin->weight);
+  layer.bias = out_vec(lin->bias);
+  out.push_back(std::move(layer));
+}
+
+}  // namespace
+
+SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
+                                  std::span<const float> advantages, double clip) {
+  const Surrogate s = learn::clipped_surrogate(vec(logp_new), vec(logp_old), vec(advantages), clip);
+  return {s.loss.item<double>(), s.clip_fraction.item<double>(), s.approx_kl.item<double>()};
+}
+
+double clipped_value_loss(std::span<const float> v, std::span<const float> v_old,
+                          std::span<const float> returns, double vf_clip) {
+  return learn::clipped_value_loss(vec(v), vec(v_old), vec(returns), vf_clip).item<double>();
+}
+
+std::vector<float> normalize_advantages(std::span<const float> advantages) {
+  return out_vec(learn::normalize_advantages(vec(advantages)));
+}
+
+std::vector<std::vector<float>> minibatch_advantages(std::span<const float> advantages, int minibatch,
+                                                     std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  const torch::Tensor adv = vec(advantages);
+  std::vector<std::vector<float>> out;
+  for (const auto& idx : minibatch_indices(adv.size(0), minibatch, gen)) {
+    out.push_back(out_vec(learn::normalize_advantages(adv.index_select(0, idx))));
+  }
+  return out;
+}
+
+std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<const float> log_std,
+                                     std::span<const float> action, int dim) {
+  const auto rows = static_cast<std::int64_t>(mean.size()) / dim;
+  return out_vec(diag_gaussian_log_prob(to_tensor(mean.data(), rows, dim), vec(log_std),
+                                        to_tensor(action.data(), rows, dim)));
+}
+
+double gaussian_entropy(std::span<const float> log_std) {
+  return diag_gaussian_entropy(vec(log_std)).item<double>();
+}
+
+std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  std::vector<Layer> out;
+  Mlp net{nullptr};
+  if (std::string(kind) == "policy") {
+    net = GaussianPolicy(in, hidden, 2, 0.0, gen)->net;
+  } else if (std::string(kind) == "value") {
+    net = ValueNet(in, hidden, gen)->net;
+  } else {
+    throw InputError(std::string("unknown network kind ") + kind);
+  }
+  add_layer(out, net->fc1);
+  add_layer(out, net->fc2);
+  add_layer(out, net->head);
+  return out;
+}
+
+std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_std, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  return out_vec(GaussianPolicy(in, hidden, 2, init_log_std, gen)->log_std);
+}
+
+}  // namespace probe
+}  // namespace starling::learn

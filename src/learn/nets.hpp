@@ -1,0 +1,84 @@
+// learn (internal, LibTorch): the networks and PPO loss terms. Included only by the learn
+// layer's own .cpp files (model.cpp, learner.cpp); nothing outside src/learn sees LibTorch.
+// Plain-C++ entry points for tests and benchmarks are in learn/probe.hpp.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace starling::learn {
+
+// Orthogonal initialisation (Saxe et al. 2014) as torch.nn.init.orthogonal_, but drawing from
+// the given generator so runs are reproducible without touching the global one: W = gain * Q of
+// the QR decomposition of a standard normal matrix, with Q's columns sign-fixed by diag(R).
+void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen);
+
+// tanh MLP in -> hidden -> hidden -> out, orthogonal init: hidden layers gain sqrt(2), output
+// layer `head_gain`, biases 0 (the "PPO implementation details" recipe).
+struct MlpImpl : torch::nn::Module {
+  MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr};
+};
+TORCH_MODULE(Mlp);
+
+// Diagonal Gaussian policy: mean = MLP(obs) (head gain 0.01, so initial means are ~0), and a
+// state-independent log-std parameter vector (SPEC 5), initialised to init_log_std.
+struct GaussianPolicyImpl : torch::nn::Module {
+  GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std, torch::Generator& gen);
+  torch::Tensor mean(const torch::Tensor& obs) { return net->forward(obs); }
+  Mlp net{nullptr};
+  torch::Tensor log_std;
+};
+TORCH_MODULE(GaussianPolicy);
+
+// A value network: MLP(in) -> 1 (head gain 1.0), returned as [batch].
+struct ValueNetImpl : torch::nn::Module {
+  ValueNetImpl(int in, int hidden, torch::Generator& gen);
+  torch::Tensor forward(const torch::Tensor& x) { return net->forward(x).squeeze(-1); }
+  Mlp net{nullptr};
+};
+TORCH_MODULE(ValueNet);
+
+// log N(a; mean, diag(exp(log_std))^2) summed over action dimensions: [batch].
+//   sum_j [ -(a_j - mu_j)^2 / (2 sigma_j^2) - log sigma_j - log(2 pi) / 2 ]
+torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                     const torch::Tensor& action);
+// Entropy of the diagonal Gaussian: sum_j [ log sigma_j + (1 + log(2 pi)) / 2 ] (scalar).
+torch::Tensor diag_gaussian_entropy(const torch::Tensor& log_std);
+
+// PPO clipped surrogate (Schulman et al. 2017), as a loss to minimise:
+//   ratio = exp(logp_new - logp_old),  loss = -mean(min(ratio A, clip(ratio, 1-c, 1+c) A))
+// plus the diagnostics over the same samples (detached):
+//   clip_fraction = mean(|ratio - 1| > c),  approx_kl = mean((ratio - 1) - log ratio)
+struct Surrogate {
+  torch::Tensor loss, clip_fraction, approx_kl;
+};
+Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
+                            const torch::Tensor& advantages, double clip);
+
+// Clipped value loss (PPO2 / RLlib "old_value_loss"):
+//   v_clip = v_old + clip(v - v_old, -vf_clip, vf_clip)
+//   loss   = 0.5 * mean(max((v - R)^2, (v_clip - R)^2))
+// vf_clip <= 0 disables clipping: 0.5 * mean((v - R)^2).
+torch::Tensor clipped_value_loss(const torch::Tensor& v, const torch::Tensor& v_old,
+                                 const torch::Tensor& returns, double vf_clip);
+
+// Per-minibatch advantage normalisation: (A - mean(A)) / (std(A) + 1e-8), population std.
+torch::Tensor normalize_advantages(const torch::Tensor& advantages);
+
+// One epoch's minibatches: a random permutation of 0..n-1 split into k = max(1, round(n / size))
+// contiguous chunks whose sizes differ by at most one (so there is never a tiny tail minibatch).
+std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, torch::Generator& gen);
+
+// Rescales the gradients of `params` so that their joint L2 norm is at most max_norm (if > 0);
+// returns the norm before clipping.
+double clip_grad_norm(const std::vector<torch::Tensor>& params, double max_norm);
+
+// A tensor view of a float array [rows, cols] (copied, so the caller's buffer may change).
+torch::Tensor to_tensor(const float* data, std::int64_t rows, std::int64_t cols);
+torch::Tensor to_tensor(const float* data, std::int64_t n);
+
+}  // namespace starling::learn

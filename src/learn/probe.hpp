@@ -1,0 +1,41 @@
+// learn: plain-C++ entry points into the LibTorch code, for tests and benchmarks that must not
+// compile LibTorch headers. Each one runs the very function the learner uses (learn/nets.hpp),
+// converting std::vector in and out.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace starling::learn::probe {
+
+struct SurrogateValues {
+  double loss = 0, clip_fraction = 0, approx_kl = 0;
+};
+SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
+                                  std::span<const float> advantages, double clip);
+double clipped_value_loss(std::span<const float> v, std::span<const float> v_old,
+                          std::span<const float> returns, double vf_clip);
+std::vector<float> normalize_advantages(std::span<const float> advantages);
+
+// The minibatches one update epoch would draw from n = advantages.size() samples with the given
+// minibatch size and seed, each holding its normalised advantages.
+std::vector<std::vector<float>> minibatch_advantages(std::span<const float> advantages, int minibatch,
+                                                     std::uint64_t seed);
+
+// Diagonal Gaussian log-prob of each row of action [rows * dim] under mean [rows * dim] and a
+// shared log_std [dim]; and its entropy.
+std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<const float> log_std,
+                                     std::span<const float> action, int dim);
+double gaussian_entropy(std::span<const float> log_std);
+
+// Weights of a freshly initialised network, layer by layer (row-major [out, in]).
+struct Layer {
+  int out = 0, in = 0;
+  std::vector<float> weight, bias;
+};
+// kind: "policy" (GaussianPolicy, 2 outputs) or "value" (ValueNet).
+std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uint64_t seed);
+std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_std, std::uint64_t seed);
+
+}  // namespace starling::learn::probe

@@ -1,0 +1,119 @@
+#include "learn/rollout.hpp"
+
+#include "core/errors.hpp"
+#include "learn/ppo_math.hpp"
+
+#include <string>
+
+namespace starling::learn {
+
+Rollout::Rollout(int policy_dim, int critic_dim, int heads)
+    : policy_dim_(policy_dim), critic_dim_(critic_dim), heads_(heads),
+      values_(static_cast<std::size_t>(heads)), rewards_(static_cast<std::size_t>(heads)),
+      bootstrap_(static_cast<std::size_t>(heads)), adv_(static_cast<std::size_t>(heads)),
+      ret_(static_cast<std::size_t>(heads)) {
+  if (policy_dim <= 0 || critic_dim <= 0 || heads <= 0) {
+    throw SimulationError("Rollout: dimensions must be positive");
+  }
+}
+
+void Rollout::clear() {
+  policy_obs_.clear();
+  critic_obs_.clear();
+  actions_.clear();
+  logp_.clear();
+  lcf_.clear();
+  for (int h = 0; h < heads_; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    values_[k].clear();
+    rewards_[k].clear();
+    bootstrap_[k].clear();
+    adv_[k].clear();
+    ret_[k].clear();
+  }
+  next_.clear();
+  row_.clear();
+  agent_.clear();
+  ended_.clear();
+  open_last_.assign(open_last_.size(), -1);
+}
+
+void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_obs,
+                  std::span<const float> critic_obs, const std::array<float, 2>& action, float logp,
+                  std::span<const float> values, std::span<const float> rewards, float lcf) {
+  if (row < 0) throw SimulationError("Rollout::add: negative row");
+  if (policy_obs.size() != static_cast<std::size_t>(policy_dim_) ||
+      critic_obs.size() != static_cast<std::size_t>(critic_dim_) ||
+      values.size() != static_cast<std::size_t>(heads_) || rewards.size() != static_cast<std::size_t>(heads_)) {
+    throw SimulationError("Rollout::add: input of the wrong size");
+  }
+  if (static_cast<std::size_t>(row) >= open_last_.size()) open_last_.resize(static_cast<std::size_t>(row) + 1, -1);
+  const int index = static_cast<int>(logp_.size());
+  int& last = open_last_[static_cast<std::size_t>(row)];
+  if (last >= 0) {
+    if (agent_[static_cast<std::size_t>(last)] != agent_id) {
+      throw SimulationError("Rollout::add: row " + std::to_string(row) + " holds agent " +
+                            std::to_string(agent_[static_cast<std::size_t>(last)]) +
+                            " whose trajectory was not ended before agent " + std::to_string(agent_id));
+    }
+    next_[static_cast<std::size_t>(last)] = index;
+  }
+  last = index;
+  policy_obs_.insert(policy_obs_.end(), policy_obs.begin(), policy_obs.end());
+  critic_obs_.insert(critic_obs_.end(), critic_obs.begin(), critic_obs.end());
+  actions_.push_back(action[0]);
+  actions_.push_back(action[1]);
+  logp_.push_back(logp);
+  lcf_.push_back(lcf);
+  for (int h = 0; h < heads_; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    values_[k].push_back(values[k]);
+    rewards_[k].push_back(rewards[k]);
+    bootstrap_[k].push_back(0.0f);
+  }
+  next_.push_back(-1);
+  row_.push_back(row);
+  agent_.push_back(agent_id);
+  ended_.push_back(0);
+}
+
+void Rollout::end(int row, bool terminated, std::span<const float> bootstrap_values) {
+  if (!open(row)) throw SimulationError("Rollout::end: row " + std::to_string(row) + " has no open trajectory");
+  int& last = open_last_[static_cast<std::size_t>(row)];
+  const auto i = static_cast<std::size_t>(last);
+  if (!terminated && bootstrap_values.size() != static_cast<std::size_t>(heads_)) {
+    throw SimulationError("Rollout::end: bootstrap of the wrong size");
+  }
+  for (int h = 0; h < heads_; ++h) {
+    bootstrap_[static_cast<std::size_t>(h)][i] = terminated ? 0.0f : bootstrap_values[static_cast<std::size_t>(h)];
+  }
+  ended_[i] = 1;
+  last = -1;
+}
+
+bool Rollout::open(int row) const {
+  return row >= 0 && static_cast<std::size_t>(row) < open_last_.size() && open_last_[static_cast<std::size_t>(row)] >= 0;
+}
+
+std::vector<int> Rollout::open_rows() const {
+  std::vector<int> out;
+  for (std::size_t r = 0; r < open_last_.size(); ++r) {
+    if (open_last_[r] >= 0) out.push_back(static_cast<int>(r));
+  }
+  return out;
+}
+
+void Rollout::finish(std::span<const double> gammas, double lambda) {
+  if (gammas.size() != static_cast<std::size_t>(heads_)) throw SimulationError("Rollout::finish: one gamma per head");
+  if (!open_rows().empty()) throw SimulationError("Rollout::finish: trajectories still open (missing cut)");
+  for (int h = 0; h < heads_; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    adv_[k].assign(size(), 0.0f);
+    gae_linked(rewards_[k], values_[k], bootstrap_[k], next_,
+               gammas[k], lambda, adv_[k]);
+    ret_[k].resize(size());
+    for (std::size_t i = 0; i < size(); ++i) ret_[k][i] = adv_[k][i] + values_[k][i];
+  }
+}
+
+}  // namespace starling::learn
