@@ -1,0 +1,542 @@
+// learn: the learner (policy, value nets, optimisers, LCF) and the PPO / CoPO updates.
+#include "learn/learner.hpp"
+
+#include "core/errors.hpp"
+#include "learn/nets.hpp"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+namespace starling::learn {
+
+std::string_view to_string(Algorithm algorithm) {
+  switch (algorithm) {
+    case Algorithm::Ippo: return "ippo";
+    case Algorithm::IppoLocal: return "ippo-local";
+    case Algorithm::Mfpo: return "mfpo";
+    case Algorithm::Copo: return "copo";
+  }
+  return "unknown";
+}
+
+Algorithm parse_algorithm(std::string_view name) {
+  for (Algorithm a : {Algorithm::Ippo, Algorithm::IppoLocal, Algorithm::Mfpo, Algorithm::Copo}) {
+    if (name == to_string(a)) return a;
+  }
+  throw InputError("unknown algorithm '" + std::string(name) + "' (ippo, ippo-local, mfpo, copo)");
+}
+
+void PpoDef::validate() const {
+  auto fail = [](const std::string& what) { throw InputError("ppo: " + what); };
+  if (!(gamma > 0 && gamma <= 1)) fail("gamma must be in (0, 1]");
+  if (!(lambda >= 0 && lambda <= 1)) fail("lambda must be in [0, 1]");
+  if (!(lr > 0)) fail("lr must be > 0");
+  if (!(adam_eps > 0)) fail("adam_eps must be > 0");
+  if (!(clip > 0)) fail("clip must be > 0");
+  if (!std::isfinite(vf_clip)) fail("vf_clip must be finite");
+  if (!(vf_coef >= 0) || !(entropy_coef >= 0)) fail("vf_coef and entropy_coef must be >= 0");
+  if (!std::isfinite(max_grad_norm)) fail("max_grad_norm must be finite");
+  if (epochs < 1) fail("epochs must be >= 1");
+  if (minibatch < 2) fail("minibatch must be >= 2");
+  if (hidden < 1) fail("hidden must be >= 1");
+  if (!std::isfinite(init_log_std)) fail("init_log_std must be finite");
+  if (!(obs_clip > 0)) fail("obs_clip must be > 0");
+}
+
+void LcfDef::validate() const {
+  auto fail = [](const std::string& what) { throw InputError("lcf: " + what); };
+  if (!(init_mean > -1 && init_mean < 1)) fail("init_mean must be in (-1, 1)");
+  if (!(init_std > 0)) fail("init_std must be > 0");
+  if (!(lr > 0)) fail("lr must be > 0");
+  if (iters < 0) fail("iters must be >= 0");
+  if (minibatch < 0 || minibatch == 1) fail("minibatch must be 0 or >= 2");
+  if (!(gamma_global > 0 && gamma_global <= 1)) fail("gamma_global must be in (0, 1]");
+}
+
+void LearnerDef::validate() const {
+  if (obs_dim < 1) throw InputError("learner: obs_dim must be >= 1");
+  if (torch_threads < 0) throw InputError("learner: torch_threads must be >= 0");
+  ppo.validate();
+  lcf.validate();
+}
+
+namespace {
+
+constexpr const char* kFormat = "starling-learner-1";
+constexpr int kActionDim = 2;
+
+std::vector<torch::Tensor> params_of(const torch::nn::Module& m) { return m.parameters(); }
+
+void require_finite(const torch::Tensor& t, const std::string& what, int iteration) {
+  if (!torch::isfinite(t).all().item<bool>()) {
+    throw SimulationError("non-finite " + what + " in training iteration " + std::to_string(iteration));
+  }
+}
+
+void require_finite_grads(const std::vector<torch::Tensor>& params, const std::string& what, int iteration) {
+  for (const auto& p : params) {
+    if (p.grad().defined()) require_finite(p.grad(), what + " gradient", iteration);
+  }
+}
+
+// Running means of the per-minibatch diagnostics.
+struct Meter {
+  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0;
+  double policy_grad_norm = 0, value_grad_norm = 0;
+  int n = 0;
+  void add(const Surrogate& s, const torch::Tensor& value_loss_t, const torch::Tensor& entropy_t,
+           double pg_norm, double vg_norm) {
+    policy_loss += s.loss.item<double>();
+    value_loss += value_loss_t.item<double>();
+    entropy += entropy_t.item<double>();
+    approx_kl += s.approx_kl.item<double>();
+    clip_fraction += s.clip_fraction.item<double>();
+    policy_grad_norm += pg_norm;
+    value_grad_norm += vg_norm;
+    ++n;
+  }
+  void write(UpdateStats& out) const {
+    const double k = n > 0 ? 1.0 / n : 0.0;
+    out.policy_loss = policy_loss * k;
+    out.value_loss = value_loss * k;
+    out.entropy = entropy * k;
+    out.approx_kl = approx_kl * k;
+    out.clip_fraction = clip_fraction * k;
+    out.policy_grad_norm = policy_grad_norm * k;
+    out.value_grad_norm = value_grad_norm * k;
+    out.minibatches = n;
+  }
+};
+
+}  // namespace
+
+struct Learner::Impl {
+  LearnerDef def;
+  int policy_dim = 0, critic_dim = 0, heads = 1;
+  torch::Generator gen;
+  GaussianPolicy policy{nullptr};
+  GaussianPolicy old_policy{nullptr};  // copo: the policy that collected the rollout
+  std::vector<ValueNet> value_nets;    // [heads]
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  torch::Tensor lcf_params;            // copo: [tanh^-1(mean), log std]
+  std::unique_ptr<torch::optim::Adam> lcf_optimizer;
+  RunningNorm norm;
+
+  explicit Impl(const LearnerDef& d) : def(d), gen(at::detail::createCPUGenerator(d.seed)) {
+    def.validate();
+    if (def.torch_threads > 0) torch::set_num_threads(def.torch_threads);
+    const bool copo = def.algorithm == Algorithm::Copo;
+    policy_dim = def.obs_dim + (copo ? 1 : 0);
+    critic_dim = def.algorithm == Algorithm::Mfpo ? mfpo_critic_dim(def.obs_dim) : policy_dim;
+    heads = copo ? 3 : 1;
+    policy = GaussianPolicy(policy_dim, def.ppo.hidden, kActionDim, def.ppo.init_log_std, gen);
+    std::vector<torch::Tensor> all = params_of(*policy);
+    for (int h = 0; h < heads; ++h) {
+      value_nets.push_back(ValueNet(critic_dim, def.ppo.hidden, gen));
+      for (auto& p : value_nets.back()->parameters()) all.push_back(p);
+    }
+    optimizer = std::make_unique<torch::optim::Adam>(
+        all, torch::optim::AdamOptions(def.ppo.lr).eps(def.ppo.adam_eps));
+    lcf_params = torch::tensor({std::atanh(def.lcf.init_mean), std::log(def.lcf.init_std)},
+                               torch::kFloat32).set_requires_grad(true);
+    if (copo) {
+      old_policy = GaussianPolicy(policy_dim, def.ppo.hidden, kActionDim, def.ppo.init_log_std, gen);
+      lcf_optimizer = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{lcf_params},
+                                                           torch::optim::AdamOptions(def.lcf.lr));
+    }
+    norm = RunningNorm(def.obs_dim, def.ppo.obs_clip);
+  }
+
+  std::vector<torch::Tensor> value_params() const {
+    std::vector<torch::Tensor> out;
+    for (const auto& v : value_nets) {
+      for (auto& p : v->parameters()) out.push_back(p);
+    }
+    return out;
+  }
+
+  torch::Tensor lcf_mean() const { return torch::clamp(torch::tanh(lcf_params[0]), -1 + 1e-6, 1 - 1e-6); }
+  torch::Tensor lcf_std() const { return torch::exp(torch::clamp(lcf_params[1], -20.0, 2.0)); }
+
+  void set_lr(double progress) {
+    const double lr = def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
+    for (auto& group : optimizer->param_groups()) {
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    }
+  }
+
+  // One optimiser step on a minibatch loss, with the gradient checks and norm clipping.
+  std::pair<double, double> step(const torch::Tensor& loss, int iteration) {
+    require_finite(loss, "loss", iteration);
+    optimizer->zero_grad();
+    loss.backward();
+    const auto pp = params_of(*policy);
+    const auto vp = value_params();
+    require_finite_grads(pp, "policy", iteration);
+    require_finite_grads(vp, "value", iteration);
+    const double pg = clip_grad_norm(pp, def.ppo.max_grad_norm);
+    const double vg = clip_grad_norm(vp, def.ppo.max_grad_norm);
+    optimizer->step();
+    return {pg, vg};
+  }
+
+  // The rollout as tensors.
+  struct Batch {
+    torch::Tensor obs, critic_obs, actions, logp_old, lcf;
+    std::vector<torch::Tensor> values, returns, advantages;  // per head
+    std::int64_t n = 0;
+  };
+  Batch tensors(const Rollout& ro) const {
+    Batch b;
+    b.n = static_cast<std::int64_t>(ro.size());
+    b.obs = to_tensor(ro.policy_obs().data(), b.n, policy_dim);
+    b.critic_obs = to_tensor(ro.critic_obs().data(), b.n, critic_dim);
+    b.actions = to_tensor(ro.actions().data(), b.n, kActionDim);
+    b.logp_old = to_tensor(ro.logp().data(), b.n);
+    b.lcf = to_tensor(ro.lcf().data(), b.n);
+    for (int h = 0; h < heads; ++h) {
+      b.values.push_back(to_tensor(ro.values(h).data(), b.n));
+      b.returns.push_back(to_tensor(ro.returns(h).data(), b.n));
+      b.advantages.push_back(to_tensor(ro.advantages(h).data(), b.n));
+    }
+    return b;
+  }
+
+  // ippo, ippo-local and mfpo: PPO with one critic. The algorithms differ only in the data the
+  // trainer collected: the reward (own / local mean) and the critic input (policy obs / MF input).
+  UpdateStats update_single_critic(const Rollout& ro, int iteration, double progress) {
+    const Batch b = tensors(ro);
+    UpdateStats out;
+    out.samples = ro.size();
+    out.explained_variance = explained_variance(ro.values(0), ro.returns(0));
+    set_lr(progress);
+    Meter meter;
+    for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
+      for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
+        const torch::Tensor adv = normalize_advantages(b.advantages[0].index_select(0, idx));
+        const torch::Tensor actions = b.actions.index_select(0, idx);
+        const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
+                                                          policy->log_std, actions);
+        const Surrogate s = clipped_surrogate(logp, b.logp_old.index_select(0, idx), adv, def.ppo.clip);
+        const torch::Tensor v = value_nets[0]->forward(b.critic_obs.index_select(0, idx));
+        const torch::Tensor vloss = clipped_value_loss(v, b.values[0].index_select(0, idx),
+                                                       b.returns[0].index_select(0, idx), def.ppo.vf_clip);
+        const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
+        const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
+        const auto [pg, vg] = step(loss, iteration);
+        meter.add(s, vloss, entropy, pg, vg);
+      }
+    }
+    meter.write(out);
+    return out;
+  }
+
+  // copo: PPO on the LCF-mixed advantage with three critics, then the LCF meta-gradient step.
+  UpdateStats update_copo(const Rollout& ro, int iteration, double progress) {
+    const Batch b = tensors(ro);
+    UpdateStats out;
+    out.samples = ro.size();
+    out.explained_variance = explained_variance(ro.values(0), ro.returns(0));
+    set_lr(progress);
+
+    // Local coordination: each sample's advantage mixes own and neighbourhood advantages with
+    // the LCF its agent drew for this agent-episode.
+    const torch::Tensor phi = b.lcf * (std::numbers::pi / 2.0);
+    const torch::Tensor mixed = torch::cos(phi) * b.advantages[0] + torch::sin(phi) * b.advantages[1];
+    const double mixed_mean = mixed.mean().item<double>();
+    const double mixed_std = std::max(1e-4, mixed.std(/*unbiased=*/false).item<double>());
+
+    // Keep the policy that collected the data: the meta-gradient differentiates through it.
+    {
+      torch::NoGradGuard no_grad;
+      const auto src = policy->parameters();
+      auto dst = old_policy->parameters();
+      for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
+    }
+
+    Meter meter;
+    for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
+      for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
+        const torch::Tensor adv = normalize_advantages(mixed.index_select(0, idx));
+        const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
+                                                          policy->log_std, b.actions.index_select(0, idx));
+        const Surrogate s = clipped_surrogate(logp, b.logp_old.index_select(0, idx), adv, def.ppo.clip);
+        const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
+        torch::Tensor vloss = torch::zeros({});
+        for (int h = 0; h < heads; ++h) {
+          vloss = vloss + clipped_value_loss(value_nets[static_cast<std::size_t>(h)]->forward(cobs),
+                                             b.values[static_cast<std::size_t>(h)].index_select(0, idx),
+                                             b.returns[static_cast<std::size_t>(h)].index_select(0, idx),
+                                             def.ppo.vf_clip);
+        }
+        const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
+        const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
+        const auto [pg, vg] = step(loss, iteration);
+        meter.add(s, vloss, entropy, pg, vg);
+      }
+    }
+    meter.write(out);
+
+    // Global coordination (CoPO facts 2.6): for each minibatch,
+    //   g_new = grad_theta J_global(new pi),  J_global = mean(min(r A_g, clip(r) A_g)),
+    //   g_old = grad_theta mean(log pi_old(a|s)),  c = <g_new, g_old>,
+    //   lcf_loss = -c * mean((cos(phi') A_own + sin(phi') A_nb - mixed_mean) / mixed_std),
+    // with phi' = (lcf_mean + lcf_std * eps) * pi / 2 reparameterised (fresh eps per sample, as
+    // CoPO's rsample), and one Adam step on the LCF parameters. Minimising lcf_loss raises the
+    // first-order change of J_global caused by the PPO step that the LCF distribution weights.
+    const std::int64_t lcf_mb = def.lcf.minibatch > 0 ? def.lcf.minibatch : def.ppo.minibatch;
+    const auto new_params = params_of(*policy);
+    const auto old_params = params_of(*old_policy);
+    double grad_value_sum = 0.0;
+    int meta_steps = 0;
+    for (int it = 0; it < def.lcf.iters; ++it) {
+      for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, gen)) {
+        const torch::Tensor obs = b.obs.index_select(0, idx);
+        const torch::Tensor actions = b.actions.index_select(0, idx);
+        const torch::Tensor adv_global = normalize_advantages(b.advantages[2].index_select(0, idx));
+        const torch::Tensor logp_new = diag_gaussian_log_prob(policy->mean(obs), policy->log_std, actions);
+        const Surrogate j = clipped_surrogate(logp_new, b.logp_old.index_select(0, idx), adv_global, def.ppo.clip);
+        const auto g_new = torch::autograd::grad({-j.loss}, new_params, {}, false, false, true);
+        const torch::Tensor logp_old = diag_gaussian_log_prob(old_policy->mean(obs), old_policy->log_std, actions);
+        const auto g_old = torch::autograd::grad({logp_old.mean()}, old_params, {}, false, false, true);
+        double c = 0.0;
+        for (std::size_t k = 0; k < g_new.size(); ++k) {
+          if (g_new[k].defined() && g_old[k].defined()) c += (g_new[k] * g_old[k]).sum().item<double>();
+        }
+        if (!std::isfinite(c)) {
+          throw SimulationError("non-finite LCF meta-gradient in training iteration " + std::to_string(iteration));
+        }
+        const torch::Tensor eps = torch::randn({idx.size(0)}, gen, torch::kFloat32);
+        const torch::Tensor phi_s = (lcf_mean() + lcf_std() * eps) * (std::numbers::pi / 2.0);
+        const torch::Tensor mixed_s = torch::cos(phi_s) * b.advantages[0].index_select(0, idx) +
+                                      torch::sin(phi_s) * b.advantages[1].index_select(0, idx);
+        const torch::Tensor lcf_loss = -c * ((mixed_s - mixed_mean) / mixed_std).mean();
+        require_finite(lcf_loss, "LCF loss", iteration);
+        lcf_optimizer->zero_grad();
+        lcf_loss.backward();
+        require_finite(lcf_params.grad(), "LCF gradient", iteration);
+        lcf_optimizer->step();
+        grad_value_sum += c;
+        ++meta_steps;
+      }
+    }
+    out.lcf_grad_value = meta_steps > 0 ? grad_value_sum / meta_steps : 0.0;
+    out.lcf_mean = lcf_mean().item<double>();
+    out.lcf_std = lcf_std().item<double>();
+    return out;
+  }
+
+  // --- checkpoints ------------------------------------------------------------------------
+  void save(const std::string& path, const std::string& extra) const {
+    torch::serialize::OutputArchive ar;
+    ar.write("format", c10::IValue(std::string(kFormat)));
+    ar.write("algorithm", c10::IValue(std::string(to_string(def.algorithm))));
+    ar.write("obs_dim", c10::IValue(static_cast<std::int64_t>(def.obs_dim)));
+    ar.write("hidden", c10::IValue(static_cast<std::int64_t>(def.ppo.hidden)));
+    torch::serialize::OutputArchive pa;
+    policy->save(pa);
+    ar.write("policy", pa);
+    for (int h = 0; h < heads; ++h) {
+      torch::serialize::OutputArchive va;
+      value_nets[static_cast<std::size_t>(h)]->save(va);
+      ar.write("value" + std::to_string(h), va);
+    }
+    torch::serialize::OutputArchive oa;
+    optimizer->save(oa);
+    ar.write("optimizer", oa);
+    ar.write("lcf_params", lcf_params.detach().clone(), /*is_buffer=*/true);
+    if (lcf_optimizer) {
+      torch::serialize::OutputArchive la;
+      lcf_optimizer->save(la);
+      ar.write("lcf_optimizer", la);
+    }
+    ar.write("norm_count", c10::IValue(norm.count()));
+    ar.write("norm_mean", torch::tensor(norm.mean(), torch::kFloat64), true);
+    ar.write("norm_var", torch::tensor(norm.var(), torch::kFloat64), true);
+    ar.write("rng", gen.get_state(), true);
+    ar.write("extra", c10::IValue(extra));
+    const std::string tmp = path + ".tmp";
+    try {
+      ar.save_to(tmp);
+    } catch (const c10::Error& e) {
+      throw InputError("cannot write checkpoint " + tmp + ": " + e.what_without_backtrace());
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw InputError("cannot rename checkpoint " + tmp + " to " + path + ": " + ec.message());
+  }
+
+  std::string load(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path)) throw InputError("checkpoint " + path + " does not exist");
+    try {
+      torch::serialize::InputArchive ar;
+      ar.load_from(path);
+      c10::IValue v;
+      if (!ar.try_read("format", v) || !v.isString() || v.toStringRef() != kFormat) {
+        throw InputError("checkpoint " + path + " is not a Starling learner checkpoint (" + kFormat + ")");
+      }
+      ar.read("algorithm", v);
+      const std::string algo = v.toStringRef();
+      ar.read("obs_dim", v);
+      const std::int64_t obs = v.toInt();
+      ar.read("hidden", v);
+      const std::int64_t hidden = v.toInt();
+      if (algo != to_string(def.algorithm) || obs != def.obs_dim || hidden != def.ppo.hidden) {
+        throw InputError("checkpoint " + path + " is for algorithm " + algo + ", obs size " + std::to_string(obs) +
+                         ", hidden " + std::to_string(hidden) + "; this run is " +
+                         std::string(to_string(def.algorithm)) + ", obs size " + std::to_string(def.obs_dim) +
+                         ", hidden " + std::to_string(def.ppo.hidden));
+      }
+      torch::serialize::InputArchive pa;
+      ar.read("policy", pa);
+      policy->load(pa);
+      for (int h = 0; h < heads; ++h) {
+        torch::serialize::InputArchive va;
+        ar.read("value" + std::to_string(h), va);
+        value_nets[static_cast<std::size_t>(h)]->load(va);
+      }
+      torch::serialize::InputArchive oa;
+      ar.read("optimizer", oa);
+      optimizer->load(oa);
+      torch::Tensor t;
+      ar.read("lcf_params", t, true);
+      {
+        torch::NoGradGuard no_grad;
+        lcf_params.copy_(t);
+      }
+      if (lcf_optimizer) {
+        torch::serialize::InputArchive la;
+        ar.read("lcf_optimizer", la);
+        lcf_optimizer->load(la);
+      }
+      ar.read("norm_count", v);
+      const double count = v.toDouble();
+      torch::Tensor mean, var;
+      ar.read("norm_mean", mean, true);
+      ar.read("norm_var", var, true);
+      mean = mean.contiguous();
+      var = var.contiguous();
+      norm.set_state(count, std::vector<double>(mean.data_ptr<double>(), mean.data_ptr<double>() + mean.numel()),
+                     std::vector<double>(var.data_ptr<double>(), var.data_ptr<double>() + var.numel()));
+      torch::Tensor rng;
+      ar.read("rng", rng, true);
+      gen.set_state(rng);
+      ar.read("extra", v);
+      return v.toStringRef();
+    } catch (const c10::Error& e) {
+      throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
+    }
+  }
+};
+
+Learner::Learner(const LearnerDef& def) : impl_(std::make_unique<Impl>(def)) {}
+Learner::~Learner() = default;
+
+const LearnerDef& Learner::def() const { return impl_->def; }
+int Learner::obs_dim() const { return impl_->def.obs_dim; }
+int Learner::policy_dim() const { return impl_->policy_dim; }
+int Learner::critic_dim() const { return impl_->critic_dim; }
+int Learner::heads() const { return impl_->heads; }
+
+std::vector<double> Learner::gammas() const {
+  std::vector<double> g(static_cast<std::size_t>(impl_->heads), impl_->def.ppo.gamma);
+  if (impl_->def.algorithm == Algorithm::Copo) g[2] = impl_->def.lcf.gamma_global;
+  return g;
+}
+
+void Learner::update_normaliser(std::span<const float> raw, int rows, std::span<const std::uint8_t> mask) {
+  if (impl_->def.ppo.normalize_obs) impl_->norm.update(raw, rows, mask);
+}
+
+void Learner::normalise(std::span<const float> raw, int rows, std::span<float> out) const {
+  if (impl_->def.ppo.normalize_obs) {
+    impl_->norm.apply(raw, rows, out);
+  } else if (out.data() != raw.data()) {
+    std::copy_n(raw.data(), static_cast<std::size_t>(rows) * static_cast<std::size_t>(impl_->def.obs_dim), out.data());
+  }
+}
+
+const RunningNorm& Learner::normaliser() const { return impl_->norm; }
+
+void Learner::act(std::span<const float> obs, int rows, std::span<float> actions, std::span<float> logp,
+                  bool deterministic) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
+  const torch::Tensor mean = impl_->policy->mean(x);
+  torch::Tensor a = mean;
+  if (!deterministic) {
+    a = mean + torch::exp(impl_->policy->log_std) * torch::randn(mean.sizes(), impl_->gen, torch::kFloat32);
+  }
+  const torch::Tensor lp = diag_gaussian_log_prob(mean, impl_->policy->log_std, a).contiguous();
+  const torch::Tensor ac = a.contiguous();
+  std::copy_n(ac.data_ptr<float>(), ac.numel(), actions.data());
+  std::copy_n(lp.data_ptr<float>(), lp.numel(), logp.data());
+}
+
+void Learner::log_prob(std::span<const float> obs, std::span<const float> actions, int rows,
+                       std::span<float> logp) const {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
+  const torch::Tensor a = torch::from_blob(const_cast<float*>(actions.data()), {rows, kActionDim}, torch::kFloat32);
+  const torch::Tensor lp = diag_gaussian_log_prob(impl_->policy->mean(x), impl_->policy->log_std, a).contiguous();
+  std::copy_n(lp.data_ptr<float>(), lp.numel(), logp.data());
+}
+
+void Learner::policy_mean(std::span<const float> obs, int rows, std::span<float> mean) const {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
+  const torch::Tensor m = impl_->policy->mean(x).contiguous();
+  std::copy_n(m.data_ptr<float>(), m.numel(), mean.data());
+}
+
+std::array<float, 2> Learner::log_std() const {
+  const torch::Tensor s = impl_->policy->log_std.detach();
+  return {s[0].item<float>(), s[1].item<float>()};
+}
+
+void Learner::values(std::span<const float> critic_obs, int rows, std::span<float> out) const {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x =
+      torch::from_blob(const_cast<float*>(critic_obs.data()), {rows, impl_->critic_dim}, torch::kFloat32);
+  std::vector<torch::Tensor> cols;
+  for (auto& v : impl_->value_nets) cols.push_back(v->forward(x));
+  const torch::Tensor all = torch::stack(cols, 1).contiguous();  // [rows, heads]
+  std::copy_n(all.data_ptr<float>(), all.numel(), out.data());
+}
+
+LcfDist Learner::lcf() const {
+  torch::NoGradGuard no_grad;
+  if (impl_->def.algorithm != Algorithm::Copo) return {};
+  return {impl_->lcf_mean().item<double>(), impl_->lcf_std().item<double>()};
+}
+
+std::array<double, 2> Learner::lcf_parameters() const {
+  const torch::Tensor p = impl_->lcf_params.detach();
+  return {p[0].item<double>(), p[1].item<double>()};
+}
+
+UpdateStats Learner::update(const Rollout& rollout, int iteration, double progress) {
+  if (rollout.policy_dim() != impl_->policy_dim || rollout.critic_dim() != impl_->critic_dim ||
+      rollout.heads() != impl_->heads) {
+    throw SimulationError("Learner::update: rollout layout does not match the learner");
+  }
+  if (rollout.size() == 0) {
+    UpdateStats empty;
+    const LcfDist d = lcf();
+    empty.lcf_mean = d.mean;
+    empty.lcf_std = d.std;
+    return empty;
+  }
+  if (impl_->def.algorithm == Algorithm::Copo) return impl_->update_copo(rollout, iteration, progress);
+  return impl_->update_single_critic(rollout, iteration, progress);
+}
+
+void Learner::save(const std::string& path, const std::string& extra) const { impl_->save(path, extra); }
+std::string Learner::load(const std::string& path) { return impl_->load(path); }
+
+}  // namespace starling::learn

@@ -1,0 +1,90 @@
+// PPO loss terms against hand-computed values (through learn/probe.hpp, which runs the same
+// LibTorch functions the learner runs).
+#include "learn/probe.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace starling::learn {
+namespace {
+
+TEST(PpoLoss, ClippedSurrogateHandComputed) {
+  // ratios 1, 1.5, 0.5, 1.1 with advantages 1, 1, -1, -2 and clip 0.2:
+  //   min(1, 1) = 1;  min(1.5, 1.2) = 1.2;  min(-0.5, -0.8) = -0.8;  min(-2.2, -2.2) = -2.2
+  //   loss = -mean = -(1 + 1.2 - 0.8 - 2.2) / 4 = 0.2
+  const std::vector<float> logp_old{0.0f, 0.0f, 0.0f, 0.0f};
+  const std::vector<float> logp_new{0.0f, std::log(1.5f), std::log(0.5f), std::log(1.1f)};
+  const std::vector<float> adv{1.0f, 1.0f, -1.0f, -2.0f};
+  const auto s = probe::clipped_surrogate(logp_new, logp_old, adv, 0.2);
+  EXPECT_NEAR(s.loss, 0.2, 1e-6);
+  EXPECT_NEAR(s.clip_fraction, 0.5, 1e-9);  // |r - 1| > 0.2 for r = 1.5 and 0.5
+  // approx_kl = mean((r - 1) - log r) = (0 + 0.094535 + 0.193147 + 0.004690) / 4
+  const double kl = ((0.5 - std::log(1.5)) + (-0.5 - std::log(0.5)) + (0.1 - std::log(1.1))) / 4.0;
+  EXPECT_NEAR(s.approx_kl, kl, 1e-6);
+  EXPECT_NEAR(kl, 0.0730930, 1e-6);
+}
+
+TEST(PpoLoss, SurrogateAtRatioOneIsMinusTheMeanAdvantage) {
+  const std::vector<float> lp{0.3f, -1.0f, 2.0f};
+  const std::vector<float> adv{1.0f, 2.0f, 6.0f};
+  const auto s = probe::clipped_surrogate(lp, lp, adv, 0.2);
+  EXPECT_NEAR(s.loss, -3.0, 1e-6);
+  EXPECT_EQ(s.clip_fraction, 0.0);
+  EXPECT_NEAR(s.approx_kl, 0.0, 1e-9);
+}
+
+TEST(PpoLoss, ClippedValueLossHandComputed) {
+  // v_old = 0, vf_clip = 2:
+  //   v=1,   R=2:  (1-2)^2 = 1,   v_clip = 1:  1      -> 1
+  //   v=5,   R=0:  25,            v_clip = 2:  4      -> 25
+  //   v=-3,  R=-1: 4,             v_clip = -2: 1      -> 4
+  //   v=3.5, R=3:  0.25,          v_clip = 2:  1      -> 1   (the clipped term wins)
+  //   loss = 0.5 * (1 + 25 + 4 + 1) / 4 = 3.875
+  const std::vector<float> v{1.0f, 5.0f, -3.0f, 3.5f};
+  const std::vector<float> v_old{0.0f, 0.0f, 0.0f, 0.0f};
+  const std::vector<float> ret{2.0f, 0.0f, -1.0f, 3.0f};
+  EXPECT_NEAR(probe::clipped_value_loss(v, v_old, ret, 2.0), 3.875, 1e-6);
+  // Unclipped: 0.5 * (1 + 25 + 4 + 0.25) / 4
+  EXPECT_NEAR(probe::clipped_value_loss(v, v_old, ret, 0.0), 3.78125, 1e-6);
+}
+
+double mean_of(const std::vector<float>& x) {
+  return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+}
+double pop_std_of(const std::vector<float>& x) {
+  const double m = mean_of(x);
+  double s = 0.0;
+  for (float v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / static_cast<double>(x.size()));
+}
+
+TEST(PpoLoss, AdvantageNormalisation) {
+  const std::vector<float> adv{1.0f, 2.0f, 3.0f, 4.0f};
+  const auto z = probe::normalize_advantages(adv);
+  const double sd = std::sqrt(1.25);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(z[k], (adv[k] - 2.5) / sd, 1e-5);
+}
+
+TEST(PpoLoss, EachMinibatchIsNormalisedToMeanZeroStdOne) {
+  // 1300 skewed advantages in minibatches of 512 -> round(1300 / 512) = 3 minibatches of
+  // 434, 433, 433 samples; every one has mean 0 and std 1 on its own.
+  std::vector<float> adv(1300);
+  for (std::size_t k = 0; k < adv.size(); ++k) adv[k] = static_cast<float>(k * k % 97) * 0.37f + 5.0f;
+  const auto batches = probe::minibatch_advantages(adv, 512, 7);
+  ASSERT_EQ(batches.size(), 3u);
+  std::size_t total = 0;
+  for (const auto& mb : batches) {
+    EXPECT_GE(mb.size(), 433u);
+    EXPECT_LE(mb.size(), 434u);
+    EXPECT_NEAR(mean_of(mb), 0.0, 1e-5);
+    EXPECT_NEAR(pop_std_of(mb), 1.0, 1e-4);
+    total += mb.size();
+  }
+  EXPECT_EQ(total, adv.size());
+}
+
+}  // namespace
+}  // namespace starling::learn

@@ -1,0 +1,143 @@
+// The PPO update and the CoPO LCF meta-gradient on small constructed problems.
+#include "core/errors.hpp"
+#include "learn/learner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace starling::learn {
+namespace {
+
+// A one-state bandit: every transition is a one-step agent-episode that terminates, so its
+// advantage is r - V. Reward peaks at the action (0.5, -0.3).
+double bandit_reward(float a0, float a1) { return -(a0 - 0.5) * (a0 - 0.5) - (a1 + 0.3) * (a1 + 0.3); }
+
+void collect_bandit(Learner& learner, Rollout& ro, int n) {
+  const int pd = learner.policy_dim();
+  std::vector<float> obs(static_cast<std::size_t>(n * pd), 0.5f), a(static_cast<std::size_t>(n * 2)),
+      lp(static_cast<std::size_t>(n)), v(static_cast<std::size_t>(n));
+  learner.act(obs, n, a, lp);
+  learner.values(obs, n, v);
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const float r = static_cast<float>(bandit_reward(a[2 * k], a[2 * k + 1]));
+    ro.add(i, i, {obs.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)},
+           {obs.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)}, {a[2 * k], a[2 * k + 1]},
+           lp[k], {&v[k], 1}, {&r, 1});
+    ro.end(i, /*terminated=*/true, {});
+  }
+  const std::vector<double> g = learner.gammas();
+  ro.finish(g, learner.def().ppo.lambda);
+}
+
+TEST(Update, PpoMovesTheBanditPolicyTowardsTheBestAction) {
+  LearnerDef def;
+  def.obs_dim = 2;
+  def.ppo.hidden = 32;
+  def.ppo.lr = 3e-3;
+  def.seed = 5;
+  Learner learner(def);
+  const std::vector<float> obs{0.5f, 0.5f};
+  std::vector<float> mean(2);
+  learner.policy_mean(obs, 1, mean);
+  const double before = std::hypot(mean[0] - 0.5, mean[1] + 0.3);
+  UpdateStats stats;
+  for (int it = 0; it < 15; ++it) {
+    Rollout ro(learner.policy_dim(), learner.critic_dim(), learner.heads());
+    collect_bandit(learner, ro, 1024);
+    stats = learner.update(ro, it, 0.0);
+  }
+  learner.policy_mean(obs, 1, mean);
+  const double after = std::hypot(mean[0] - 0.5, mean[1] + 0.3);
+  EXPECT_LT(after, 0.5 * before) << "mean " << mean[0] << ", " << mean[1];
+  EXPECT_EQ(stats.minibatches, 5 * 2);  // 5 epochs x round(1024 / 512)
+  EXPECT_EQ(stats.samples, 1024u);
+  EXPECT_TRUE(std::isfinite(stats.policy_loss));
+  EXPECT_GT(stats.value_loss, 0.0);
+  EXPECT_GE(stats.approx_kl, 0.0);
+  EXPECT_GE(stats.clip_fraction, 0.0);
+  EXPECT_LE(stats.clip_fraction, 1.0);
+  EXPECT_GT(stats.explained_variance, -10.0);
+  EXPECT_LE(stats.policy_grad_norm, 1e6);
+  // entropy of 2 dims with log-std s: 2 * (s + 1.4189)
+  const auto ls = learner.log_std();
+  EXPECT_NEAR(stats.entropy, ls[0] + ls[1] + 2 * 1.418938533, 0.05);
+}
+
+TEST(Update, NonFiniteLossIsASimulationErrorNamingTheIteration) {
+  LearnerDef def;
+  def.obs_dim = 2;
+  def.ppo.hidden = 8;
+  Learner learner(def);
+  Rollout ro(learner.policy_dim(), learner.critic_dim(), learner.heads());
+  const std::vector<float> obs{0.1f, 0.2f};
+  const float v = 0.0f, r = std::nanf("");
+  for (int i = 0; i < 4; ++i) {
+    ro.add(i, i, obs, obs, {0.0f, 0.0f}, -1.0f, {&v, 1}, {&r, 1});
+    ro.end(i, true, {});
+  }
+  const std::vector<double> g = learner.gammas();
+  ro.finish(g, 0.95);
+  std::vector<float> before(2), after(2);
+  learner.policy_mean(obs, 1, before);
+  try {
+    learner.update(ro, 7, 0.0);
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("iteration 7"), std::string::npos) << e.what();
+  }
+  learner.policy_mean(obs, 1, after);
+  EXPECT_EQ(before, after);  // nothing was applied
+}
+
+// CoPO global coordination on a constructed case. All samples share one state; their actions lie
+// above the policy mean and the global advantage grows with the action, so the first-order effect
+// of a PPO step on J_global is positive for any advantage that also grows with the action. The
+// neighbourhood advantage is aligned with the global one and the own advantage opposed to it, so
+// raising the LCF (more weight on neighbours) raises J_global: the meta step must raise the LCF
+// mean. With the roles swapped it must lower it.
+double lcf_mean_after_meta_step(double nb_sign) {
+  LearnerDef def;
+  def.algorithm = Algorithm::Copo;
+  def.obs_dim = 3;
+  def.ppo.hidden = 16;
+  def.ppo.lr = 1e-8;  // leave the policy (almost) where it was: isolate the meta step
+  def.ppo.epochs = 1;
+  def.lcf.lr = 1e-2;
+  def.lcf.iters = 3;
+  def.seed = 9;
+  Learner learner(def);
+  const int n = 64;
+  Rollout ro(learner.policy_dim(), learner.critic_dim(), learner.heads());
+  const std::vector<float> obs{0.2f, 0.4f, 0.6f, 0.5f};  // last entry: (lcf + 1) / 2 for lcf 0
+  std::vector<float> mean(2);
+  learner.policy_mean(obs, 1, mean);
+  for (int i = 0; i < n; ++i) {
+    const float dev = 1.5f + 0.03f * static_cast<float>(i);  // in units of std (= 1)
+    const std::vector<float> a{mean[0] + dev, mean[1] + dev};
+    float lp = 0.0f;
+    learner.log_prob(obs, a, 1, {&lp, 1});
+    const float g = static_cast<float>(i);
+    const std::vector<float> values{0.0f, 0.0f, 0.0f};
+    const std::vector<float> rewards{static_cast<float>(-nb_sign) * (g + 10.0f), static_cast<float>(nb_sign) * (g + 10.0f), g};
+    ro.add(i, i, obs, obs, {a[0], a[1]}, lp, values, rewards, 0.0f);
+    ro.end(i, true, {});
+  }
+  const std::vector<double> gm = learner.gammas();
+  ro.finish(gm, 0.95);
+  const UpdateStats s = learner.update(ro, 0, 0.0);
+  EXPECT_GT(s.lcf_grad_value, 0.0);
+  EXPECT_NEAR(s.lcf_mean, learner.lcf().mean, 1e-9);
+  return learner.lcf().mean;
+}
+
+TEST(Update, LcfMetaGradientMovesTheMeanTowardsTheGlobalObjective) {
+  EXPECT_GT(lcf_mean_after_meta_step(+1.0), 0.01);
+  EXPECT_LT(lcf_mean_after_meta_step(-1.0), -0.01);
+}
+
+}  // namespace
+}  // namespace starling::learn
