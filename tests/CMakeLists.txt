@@ -27,8 +27,19 @@ starling_test_layer(scenario starling_scenario)
 starling_test_layer(env starling_env)
 starling_test_layer(drivers starling_drivers)
 starling_test_layer(attack starling_attack)
+starling_test_layer(seam starling_seam starling_drivers)
 starling_test_layer(store starling_store)
+# The store tests read the database back with raw SQL.
+if(TARGET test_store)
+  target_link_libraries(test_store PRIVATE SQLite::SQLite3)
+endif()
 starling_test_layer(cli starling_core)
 if(STARLING_WITH_TORCH)
   starling_test_layer(learn starling_learn)
 endif()
+
+# Committed scenario nets must equal a fresh netconvert build of their plain-XML sources.
+foreach(s intersection roundabout bottleneck grid)
+  add_test(NAME scenario_net_rebuild_${s}
+    COMMAND ${STARLING_SOURCE_DIR}/tools/check_net_rebuild.sh ${STARLING_SOURCE_DIR}/sumo_scenarios/${s})
+endforeach()
