@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "learn/nets.hpp"
+#include "learn/trainer.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
 
@@ -540,3 +541,9 @@ void Learner::save(const std::string& path, const std::string& extra) const { im
 std::string Learner::load(const std::string& path) { return impl_->load(path); }
 
 }  // namespace starling::learn
+
+namespace starling {
+
+std::string torch_version() { return TORCH_VERSION; }
+
+}  // namespace starling

@@ -1,0 +1,395 @@
+// learn: the training loop (no LibTorch here: the learner hides it).
+#include "learn/trainer.hpp"
+
+#include "core/errors.hpp"
+#include "env/environment.hpp"
+#include "learn/ppo_math.hpp"
+#include "learn/rollout.hpp"
+#include "seam/attacked_env.hpp"
+#include "store/run_store.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <vector>
+
+namespace starling {
+
+using learn::Algorithm;
+
+void TrainDef::validate() const {
+  auto fail = [](const std::string& what) { throw InputError("train: " + what); };
+  if (total_env_steps < 1) fail("total env steps must be >= 1");
+  if (env_steps_per_iteration < 1) fail("env steps per iteration must be >= 1");
+  if (!(neighbour_radius_m > 0)) fail("neighbour radius must be > 0");
+  if (torch_threads < 0) fail("torch threads must be >= 0");
+  if (checkpoint_every < 0) fail("checkpoint interval must be >= 0");
+  ppo.validate();
+  lcf.validate();
+}
+
+learn::LearnerDef TrainDef::learner_def(int obs_dim) const {
+  learn::LearnerDef d;
+  d.algorithm = algorithm;
+  d.obs_dim = obs_dim;
+  d.ppo = ppo;
+  d.lcf = lcf;
+  d.seed = seed;
+  d.torch_threads = torch_threads;
+  return d;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+bool uses_neighbourhoods(Algorithm a) { return a != Algorithm::Ippo; }
+
+// Outcomes and returns of the agent-episodes that ended in one iteration.
+struct Tally {
+  int n = 0, success = 0, crash = 0, out = 0, timeout = 0;
+  double return_sum = 0;
+  void add(const AgentEpisodeRecord& r) {
+    ++n;
+    return_sum += r.episode_return;
+    switch (r.outcome) {
+      case EpisodeOutcome::Success: ++success; break;
+      case EpisodeOutcome::Crash: ++crash; break;
+      case EpisodeOutcome::Out: ++out; break;
+      case EpisodeOutcome::Timeout: ++timeout; break;
+    }
+  }
+  double rate(int k) const { return n > 0 ? static_cast<double>(k) / n : 0.0; }
+};
+
+}  // namespace
+
+struct Trainer::Impl {
+  AttackedEnv& seam;
+  Environment& env;
+  TrainDef def;
+  RunStore* store;
+  learn::Learner learner;
+  learn::Rollout rollout;
+  TrainProgress prog;
+  int total_iterations = 0;
+  std::mt19937_64 lcf_rng;
+  bool need_reset = true;
+
+  // Per row and scratch, sized once for the env's capacity.
+  int cap = 0, d = 0, pd = 0, cd = 0, heads = 1;
+  StepBatch batch;
+  std::vector<float> row_lcf;
+  std::vector<std::uint8_t> acted;
+  std::vector<std::int64_t> acted_id;
+  std::vector<float> norm_obs, policy_obs, critic_obs, values, next_norm, next_policy, next_critic, next_values;
+  std::vector<float> sample, logp, logp_recorded, stored, executed, rewards;
+  std::vector<float> r_local, r_nb;
+  std::vector<Action> proposed, recorded;
+
+  // This iteration's records, written only once the update succeeded.
+  std::vector<AgentEpisodeRecord> ended;
+  std::vector<AttackStepRecord> attacks;
+  double sim_s = 0, inference_s = 0;
+  std::int64_t iter_agent_steps = 0;
+
+  Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
+      : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
+        rollout(learner.policy_dim(), learner.critic_dim(), learner.heads()),
+        lcf_rng(t.seed ^ 0x9e3779b97f4a7c15ULL) {
+    if (uses_neighbourhoods(def.algorithm) && std::abs(def.neighbour_radius_m - env.def().neighbour_radius_m) > 1e-9) {
+      throw InputError("train: " + std::string(learn::to_string(def.algorithm)) + " uses a neighbourhood radius of " +
+                       std::to_string(def.neighbour_radius_m) + " m but the environment computes neighbourhoods at " +
+                       std::to_string(env.def().neighbour_radius_m) + " m; set the environment's neighbour radius to match");
+    }
+    total_iterations = static_cast<int>((def.total_env_steps + def.env_steps_per_iteration - 1) / def.env_steps_per_iteration);
+    cap = env.capacity();
+    d = env.obs_dim();
+    pd = learner.policy_dim();
+    cd = learner.critic_dim();
+    heads = learner.heads();
+    const auto c = static_cast<std::size_t>(cap);
+    row_lcf.assign(c, 0.0f);
+    norm_obs.resize(c * static_cast<std::size_t>(d));
+    next_norm.resize(norm_obs.size());
+    policy_obs.resize(c * static_cast<std::size_t>(pd));
+    next_policy.resize(policy_obs.size());
+    critic_obs.resize(c * static_cast<std::size_t>(cd));
+    next_critic.resize(critic_obs.size());
+    values.resize(c * static_cast<std::size_t>(heads));
+    next_values.resize(values.size());
+    sample.resize(c * 2);
+    stored.resize(c * 2);
+    executed.resize(c * 2);
+    logp.resize(c);
+    logp_recorded.resize(c);
+    rewards.resize(c * static_cast<std::size_t>(heads));
+    r_local.resize(c);
+    r_nb.resize(c);
+    proposed.resize(c);
+    recorded.resize(c);
+    if (!def.resume_path.empty()) load(def.resume_path);
+  }
+
+  float draw_lcf() {
+    if (def.algorithm != Algorithm::Copo) return 0.0f;
+    const learn::LcfDist dist = learner.lcf();
+    std::normal_distribution<double> normal(0.0, 1.0);
+    return static_cast<float>(std::clamp(dist.mean + dist.std * normal(lcf_rng), -1.0, 1.0));
+  }
+
+  void assign_lcf_to_spawned() {
+    for (int r = 0; r < cap; ++r) {
+      if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = draw_lcf();
+    }
+  }
+
+  // [normalised obs, (lcf + 1) / 2 for copo] of every row.
+  void build_policy_obs(const std::vector<float>& norm, std::vector<float>& out) const {
+    for (int r = 0; r < cap; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      std::copy_n(norm.data() + k * static_cast<std::size_t>(d), d, out.data() + k * static_cast<std::size_t>(pd));
+      if (pd > d) out[k * static_cast<std::size_t>(pd) + static_cast<std::size_t>(d)] = (row_lcf[k] + 1.0f) / 2.0f;
+    }
+  }
+
+  // The critic input of every row: the policy obs, or the MFPO input over this step's neighbourhoods.
+  const std::vector<float>& build_critic_obs(const std::vector<float>& norm, const std::vector<float>& pol,
+                                             std::vector<float>& out) const {
+    if (def.algorithm != Algorithm::Mfpo) return pol;
+    learn::mfpo_critic_input(norm, d, executed, acted, batch.neighbour_offsets, batch.neighbour_rows, out);
+    return out;
+  }
+
+  // One env step of collection. `cut` = the last step of the iteration.
+  void collect_step(int iteration, bool cut) {
+    if (need_reset) {
+      seam.reset(prog.env_episode, batch);
+      need_reset = false;
+      assign_lcf_to_spawned();
+    }
+    // 1. Observe and act, one batch over all rows.
+    acted = batch.alive;
+    acted_id = batch.agent_id;
+    auto t = Clock::now();
+    learner.update_normaliser(batch.obs, cap, acted);
+    learner.normalise(batch.obs, cap, norm_obs);
+    build_policy_obs(norm_obs, policy_obs);
+    learner.act(policy_obs, cap, sample, logp);
+    for (int r = 0; r < cap; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      if (!acted[k]) {
+        proposed[k] = Action{};
+        continue;
+      }
+      if (!std::isfinite(sample[2 * k]) || !std::isfinite(sample[2 * k + 1])) {
+        throw SimulationError("non-finite action in training iteration " + std::to_string(iteration));
+      }
+      proposed[k] = Action{std::clamp(static_cast<double>(sample[2 * k]), -1.0, 1.0),
+                           std::clamp(static_cast<double>(sample[2 * k + 1]), -1.0, 1.0)};
+    }
+    inference_s += seconds_since(t);
+
+    // 2. The seam: the attacker may replace targets' actions; the env executes.
+    t = Clock::now();
+    seam.step(proposed, batch, recorded);
+    sim_s += seconds_since(t);
+    t = Clock::now();
+
+    // 3. What each transition records: the unclipped sample and its log-prob when the agent's
+    //    own action was executed; otherwise the recorded (attacker's) action, re-scored.
+    bool any_replaced = false;
+    const auto exec = seam.executed();
+    for (int r = 0; r < cap; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      executed[2 * k] = static_cast<float>(exec[k].steering);
+      executed[2 * k + 1] = static_cast<float>(exec[k].acceleration);
+      if (acted[k] && !(recorded[k] == proposed[k])) {
+        stored[2 * k] = static_cast<float>(recorded[k].steering);
+        stored[2 * k + 1] = static_cast<float>(recorded[k].acceleration);
+        any_replaced = true;
+      } else {
+        stored[2 * k] = sample[2 * k];
+        stored[2 * k + 1] = sample[2 * k + 1];
+      }
+    }
+    if (any_replaced) learner.log_prob(policy_obs, stored, cap, logp_recorded);
+
+    // 4. Rewards per head.
+    const auto& off = batch.neighbour_offsets;
+    const auto& nbr = batch.neighbour_rows;
+    float global = 0.0f;
+    if (def.algorithm == Algorithm::IppoLocal) learn::local_mean_rewards(batch.reward, acted, off, nbr, r_local);
+    if (def.algorithm == Algorithm::Copo) {
+      learn::neighbour_mean_rewards(batch.reward, acted, off, nbr, r_nb);
+      global = learn::global_mean_reward(batch.reward, acted);
+    }
+    for (int r = 0; r < cap; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      float* rw = rewards.data() + k * static_cast<std::size_t>(heads);
+      rw[0] = def.algorithm == Algorithm::IppoLocal ? r_local[k] : batch.reward[k];
+      if (heads == 3) {
+        rw[1] = r_nb[k];
+        rw[2] = global;
+      }
+    }
+
+    // 5. Values of the states acted in, and the transitions.
+    const std::vector<float>& critic = build_critic_obs(norm_obs, policy_obs, critic_obs);
+    learner.values(critic, cap, values);
+    const auto h = static_cast<std::size_t>(heads);
+    for (int r = 0; r < cap; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      if (!acted[k]) continue;
+      const bool replaced = !(recorded[k] == proposed[k]);
+      rollout.add(r, acted_id[k], {policy_obs.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)},
+                  {critic.data() + k * static_cast<std::size_t>(cd), static_cast<std::size_t>(cd)},
+                  {stored[2 * k], stored[2 * k + 1]}, replaced ? logp_recorded[k] : logp[k],
+                  {values.data() + k * h, h}, {rewards.data() + k * h, h}, row_lcf[k]);
+      ++iter_agent_steps;
+    }
+
+    // 6. Trajectory ends: termination (no bootstrap), truncation and the rollout cut (V(next obs)).
+    const bool episode_over = env.episode_done();
+    bool need_next = cut || episode_over;
+    for (int r = 0; r < cap && !need_next; ++r) need_next = acted[static_cast<std::size_t>(r)] && batch.truncated[static_cast<std::size_t>(r)];
+    if (need_next) {
+      learner.normalise(batch.obs, cap, next_norm);
+      build_policy_obs(next_norm, next_policy);
+      learner.values(build_critic_obs(next_norm, next_policy, next_critic), cap, next_values);
+    }
+    for (int r = 0; r < cap; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      if (!acted[k]) continue;
+      const std::span<const float> boot{next_values.data() + k * h, h};
+      if (batch.terminated[k]) {
+        rollout.end(r, true, {});
+      } else if (batch.truncated[k] || !batch.alive[k] || cut || episode_over) {
+        rollout.end(r, false, boot);
+      }
+    }
+    inference_s += seconds_since(t);
+
+    // 7. Records, new agents' LCFs, episode boundary.
+    for (AgentEpisodeRecord rec : seam.finished()) {
+      rec.iteration = iteration;
+      ended.push_back(rec);
+    }
+    attacks.insert(attacks.end(), seam.attack_log().begin(), seam.attack_log().end());
+    assign_lcf_to_spawned();
+    if (episode_over) {
+      need_reset = true;
+      ++prog.env_episode;
+    }
+  }
+
+  IterationRecord run_iteration() {
+    if (prog.iteration >= total_iterations) throw SimulationError("Trainer: the run is already complete");
+    const int iteration = prog.iteration + 1;
+    const auto t0 = Clock::now();
+    rollout.clear();
+    ended.clear();
+    attacks.clear();
+    sim_s = inference_s = 0;
+    iter_agent_steps = 0;
+    for (int s = 0; s < def.env_steps_per_iteration; ++s) collect_step(iteration, s + 1 == def.env_steps_per_iteration);
+    auto t = Clock::now();
+    rollout.finish(learner.gammas(), def.ppo.lambda);
+    const double progress = static_cast<double>(prog.iteration) / std::max(1, total_iterations);
+    const learn::UpdateStats u = learner.update(rollout, iteration, progress);
+    const double update_s = seconds_since(t);
+
+    Tally tally;
+    for (const auto& rec : ended) tally.add(rec);
+    IterationRecord it;
+    it.iteration = iteration;
+    it.env_steps = prog.env_steps + def.env_steps_per_iteration;
+    it.agent_steps = prog.agent_steps + iter_agent_steps;
+    it.agent_episodes = tally.n;
+    it.success_rate = tally.rate(tally.success);
+    it.crash_rate = tally.rate(tally.crash);
+    it.out_rate = tally.rate(tally.out);
+    it.timeout_rate = tally.rate(tally.timeout);
+    it.mean_return = tally.n > 0 ? tally.return_sum / tally.n : 0.0;
+    it.policy_loss = u.policy_loss;
+    it.value_loss = u.value_loss;
+    it.entropy = u.entropy;
+    it.approx_kl = u.approx_kl;
+    it.clip_fraction = u.clip_fraction;
+    it.explained_variance = u.explained_variance;
+    it.lcf_mean = u.lcf_mean;
+    it.lcf_std = u.lcf_std;
+    const double total_s = seconds_since(t0);
+    it.agent_steps_per_s = total_s > 0 ? static_cast<double>(iter_agent_steps) / total_s : 0.0;
+    it.sim_s = sim_s;
+    it.inference_s = inference_s;
+    it.update_s = update_s;
+    for (double x : {it.success_rate, it.mean_return, it.policy_loss, it.value_loss, it.entropy, it.approx_kl,
+                     it.clip_fraction, it.explained_variance, it.lcf_mean, it.lcf_std}) {
+      if (!std::isfinite(x)) throw SimulationError("non-finite statistic in training iteration " + std::to_string(iteration));
+    }
+
+    if (store) {
+      for (const auto& rec : ended) store->add(rec);
+      for (const auto& rec : attacks) store->add(rec);
+      store->add(it);
+      store->flush();
+    }
+    prog.iteration = iteration;
+    prog.env_steps = it.env_steps;
+    prog.agent_steps = it.agent_steps;
+    if (!def.checkpoint_path.empty()) {
+      const bool due = def.checkpoint_every > 0 && iteration % def.checkpoint_every == 0;
+      if (due || prog.iteration >= total_iterations) save(def.checkpoint_path);
+    }
+    return it;
+  }
+
+  // The trainer's part of a checkpoint: progress and the LCF draw RNG. An env episode cannot be
+  // checkpointed, so a resumed run starts the next env episode.
+  std::string state_text() const {
+    std::ostringstream s;
+    s << "starling-trainer-1\n"
+      << prog.iteration << ' ' << prog.env_steps << ' ' << prog.agent_steps << ' '
+      << (need_reset ? prog.env_episode : prog.env_episode + 1) << '\n'
+      << lcf_rng << '\n';
+    return s.str();
+  }
+
+  void save(const std::string& path) const { learner.save(path, state_text()); }
+
+  void load(const std::string& path) {
+    const std::string text = learner.load(path);
+    std::istringstream s(text);
+    std::string magic;
+    s >> magic >> prog.iteration >> prog.env_steps >> prog.agent_steps >> prog.env_episode >> lcf_rng;
+    if (magic != "starling-trainer-1" || !s) throw InputError("checkpoint " + path + " holds no readable trainer state");
+    need_reset = true;
+  }
+};
+
+Trainer::Trainer(AttackedEnv& env, const TrainDef& def, RunStore* store)
+    : impl_(std::make_unique<Impl>(env, def, store)) {}
+Trainer::~Trainer() = default;
+
+const TrainDef& Trainer::def() const { return impl_->def; }
+int Trainer::total_iterations() const { return impl_->total_iterations; }
+bool Trainer::done() const { return impl_->prog.iteration >= impl_->total_iterations; }
+const TrainProgress& Trainer::progress() const { return impl_->prog; }
+IterationRecord Trainer::run_iteration() { return impl_->run_iteration(); }
+
+void Trainer::run(const std::function<void(const IterationRecord&)>& on_iteration) {
+  while (!done()) {
+    const IterationRecord it = run_iteration();
+    if (on_iteration) on_iteration(it);
+  }
+}
+
+void Trainer::save_checkpoint(const std::string& path) const { impl_->save(path); }
+const learn::Learner& Trainer::learner() const { return impl_->learner; }
+learn::LcfDist Trainer::lcf() const { return impl_->learner.lcf(); }
+
+}  // namespace starling

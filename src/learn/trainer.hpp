@@ -1,0 +1,87 @@
+// learn: the training loop, as a plain C++ facade that includes no LibTorch header, so the CLI
+// can drive training without compiling LibTorch. One shared policy drives every agent of an
+// AttackedEnv (the seam: propose -> attacker -> execute). Each iteration collects
+// env_steps_per_iteration env steps (all agents' samples), updates the learner (PPO; CoPO adds
+// the LCF meta step), writes the IterationRecord and the iteration's AgentEpisodeRecords and
+// AttackStepRecords to the RunStore (flushed once per iteration), and checkpoints when due.
+// docs/learning.md documents every setting and the collection rules.
+#pragma once
+
+#include "core/records.hpp"
+#include "learn/learner.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace starling {
+
+class AttackedEnv;
+class RunStore;
+
+struct TrainDef {
+  learn::Algorithm algorithm = learn::Algorithm::Ippo;  // ippo, ippo-local, mfpo, copo
+  std::int64_t total_env_steps = 1'000'000;  // budget; the run has ceil(total / per-iteration) iterations
+  int env_steps_per_iteration = 1024;       // env steps (each carries every live agent's sample)
+  learn::PpoDef ppo;                        // PPO hyperparameters (learn/learner.hpp)
+  learn::LcfDef lcf;                        // CoPO LCF settings (learn/learner.hpp)
+  // Neighbourhood radius of ippo-local, mfpo and copo. The environment computes the
+  // neighbourhoods (StepBatch CSR) at EnvDef::neighbour_radius_m, so this must equal it; the
+  // Trainer checks. The study's value is 10 m; CoPO's own scripts use 40 m for the LCF reward.
+  double neighbour_radius_m = 10.0;
+  std::uint64_t seed = 0;                   // learner seed (nets, sampling, shuffles) and LCF draws
+  int torch_threads = 1;                    // LibTorch intra-op threads; 0 = LibTorch's default
+  std::string checkpoint_path;              // "" = no checkpoints
+  int checkpoint_every = 10;                // iterations between checkpoints (0 = only at the end)
+  std::string resume_path;                  // "" = start fresh; else a checkpoint to continue from
+  void validate() const;                    // InputError
+
+  learn::LearnerDef learner_def(int obs_dim) const;
+};
+
+// Where the run stands; saved in checkpoints.
+struct TrainProgress {
+  int iteration = 0;              // iterations completed
+  std::int64_t env_steps = 0;     // cumulative
+  std::int64_t agent_steps = 0;   // cumulative
+  int env_episode = 0;            // the env episode being played (or next to start)
+};
+
+class Trainer {
+ public:
+  // env and store (may be null: no records written) must outlive the Trainer. The caller owns
+  // the run row (RunStore::begin_run / end_run). Loads def.resume_path when set (InputError if
+  // it is of another algorithm or observation size, or unreadable).
+  Trainer(AttackedEnv& env, const TrainDef& def, RunStore* store = nullptr);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  const TrainDef& def() const;
+  int total_iterations() const;
+  bool done() const;
+  const TrainProgress& progress() const;
+
+  // Runs one iteration: collect, update, record, checkpoint if due (and after the last one).
+  // Throws SimulationError naming the iteration on a non-finite action, loss or statistic; the
+  // iteration's records are then not written.
+  IterationRecord run_iteration();
+  // Runs iterations until done(), calling on_iteration after each.
+  void run(const std::function<void(const IterationRecord&)>& on_iteration = {});
+
+  // Writes a checkpoint now (atomically: temp file then rename).
+  void save_checkpoint(const std::string& path) const;
+
+  const learn::Learner& learner() const;
+  learn::LcfDist lcf() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The LibTorch version this build links, for RunInfo::torch_version.
+std::string torch_version();
+
+}  // namespace starling

@@ -1,0 +1,141 @@
+// The trainer end to end on a real scenario (SUMO): every algorithm collects and updates through
+// the attacked seam, records go to the run store, checkpoints resume, mismatches are rejected.
+// One SUMO world for the whole test (libsumo holds one simulation per process).
+#include "attack/attacker.hpp"
+#include "core/errors.hpp"
+#include "learn/trainer.hpp"
+#include "seam/attacked_env.hpp"
+#include "store/run_store.hpp"
+#include "support/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+namespace starling {
+namespace {
+
+std::string temp_file(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("starling_trainer_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+TrainDef small_def(learn::Algorithm algorithm, std::int64_t total_env_steps) {
+  TrainDef def;
+  def.algorithm = algorithm;
+  def.total_env_steps = total_env_steps;
+  def.env_steps_per_iteration = 40;
+  def.ppo.hidden = 32;
+  def.ppo.minibatch = 128;
+  def.ppo.epochs = 2;
+  def.seed = 4;
+  return def;
+}
+
+void expect_sane(const IterationRecord& it) {
+  for (double x : {it.policy_loss, it.value_loss, it.entropy, it.approx_kl, it.clip_fraction, it.explained_variance,
+                   it.agent_steps_per_s, it.sim_s, it.inference_s, it.update_s}) {
+    EXPECT_TRUE(std::isfinite(x));
+  }
+  EXPECT_GE(it.approx_kl, -1e-6);
+  EXPECT_GE(it.clip_fraction, 0.0);
+  EXPECT_GT(it.value_loss, 0.0);
+  EXPECT_GT(it.agent_steps_per_s, 0.0);
+}
+
+TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
+  EnvDef env_def;
+  env_def.agents = 8;
+  env_def.seed = 3;
+  testing::TestWorld w("intersection", env_def);
+  AttackDef attack;
+  attack.action = AttackAction::Random;
+  attack.threshold = 0;  // trigger whenever the target has a neighbour: exercises re-scored actions
+  attack.target_index = 0;
+  Attacker attacker(attack, 8);
+  AttackedEnv seam(*w.env, &attacker);
+
+  const std::string db = temp_file("train.sqlite");
+  const std::string ckpt = temp_file("ippo_local.ckpt");
+  RunStore store(db);
+  RunInfo info;
+  info.command = "train";
+  info.scenario = "intersection";
+  info.torch_version = torch_version();
+  store.begin_run(info);
+  EXPECT_EQ(torch_version().rfind("1.", 0), 0u);
+
+  // ippo-local: two iterations, checkpoint at the end.
+  {
+    TrainDef def = small_def(learn::Algorithm::IppoLocal, 80);
+    def.checkpoint_path = ckpt;
+    def.checkpoint_every = 0;
+    Trainer trainer(seam, def, &store);
+    EXPECT_EQ(trainer.total_iterations(), 2);
+    int seen = 0;
+    trainer.run([&](const IterationRecord& it) {
+      ++seen;
+      EXPECT_EQ(it.iteration, seen);
+      EXPECT_EQ(it.env_steps, 40 * seen);
+      EXPECT_GE(it.agent_steps, 8 * 40 * seen);  // 8 agents kept alive until the horizon
+      expect_sane(it);
+      EXPECT_EQ(it.lcf_mean, 0.0);
+    });
+    EXPECT_TRUE(trainer.done());
+    EXPECT_EQ(seen, 2);
+    EXPECT_TRUE(std::filesystem::exists(ckpt));
+    EXPECT_FALSE(std::filesystem::exists(ckpt + ".tmp"));
+  }
+  // Resume it with a larger budget: continues at iteration 3 from 80 env steps.
+  {
+    TrainDef def = small_def(learn::Algorithm::IppoLocal, 120);
+    def.resume_path = ckpt;
+    Trainer trainer(seam, def, &store);
+    EXPECT_EQ(trainer.progress().iteration, 2);
+    EXPECT_EQ(trainer.progress().env_steps, 80);
+    const IterationRecord it = trainer.run_iteration();
+    EXPECT_EQ(it.iteration, 3);
+    EXPECT_EQ(it.env_steps, 120);
+    EXPECT_TRUE(trainer.done());
+    EXPECT_THROW(trainer.run_iteration(), SimulationError);
+  }
+  // A checkpoint of another algorithm is rejected.
+  {
+    TrainDef def = small_def(learn::Algorithm::Copo, 40);
+    def.resume_path = ckpt;
+    EXPECT_THROW(Trainer(seam, def, &store), InputError);
+  }
+  // A neighbourhood radius other than the environment's is rejected.
+  {
+    TrainDef def = small_def(learn::Algorithm::Copo, 40);
+    def.neighbour_radius_m = 40.0;
+    EXPECT_THROW(Trainer(seam, def, &store), InputError);
+  }
+  // copo: the LCF distribution is reported and moved by the meta step.
+  {
+    TrainDef def = small_def(learn::Algorithm::Copo, 40);
+    def.lcf.lr = 1e-2;
+    store.end_run(RunStatus::Completed);
+    store.begin_run(info);  // iteration numbers are unique per run
+    Trainer trainer(seam, def, &store);
+    const IterationRecord it = trainer.run_iteration();
+    expect_sane(it);
+    EXPECT_GT(it.lcf_std, 0.0);
+    EXPECT_NE(it.lcf_mean, 0.0);
+    EXPECT_LT(std::abs(it.lcf_mean), 1.0);
+  }
+  // mfpo and ippo: one iteration each.
+  for (learn::Algorithm a : {learn::Algorithm::Mfpo, learn::Algorithm::Ippo}) {
+    store.end_run(RunStatus::Completed);
+    store.begin_run(info);
+    Trainer trainer(seam, small_def(a, 40), &store);
+    expect_sane(trainer.run_iteration());
+  }
+  store.end_run(RunStatus::Completed);
+}
+
+}  // namespace
+}  // namespace starling
