@@ -6,6 +6,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -210,6 +211,20 @@ std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uin
 std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_std, std::uint64_t seed) {
   torch::Generator gen = make_gen(seed);
   return out_vec(GaussianPolicy(in, hidden, 2, init_log_std, gen)->log_std);
+}
+
+double matmul_seconds(int rows, int inner, int cols, int reps, int threads) {
+  if (threads > 0) torch::set_num_threads(threads);
+  torch::NoGradGuard no_grad;
+  torch::Generator gen = make_gen(1);
+  const torch::Tensor a = torch::randn({rows, inner}, gen, torch::kFloat32);
+  const torch::Tensor b = torch::randn({inner, cols}, gen, torch::kFloat32);
+  torch::Tensor c = torch::mm(a, b);  // warm-up
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < reps; ++k) c = torch::mm(a, b);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!std::isfinite(c.sum().item<double>())) throw SimulationError("matmul baseline produced non-finite values");
+  return s;
 }
 
 }  // namespace probe
