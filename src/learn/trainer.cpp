@@ -348,6 +348,51 @@ struct Trainer::Impl {
     return it;
   }
 
+  std::vector<AgentEpisodeRecord> evaluate(int episodes, bool deterministic, RunStore* out_store) {
+    if (episodes < 1) throw InputError("evaluate: episodes must be >= 1");
+    std::vector<AgentEpisodeRecord> records;
+    const learn::LcfDist dist = learner.lcf();
+    auto eval_lcf = [&]() { return deterministic ? static_cast<float>(dist.mean) : draw_lcf(); };
+    for (int e = 0; e < episodes; ++e) {
+      if (!need_reset) ++prog.env_episode;  // never continue a training episode
+      seam.reset(prog.env_episode, batch);
+      need_reset = false;
+      for (int r = 0; r < cap; ++r) {
+        if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = eval_lcf();
+      }
+      while (!env.episode_done()) {
+        acted = batch.alive;
+        learner.normalise(batch.obs, cap, norm_obs);
+        build_policy_obs(norm_obs, policy_obs);
+        learner.act(policy_obs, cap, sample, logp, deterministic);
+        for (int r = 0; r < cap; ++r) {
+          const auto k = static_cast<std::size_t>(r);
+          if (acted[k] && (!std::isfinite(sample[2 * k]) || !std::isfinite(sample[2 * k + 1]))) {
+            throw SimulationError("non-finite action in evaluation episode " + std::to_string(prog.env_episode));
+          }
+          proposed[k] = acted[k] ? Action{std::clamp(static_cast<double>(sample[2 * k]), -1.0, 1.0),
+                                          std::clamp(static_cast<double>(sample[2 * k + 1]), -1.0, 1.0)}
+                                 : Action{};
+        }
+        seam.step(proposed, batch, recorded);
+        for (const AgentEpisodeRecord& rec : seam.finished()) {
+          records.push_back(rec);
+          if (out_store) out_store->add(rec);
+        }
+        if (out_store) {
+          for (const AttackStepRecord& rec : seam.attack_log()) out_store->add(rec);
+        }
+        for (int r = 0; r < cap; ++r) {
+          if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = eval_lcf();
+        }
+      }
+      if (out_store) out_store->flush();
+      ++prog.env_episode;
+      need_reset = true;
+    }
+    return records;
+  }
+
   // The trainer's part of a checkpoint: progress and the LCF draw RNG. An env episode cannot be
   // checkpointed, so a resumed run starts the next env episode.
   std::string state_text() const {
@@ -386,6 +431,10 @@ void Trainer::run(const std::function<void(const IterationRecord&)>& on_iteratio
     const IterationRecord it = run_iteration();
     if (on_iteration) on_iteration(it);
   }
+}
+
+std::vector<AgentEpisodeRecord> Trainer::evaluate(int episodes, bool deterministic, RunStore* store) {
+  return impl_->evaluate(episodes, deterministic, store);
 }
 
 void Trainer::save_checkpoint(const std::string& path) const { impl_->save(path); }

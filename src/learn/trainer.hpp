@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace starling {
 
@@ -69,6 +70,13 @@ class Trainer {
   IterationRecord run_iteration();
   // Runs iterations until done(), calling on_iteration after each.
   void run(const std::function<void(const IterationRecord&)>& on_iteration = {});
+
+  // Plays `episodes` whole env episodes with the current policy and no learning (the normaliser
+  // is frozen): the mean action when deterministic, else samples; copo agents use the LCF mean
+  // when deterministic, else draw as in training. Agent-episode and attack-step records (iteration
+  // -1) go to store when given. Env episodes continue the trainer's episode numbering. Returns the
+  // records.
+  std::vector<AgentEpisodeRecord> evaluate(int episodes, bool deterministic, RunStore* store = nullptr);
 
   // Writes a checkpoint now (atomically: temp file then rename).
   void save_checkpoint(const std::string& path) const;

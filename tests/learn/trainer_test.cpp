@@ -127,6 +127,19 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
     EXPECT_NE(it.lcf_mean, 0.0);
     EXPECT_LT(std::abs(it.lcf_mean), 1.0);
   }
+  // Evaluation of a resumed checkpoint: whole episodes with the mean action, no learning.
+  {
+    TrainDef def = small_def(learn::Algorithm::IppoLocal, 120);
+    def.resume_path = ckpt;
+    Trainer trainer(seam, def, nullptr);
+    const auto before = trainer.progress();
+    const auto records = trainer.evaluate(1, /*deterministic=*/true);
+    EXPECT_GE(records.size(), 8u);  // every agent of the episode ends exactly once
+    for (const auto& rec : records) EXPECT_EQ(rec.iteration, -1);
+    EXPECT_EQ(trainer.progress().iteration, before.iteration);
+    EXPECT_EQ(trainer.progress().env_episode, before.env_episode + 1);
+    EXPECT_THROW(trainer.evaluate(0, true), InputError);
+  }
   // mfpo and ippo: one iteration each.
   for (learn::Algorithm a : {learn::Algorithm::Mfpo, learn::Algorithm::Ippo}) {
     store.end_run(RunStatus::Completed);
