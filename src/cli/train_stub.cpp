@@ -5,7 +5,7 @@
 
 namespace starling::cli {
 
-#ifndef STARLING_WITH_LEARN
+#ifndef STARLING_WITH_TORCH
 int train_command(const std::vector<std::string>&) {
   std::cerr << "starling train: error: this build has no learning layer\n";
   return 2;

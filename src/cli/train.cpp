@@ -1,0 +1,183 @@
+// cli: `starling train` (victim training with the attacker in the loop) and `starling eval`
+// (a trained checkpoint's outcomes, with or without an attacker). Built with the learning layer.
+#ifdef STARLING_WITH_TORCH
+#include "cli/attack_options.hpp"
+#include "cli/commands.hpp"
+#include "cli/summary.hpp"
+#include "cli/world.hpp"
+#include "core/errors.hpp"
+#include "learn/trainer.hpp"
+#include "seam/attacked_env.hpp"
+#include "store/run_store.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace starling::cli {
+namespace {
+
+void check_db_dir(const std::string& db_path) {
+  if (db_path.empty()) throw InputError("--db must name a file");
+  const auto dir = std::filesystem::path(db_path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir)) {
+    throw InputError("--db directory '" + dir.string() + "' does not exist; create it or pick another path");
+  }
+}
+
+}  // namespace
+
+int train_command(const std::vector<std::string>& args) {
+  return guarded("train", [&]() -> int {
+    EnvDef env_def;
+    TrainDef train;
+    std::string scenario_dir, algo = "ippo", db_path, checkpoint_dir;
+    std::vector<std::string> sumo_options;
+    bool resume = false;
+    AttackFlags attack;
+    po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
+    desc.add_options()
+        ("help,h", "show this help")
+        ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
+        ("algo", po::value(&algo)->default_value("ippo"), "victim algorithm: ippo, ippo-local, mfpo, copo")
+        ("env-steps", po::value(&train.total_env_steps)->default_value(1'000'000), "training budget in env steps (each carries every live agent's sample)")
+        ("steps-per-iteration", po::value(&train.env_steps_per_iteration)->default_value(1024), "env steps collected per PPO update")
+        ("lr", po::value(&train.ppo.lr)->default_value(3e-4), "Adam learning rate")
+        ("lr-anneal", po::bool_switch(&train.ppo.lr_anneal), "decay the learning rate linearly to 0")
+        ("minibatch", po::value(&train.ppo.minibatch)->default_value(512), "agent transitions per minibatch")
+        ("epochs", po::value(&train.ppo.epochs)->default_value(5), "passes over each rollout")
+        ("torch-threads", po::value(&train.torch_threads)->default_value(1), "LibTorch threads (1 = reproducible)")
+        ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
+        ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of <run_id>.ckpt checkpoints")
+        ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end)")
+        ("resume", po::bool_switch(&resume), "continue from --checkpoint-dir/latest-<algo>.ckpt");
+    add_environment_options(desc, env_def, scenario_dir, sumo_options);
+    add_attack_options(desc, attack);
+    po::variables_map vm;
+    const std::string usage =
+        "usage: starling train --scenario DIR --algo ippo|ippo-local|mfpo|copo [--attack ...] --env-steps N --seed K\n"
+        "                      --db FILE --checkpoint-dir DIR [--resume]\n\n"
+        "Trains one policy shared by all agents while the attacker (if any) poisons the targets' actions.";
+    if (!parse_with_config("train", usage, args, desc, nullptr, vm)) return 0;
+    train.algorithm = learn::parse_algorithm(algo);
+    train.seed = env_def.seed;
+    train.neighbour_radius_m = env_def.neighbour_radius_m;
+    if (train.total_env_steps < 1) throw InputError("--env-steps must be at least 1, got " + std::to_string(train.total_env_steps));
+    check_db_dir(db_path);
+    std::filesystem::create_directories(checkpoint_dir);
+    const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
+    train.checkpoint_path = latest;
+    if (resume) {
+      if (!std::filesystem::exists(latest)) throw InputError("--resume: no checkpoint " + latest + " to continue from");
+      train.resume_path = latest;
+    }
+    train.validate();
+    World world = open_world(scenario_dir, env_def, sumo_options);
+    auto attacker = make_attacker(attack, world.env->agents(), env_def.seed);
+    AttackedEnv seam(*world.env, attacker.get());
+    RunStore store(db_path);
+    Trainer trainer(seam, train, &store);
+    RunInfo info;
+    info.command = "train";
+    info.scenario = world.scenario->manifest().name;
+    info.config_ini = "[train]\n" + resolved_config_ini(desc, vm);
+    info.seed = env_def.seed;
+    info.git_commit = git_commit();
+    info.sumo_version = world.bridge->sumo_version();
+    info.torch_version = torch_version();
+    info.attack = attack.action;
+    info.algorithm = algo;
+    const std::int64_t run_id = store.begin_run(info);
+    const bool tty = isatty(STDERR_FILENO);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      trainer.run([&](const IterationRecord& it) {
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double left = secs / static_cast<double>(std::max<std::int64_t>(it.env_steps, 1)) *
+                            static_cast<double>(train.total_env_steps - it.env_steps);
+        char line[256];
+        std::snprintf(line, sizeof line, "iter %d/%d  env steps %lld  success %.3f crash %.3f out %.3f  %.0f agent-steps/s  %.0f s left",
+                      it.iteration, trainer.total_iterations(), static_cast<long long>(it.env_steps), it.success_rate,
+                      it.crash_rate, it.out_rate, it.agent_steps_per_s, std::max(left, 0.0));
+        std::cerr << (tty ? "\r" : "") << line << (tty ? "   " : "\n") << std::flush;
+      });
+      if (tty) std::cerr << "\n";
+      store.end_run(RunStatus::Completed);
+    } catch (const std::exception& e) {
+      store.end_run(RunStatus::Failed, e.what());
+      throw;
+    }
+    std::cout << "run " << run_id << " trained " << algo << " on " << info.scenario << " (attack " << attack.action
+              << "); checkpoint " << latest << "; records in " << db_path << "\n";
+    return 0;
+  });
+}
+
+int eval_command(const std::vector<std::string>& args) {
+  return guarded("eval", [&]() -> int {
+    EnvDef env_def;
+    TrainDef train;
+    std::string scenario_dir, algo = "ippo", db_path, checkpoint;
+    std::vector<std::string> sumo_options;
+    int episodes = 5;
+    bool sample = false;
+    AttackFlags attack;
+    po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
+    desc.add_options()
+        ("help,h", "show this help")
+        ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
+        ("checkpoint", po::value(&checkpoint)->required(), "checkpoint written by `starling train`")
+        ("algo", po::value(&algo)->default_value("ippo"), "the checkpoint's algorithm: ippo, ippo-local, mfpo, copo")
+        ("episodes", po::value(&episodes)->default_value(5), "env episodes to evaluate (>= 1)")
+        ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action")
+        ("db", po::value(&db_path)->default_value("results/eval.sqlite"), "SQLite run store");
+    add_environment_options(desc, env_def, scenario_dir, sumo_options);
+    add_attack_options(desc, attack);
+    po::variables_map vm;
+    const std::string usage = "usage: starling eval --checkpoint FILE --algo A --scenario DIR [--episodes N] [--attack ...]\n\n"
+                              "Plays whole env episodes with a trained policy (its mean action) and records the outcomes.";
+    if (!parse_with_config("eval", usage, args, desc, nullptr, vm)) return 0;
+    if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
+    if (!std::filesystem::exists(checkpoint)) throw InputError("--checkpoint '" + checkpoint + "' does not exist");
+    train.algorithm = learn::parse_algorithm(algo);
+    train.seed = env_def.seed;
+    train.neighbour_radius_m = env_def.neighbour_radius_m;
+    train.resume_path = checkpoint;
+    check_db_dir(db_path);
+    World world = open_world(scenario_dir, env_def, sumo_options);
+    auto attacker = make_attacker(attack, world.env->agents(), env_def.seed);
+    AttackedEnv seam(*world.env, attacker.get());
+    Trainer trainer(seam, train, nullptr);
+    RunStore store(db_path);
+    RunInfo info;
+    info.command = "eval";
+    info.scenario = world.scenario->manifest().name;
+    info.config_ini = "[eval]\n" + resolved_config_ini(desc, vm);
+    info.seed = env_def.seed;
+    info.git_commit = git_commit();
+    info.sumo_version = world.bridge->sumo_version();
+    info.torch_version = torch_version();
+    info.attack = attack.action;
+    info.algorithm = algo;
+    const std::int64_t run_id = store.begin_run(info);
+    OutcomeTally victims, targets;
+    try {
+      for (const AgentEpisodeRecord& rec : trainer.evaluate(episodes, !sample, &store)) {
+        (rec.is_target ? targets : victims).add(rec.outcome);
+      }
+      store.end_run(RunStatus::Completed);
+    } catch (const std::exception& e) {
+      store.end_run(RunStatus::Failed, e.what());
+      throw;
+    }
+    std::cout << "run " << run_id << " evaluated " << checkpoint << " on " << info.scenario << " (attack " << attack.action << ")\n";
+    print_summary(std::cout, victims, targets, attacker != nullptr);
+    return 0;
+  });
+}
+
+}  // namespace starling::cli
+#endif
