@@ -220,7 +220,8 @@ TEST_F(Cli, HelpListsKeyOptions) {
   for (const char* cmd : {"simulate", "scenario check", "train", "eval"}) EXPECT_NE(r.out.find(cmd), std::string::npos) << r;
 
   r = run_starling({"scenario", "check", "--help"}, work.path());
-  EXPECT_EQ(r.exit_code, 2) << "`scenario check --help` names a folder '--help', which is not a scenario\n" << r;
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("usage: starling scenario check DIR"), std::string::npos) << r;
 }
 
 TEST_F(Cli, DefaultDatabaseIsUnderResults) {
