@@ -52,14 +52,7 @@ int simulate_command(const std::vector<std::string>& args) {
     }
 
     RunStore store(db_path);
-    RunInfo info;
-    info.command = "simulate";
-    info.scenario = world.scenario->manifest().name;
-    info.config_ini = "[simulate]\n" + resolved_config_ini(desc, vm);
-    info.seed = env_def.seed;
-    info.attack = attack.action;
-    info.git_commit = git_commit();
-    info.sumo_version = world.bridge->sumo_version();
+    const RunInfo info = make_run_info("simulate", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;
     std::int64_t attack_steps = 0;

@@ -41,6 +41,19 @@ World open_world(const std::string& scenario_dir, const EnvDef& def, const std::
   return w;
 }
 
+RunInfo make_run_info(const std::string& command, const World& world, const std::string& config_ini, std::uint64_t seed,
+                      const std::string& attack) {
+  RunInfo info;
+  info.command = command;
+  info.scenario = world.scenario->manifest().name;
+  info.config_ini = "[" + command + "]\n" + config_ini;
+  info.seed = seed;
+  info.git_commit = git_commit();
+  info.sumo_version = world.bridge->sumo_version();
+  info.attack = attack;
+  return info;
+}
+
 std::string git_commit() {
 #ifdef STARLING_GIT_COMMIT
   return STARLING_GIT_COMMIT;

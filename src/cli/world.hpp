@@ -6,6 +6,7 @@
 #include "env/environment.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/sumo_bridge.hpp"
+#include "store/run_store.hpp"
 
 #include <memory>
 #include <optional>
@@ -26,5 +27,9 @@ struct World {
 World open_world(const std::string& scenario_dir, const EnvDef& def, const std::vector<std::string>& sumo_options);
 
 std::string git_commit();
+
+// The run row of a command on an opened world (torch_version and algorithm left to the caller).
+RunInfo make_run_info(const std::string& command, const World& world, const std::string& config_ini, std::uint64_t seed,
+                      const std::string& attack);
 
 }  // namespace starling::cli
