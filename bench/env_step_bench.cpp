@@ -75,7 +75,9 @@ double baseline_rate(const std::string& scenario, int agents, int steps) {
     const SpawnSlot& slot = s.slots()[static_cast<std::size_t>(k % s.slot_count())];
     const int lane_k = static_cast<int>(std::find(s.spawn_lanes().begin(), s.spawn_lanes().end(), slot.lane) - s.spawn_lanes().begin());
     const RouteLine* route = &s.routes_from(lane_k)[static_cast<std::size_t>(k) % s.routes_from(lane_k).size()];
-    cars.push_back({"b" + std::to_string(k), route, slot.s_m});
+    char id[32];
+    std::snprintf(id, sizeof id, "b%d", k);
+    cars.push_back({id, route, slot.s_m});
     bridge.add_car(cars.back().id, route->edges, 4.51, 1.852);
   }
   const auto place_all = [&] {

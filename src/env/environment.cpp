@@ -4,6 +4,7 @@
 #include "sim/sumo_bridge.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -76,6 +77,16 @@ RouteProjection project_on_route(const RouteLine& route, const Vec2& p, int hint
 }
 
 // ---- agents ---------------------------------------------------------------------------------
+
+namespace {
+// SUMO vehicle ids: e<episode>_<kind><n>. (snprintf rather than string concatenation, on which
+// GCC 12 raises a false -Wrestrict.)
+std::string sumo_id(int episode, const char* kind, std::int64_t n) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "e%d_%s%lld", episode, kind, static_cast<long long>(n));
+  return buf;
+}
+}  // namespace
 
 struct Environment::Agent {
   std::int64_t id = -1;
@@ -155,7 +166,7 @@ void Environment::spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, in
   a->row = row;
   if (route >= static_cast<int>(routes.size())) throw SimulationError("route index out of range");
   a->route = &routes[route >= 0 ? static_cast<std::size_t>(route) : pick(rng_)];
-  a->sumo_id = "e" + std::to_string(episode_) + "_agent" + std::to_string(a->id);
+  a->sumo_id = sumo_id(episode_, "agent", a->id);
   const Vec2 u(std::cos(slot.heading_rad), std::sin(slot.heading_rad));
   const Vec2 left(-u.y(), u.x());
   const Vec2 centre = slot.centre_m + dlong_m * u + dlat_m * left;
@@ -331,7 +342,7 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
       if (u01(rng_) >= p) continue;
       const auto& routes = scenario_.routes_from(static_cast<int>(k));
       std::uniform_int_distribution<std::size_t> pick(0, routes.size() - 1);
-      bridge_.add_background("e" + std::to_string(episode_) + "_bg" + std::to_string(background_count_++), routes[pick(rng_)].edges);
+      bridge_.add_background(sumo_id(episode_, "bg", background_count_++), routes[pick(rng_)].edges);
     }
   }
   bridge_.step();
