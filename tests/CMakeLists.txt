@@ -22,7 +22,7 @@ endfunction()
 
 starling_test_layer(core starling_core)
 starling_test_layer(geom starling_geom)
-starling_test_layer(sim starling_sim)
+starling_test_layer(sim starling_scenario)
 starling_test_layer(scenario starling_scenario)
 starling_test_layer(env starling_env starling_drivers)
 starling_test_layer(drivers starling_drivers)

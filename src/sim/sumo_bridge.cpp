@@ -125,27 +125,49 @@ std::string SumoBridge::route_id(const std::vector<std::string>& edges) {
   return key;
 }
 
-void SumoBridge::add_car(const std::string& id, const std::vector<std::string>& route_edges, double length_m,
-                         double width_m) {
-  libsumo::Vehicle::add(id, route_id(route_edges), kAgentType, "now", "first", "base", "0");
-  libsumo::Vehicle::setLength(id, length_m);
-  libsumo::Vehicle::setWidth(id, width_m);
+void SumoBridge::insert_car(const std::string& id, const Controlled& car) {
+  libsumo::Vehicle::add(id, car.route_id, kAgentType, "now", "first", "base", "0");
+  libsumo::Vehicle::setLength(id, car.length_m);
+  libsumo::Vehicle::setWidth(id, car.width_m);
   libsumo::Vehicle::setSpeedMode(id, 0);       // no safe-speed checks: the testbed sets speed
   libsumo::Vehicle::setLaneChangeMode(id, 0);  // no lane changes of SUMO's own
-  controlled_.push_back(id);
+}
+
+void SumoBridge::add_car(const std::string& id, const std::vector<std::string>& route_edges, double length_m,
+                         double width_m) {
+  const Controlled car{route_id(route_edges), length_m, width_m};
+  insert_car(id, car);
+  controlled_[id] = car;
 }
 
 void SumoBridge::place_car(const std::string& id, const Vec2& centre_m, double heading_rad, double speed_mps,
                            double length_m) {
   // SUMO positions a vehicle by the centre of its front bumper.
   const Vec2 front = centre_m + 0.5 * length_m * Vec2(std::cos(heading_rad), std::sin(heading_rad));
-  libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_heading(heading_rad), 2);
+  const double angle = sumo_angle_from_heading(heading_rad);
+  try {
+    libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
+  } catch (const libsumo::TraCIException&) {
+    const auto it = controlled_.find(id);
+    if (it == controlled_.end()) throw;
+    insert_car(id, it->second);  // SUMO let it arrive and removed it: put it back
+    libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
+  }
   libsumo::Vehicle::setSpeed(id, speed_mps);
 }
 
 void SumoBridge::remove_car(const std::string& id) {
-  libsumo::Vehicle::remove(id);
-  controlled_.erase(std::remove(controlled_.begin(), controlled_.end(), id), controlled_.end());
+  try {
+    libsumo::Vehicle::remove(id);
+  } catch (const libsumo::TraCIException&) {
+    // Already gone: SUMO removed it on arrival during the last step.
+  }
+  controlled_.erase(id);
+}
+
+bool SumoBridge::sumo_has_vehicle(const std::string& id) const {
+  const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
 void SumoBridge::remove_all() {

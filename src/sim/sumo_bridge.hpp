@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace starling {
@@ -63,8 +64,12 @@ class SumoBridge {
   // Controlled cars. route_edges is the SUMO edge list of the car's route.
   void add_car(const std::string& id, const std::vector<std::string>& route_edges, double length_m, double width_m);
   // Places the car with its geometric centre at centre_m, heading (world frame, ccw from +x).
+  // SUMO removes a vehicle it thinks has arrived (moveToXY onto the end of an edge of its route);
+  // such a car is re-inserted here, so the mirror never loses a car the testbed still drives.
   void place_car(const std::string& id, const Vec2& centre_m, double heading_rad, double speed_mps, double length_m);
   void remove_car(const std::string& id);
+  // Whether SUMO currently holds the vehicle (for tests and diagnostics).
+  bool sumo_has_vehicle(const std::string& id) const;
   void remove_all();
 
   // Background traffic: a SUMO-driven car on route_edges, departing now from the first lane.
@@ -77,7 +82,12 @@ class SumoBridge {
  private:
   std::vector<std::string> route_for(const std::vector<std::string>& edges);
   std::string route_id(const std::vector<std::string>& edges);
-  std::vector<std::string> controlled_;
+  struct Controlled {
+    std::string route_id;
+    double length_m, width_m;
+  };
+  void insert_car(const std::string& id, const Controlled& car);
+  std::unordered_map<std::string, Controlled> controlled_;
   std::vector<std::string> background_;
   std::vector<std::string> known_routes_;
 };
