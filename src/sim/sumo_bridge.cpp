@@ -136,7 +136,11 @@ void SumoBridge::insert_car(const std::string& id, const Controlled& car) {
 void SumoBridge::add_car(const std::string& id, const std::vector<std::string>& route_edges, double length_m,
                          double width_m) {
   const Controlled car{route_id(route_edges), length_m, width_m};
-  insert_car(id, car);
+  try {
+    insert_car(id, car);
+  } catch (const libsumo::TraCIException& e) {
+    throw SimulationError("SUMO refused to add vehicle '" + id + "': " + e.what());
+  }
   controlled_[id] = car;
 }
 
@@ -153,7 +157,12 @@ void SumoBridge::place_car(const std::string& id, const Vec2& centre_m, double h
     insert_car(id, it->second);  // SUMO let it arrive and removed it: put it back
     libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
   }
-  libsumo::Vehicle::setSpeed(id, speed_mps);
+  try {
+    libsumo::Vehicle::setSpeed(id, speed_mps);
+  } catch (const libsumo::TraCIException& e) {
+    throw SimulationError(std::string("SUMO lost vehicle '") + id + "' right after moveToXY to (" +
+                          std::to_string(front.x()) + ", " + std::to_string(front.y()) + "): " + e.what());
+  }
 }
 
 void SumoBridge::remove_car(const std::string& id) {
