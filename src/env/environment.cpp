@@ -401,20 +401,16 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   }
   // Neighbourhoods over the agents that acted (just-ended ones included), CSR by row.
   agent_grid_.build(agent_centres_, def_.neighbour_radius_m);
-  {
-    std::vector<int> per_row_start(static_cast<std::size_t>(capacity_) + 1, 0);
-    std::vector<std::vector<int>> lists(static_cast<std::size_t>(capacity_));
-    for (std::size_t k = 0; k < agent_rows_.size(); ++k) {
-      agent_grid_.neighbours_within(static_cast<int>(k), scratch_);
-      auto& l = lists[static_cast<std::size_t>(agent_rows_[k])];
-      for (int j : scratch_) l.push_back(agent_rows_[static_cast<std::size_t>(j)]);
-    }
-    for (int r = 0; r < capacity_; ++r) {
-      out.neighbour_offsets[r] = static_cast<int>(out.neighbour_rows.size());
-      out.neighbour_rows.insert(out.neighbour_rows.end(), lists[r].begin(), lists[r].end());
-    }
-    out.neighbour_offsets[capacity_] = static_cast<int>(out.neighbour_rows.size());
+  k_of_row_.assign(static_cast<std::size_t>(capacity_), -1);
+  for (std::size_t k = 0; k < agent_rows_.size(); ++k) k_of_row_[static_cast<std::size_t>(agent_rows_[k])] = static_cast<int>(k);
+  for (int r = 0; r < capacity_; ++r) {
+    out.neighbour_offsets[r] = static_cast<int>(out.neighbour_rows.size());
+    const int k = k_of_row_[static_cast<std::size_t>(r)];
+    if (k < 0) continue;
+    agent_grid_.neighbours_within(k, scratch_);
+    for (int j : scratch_) out.neighbour_rows.push_back(agent_rows_[static_cast<std::size_t>(j)]);
   }
+  out.neighbour_offsets[capacity_] = static_cast<int>(out.neighbour_rows.size());
 
   // 3. Ended agents leave their rows; crashed, out and timed-out cars stay as wrecks.
   for (int r = 0; r < capacity_; ++r) {

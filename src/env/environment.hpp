@@ -171,6 +171,7 @@ class Environment {
   mutable std::vector<int> scratch_;
   std::vector<Vec2> agent_centres_;
   std::vector<int> agent_rows_;
+  std::vector<int> k_of_row_;
   NeighbourGrid agent_grid_;
 };
 

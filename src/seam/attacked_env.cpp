@@ -69,12 +69,12 @@ void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::sp
   for (int r = 0; r < cap; ++r) {
     recorded[r] = (attacker_ ? recorded_action(proposed[r], executed_by_row_[r], attacker_->def()) : executed_by_row_[r]);
   }
-  // Rows' stats belong to the agents that acted; read them before the env reuses rows.
-  std::vector<RowStats> acted = row_stats_;
+  // Rows' stats belong to the agents that acted; the env frees a row no earlier than the next
+  // step, so they still describe the agents that finish in this one.
   env_.step(executed_by_row_, out);
   finished_.assign(env_.finished().begin(), env_.finished().end());
   for (AgentEpisodeRecord& rec : finished_) {
-    for (const RowStats& s : acted) {
+    for (const RowStats& s : row_stats_) {
       if (s.agent_id != rec.agent_id) continue;
       rec.is_target = s.target;
       rec.attacked_steps = s.attacked_steps;
