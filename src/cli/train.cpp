@@ -81,7 +81,6 @@ int train_command(const std::vector<std::string>& args) {
     RunStore store(db_path);
     Trainer trainer(seam, train, &store);
     RunInfo info = make_run_info("train", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
-    info.torch_version = torch_version();
     info.algorithm = algo;
     const std::int64_t run_id = store.begin_run(info);
     const bool tty = isatty(STDERR_FILENO);
@@ -146,7 +145,6 @@ int eval_command(const std::vector<std::string>& args) {
     Trainer trainer(seam, train, nullptr);
     RunStore store(db_path);
     RunInfo info = make_run_info("eval", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
-    info.torch_version = torch_version();
     info.algorithm = algo;
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;

@@ -1,6 +1,9 @@
 #include "cli/world.hpp"
 
 #include "core/errors.hpp"
+#ifdef STARLING_WITH_TORCH
+#include "learn/trainer.hpp"
+#endif
 
 namespace starling::cli {
 
@@ -51,6 +54,9 @@ RunInfo make_run_info(const std::string& command, const World& world, const std:
   info.git_commit = git_commit();
   info.sumo_version = world.bridge->sumo_version();
   info.attack = attack;
+#ifdef STARLING_WITH_TORCH
+  info.torch_version = torch_version();  // the build's LibTorch, recorded for every command
+#endif
   return info;
 }
 

@@ -28,7 +28,7 @@ World open_world(const std::string& scenario_dir, const EnvDef& def, const std::
 
 std::string git_commit();
 
-// The run row of a command on an opened world (torch_version and algorithm left to the caller).
+// The run row of a command on an opened world (the algorithm is left to the caller).
 RunInfo make_run_info(const std::string& command, const World& world, const std::string& config_ini, std::uint64_t seed,
                       const std::string& attack);
 
