@@ -29,12 +29,11 @@ set(STARLING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-c
 # Where the committed scenarios live, for tests and defaults.
 set(STARLING_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The commit the binary was configured from, recorded with every run.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE STARLING_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT STARLING_GIT_COMMIT)
-  set(STARLING_GIT_COMMIT unknown)
-endif()
+# The commit the binary was built from, recorded with every run: regenerated at every build.
+add_custom_target(git_commit ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp)
 
 add_subdirectory(src)
 if(STARLING_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #include "cli/world.hpp"
 
 #include "core/errors.hpp"
+#include "git_commit.hpp"
 #ifdef STARLING_WITH_TORCH
 #include "learn/trainer.hpp"
 #endif
@@ -60,12 +61,6 @@ RunInfo make_run_info(const std::string& command, const World& world, const std:
   return info;
 }
 
-std::string git_commit() {
-#ifdef STARLING_GIT_COMMIT
-  return STARLING_GIT_COMMIT;
-#else
-  return "unknown";
-#endif
-}
+std::string git_commit() { return STARLING_GIT_COMMIT; }
 
 }  // namespace starling::cli
