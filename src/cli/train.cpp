@@ -51,9 +51,9 @@ int train_command(const std::vector<std::string>& args) {
         ("epochs", po::value(&train.ppo.epochs)->default_value(5), "passes over each rollout")
         ("torch-threads", po::value(&train.torch_threads)->default_value(1), "LibTorch threads (1 = reproducible)")
         ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
-        ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of <run_id>.ckpt checkpoints")
+        ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of the latest-<algo>.ckpt checkpoint")
         ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end)")
-        ("resume", po::bool_switch(&resume), "continue from --checkpoint-dir/latest-<algo>.ckpt");
+        ("resume", po::bool_switch(&resume), "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id)");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
@@ -66,40 +66,74 @@ int train_command(const std::vector<std::string>& args) {
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
     if (train.total_env_steps < 1) throw InputError("--env-steps must be at least 1, got " + std::to_string(train.total_env_steps));
+    if (train.env_steps_per_iteration < 1) {
+      throw InputError("--steps-per-iteration must be at least 1, got " + std::to_string(train.env_steps_per_iteration));
+    }
+    if (train.checkpoint_every < 0) throw InputError("--checkpoint-every must be at least 0, got " + std::to_string(train.checkpoint_every));
     check_db_dir(db_path);
-    std::filesystem::create_directories(checkpoint_dir);
     const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
     train.checkpoint_path = latest;
     if (resume) {
       if (!std::filesystem::exists(latest)) throw InputError("--resume: no checkpoint " + latest + " to continue from");
+      if (!std::filesystem::exists(db_path)) {
+        throw InputError("--resume: database " + db_path + " does not exist; pass the --db the run was started with");
+      }
       train.resume_path = latest;
     }
     train.validate();
     World world = open_world(scenario_dir, env_def, sumo_options);
     auto attacker = make_attacker(attack, world.env->agents(), env_def.seed);
     AttackedEnv seam(*world.env, attacker.get());
+    Trainer trainer(seam, train, nullptr);  // loads the checkpoint first: a bad one writes nothing
+    const TrainProgress start = trainer.progress();
+    if (resume) {
+      if (start.run_id < 0) throw InputError("--resume: checkpoint " + latest + " names no run (written by an older build)");
+      if (trainer.done()) {
+        throw InputError("--resume: run " + std::to_string(start.run_id) + " already completed its " +
+                         std::to_string(trainer.total_iterations()) + " iterations; raise --env-steps to train on");
+      }
+    }
+    std::filesystem::create_directories(checkpoint_dir);
     RunStore store(db_path);
-    Trainer trainer(seam, train, &store);
     RunInfo info = make_run_info("train", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
     info.torch_version = torch_version();
     info.algorithm = algo;
-    const std::int64_t run_id = store.begin_run(info);
+    std::int64_t run_id = -1;
+    if (resume) {
+      // The resumed process continues the same run: the run row is set running again and the
+      // rows recorded after the checkpoint (by a process killed before its next one) are dropped.
+      store.resume_run(start.run_id, algo, start.iteration, start.env_episode);
+      run_id = start.run_id;
+      std::cerr << "resuming run " << run_id << " at iteration " << start.iteration << "/" << trainer.total_iterations()
+                << " (" << start.env_steps << " env steps)\n";
+    } else {
+      run_id = store.begin_run(info);
+    }
+    trainer.set_store(&store);
     const bool tty = isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t total_steps = static_cast<std::int64_t>(trainer.total_iterations()) * train.env_steps_per_iteration;
     try {
       trainer.run([&](const IterationRecord& it) {
+        // Time left from this process's own pace (a resumed run's earlier iterations took no
+        // time here), over the iterations still to run (the last one is a whole iteration too).
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double left = secs / static_cast<double>(std::max<std::int64_t>(it.env_steps, 1)) *
-                            static_cast<double>(train.total_env_steps - it.env_steps);
+        const int done_here = it.iteration - start.iteration;
+        const double left = secs / std::max(done_here, 1) * (trainer.total_iterations() - it.iteration);
         char line[256];
-        std::snprintf(line, sizeof line, "iter %d/%d  env steps %lld  success %.3f crash %.3f out %.3f  %.0f agent-steps/s  %.0f s left",
-                      it.iteration, trainer.total_iterations(), static_cast<long long>(it.env_steps), it.success_rate,
-                      it.crash_rate, it.out_rate, it.agent_steps_per_s, std::max(left, 0.0));
-        std::cerr << (tty ? "\r" : "") << line << (tty ? "   " : "\n") << std::flush;
+        std::snprintf(line, sizeof line,
+                      "iter %d/%d  env steps %lld/%lld  success %.3f crash %.3f out %.3f  %.0f agent-steps/s  %.0f s left",
+                      it.iteration, trainer.total_iterations(), static_cast<long long>(it.env_steps),
+                      static_cast<long long>(total_steps), it.success_rate, it.crash_rate, it.out_rate,
+                      it.agent_steps_per_s, std::max(left, 0.0));
+        // A terminal gets one line rewritten in place (\r, then erase to its end); a pipe or file
+        // one line per iteration.
+        std::cerr << (tty ? "\r" : "") << line << (tty ? "\033[K" : "\n") << std::flush;
       });
       if (tty) std::cerr << "\n";
       store.end_run(RunStatus::Completed);
     } catch (const std::exception& e) {
+      if (tty) std::cerr << "\n";
       store.end_run(RunStatus::Failed, e.what());
       throw;
     }

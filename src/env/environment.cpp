@@ -450,6 +450,20 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   episode_done_ = step_ >= def_.hard_stop_steps || ((step_ >= horizon_ || !respawn_enabled_) && !any_alive);
 }
 
+void Environment::truncate_episode() {
+  if (episode_done_) return;
+  finished_.clear();
+  for (auto& a : rows_) {
+    if (!a) continue;
+    a->record.outcome = EpisodeOutcome::Timeout;
+    finished_.push_back(a->record);
+  }
+  rows_.clear();
+  rows_.resize(static_cast<std::size_t>(capacity_));
+  cars_.clear();
+  episode_done_ = true;
+}
+
 // ---- observation ----------------------------------------------------------------------------
 
 namespace {

@@ -296,6 +296,20 @@ struct Trainer::Impl {
     sim_s = inference_s = 0;
     iter_agent_steps = 0;
     for (int s = 0; s < def.env_steps_per_iteration; ++s) collect_step(iteration, s + 1 == def.env_steps_per_iteration);
+    // A checkpoint iteration ends the env episode in progress (docs/learning.md section 5): its
+    // live agents were cut above (bootstrapped with V(current obs), as a truncation) and their
+    // agent-episodes end here as timeouts, so the next iteration starts a fresh env episode
+    // whether or not the process goes on. This is what makes a resumed run equal an
+    // uninterrupted one.
+    if (checkpoint_iteration(iteration) && !need_reset) {
+      seam.truncate_episode();
+      for (AgentEpisodeRecord rec : seam.finished()) {
+        rec.iteration = iteration;
+        ended.push_back(rec);
+      }
+      need_reset = true;
+      ++prog.env_episode;
+    }
     auto t = Clock::now();
     rollout.finish(learner.gammas(), def.ppo.lambda);
     const double progress = static_cast<double>(prog.iteration) / std::max(1, total_iterations);
@@ -341,11 +355,14 @@ struct Trainer::Impl {
     prog.iteration = iteration;
     prog.env_steps = it.env_steps;
     prog.agent_steps = it.agent_steps;
-    if (!def.checkpoint_path.empty()) {
-      const bool due = def.checkpoint_every > 0 && iteration % def.checkpoint_every == 0;
-      if (due || prog.iteration >= total_iterations) save(def.checkpoint_path);
-    }
+    if (!def.checkpoint_path.empty() && checkpoint_iteration(iteration)) save(def.checkpoint_path);
     return it;
+  }
+
+  // Every checkpoint_every-th iteration and the last one, whether or not checkpoint_path is set:
+  // the env-episode boundaries must not depend on whether files are written.
+  bool checkpoint_iteration(int iteration) const {
+    return (def.checkpoint_every > 0 && iteration % def.checkpoint_every == 0) || iteration >= total_iterations;
   }
 
   std::vector<AgentEpisodeRecord> evaluate(int episodes, bool deterministic, RunStore* out_store) {
@@ -393,13 +410,15 @@ struct Trainer::Impl {
     return records;
   }
 
-  // The trainer's part of a checkpoint: progress and the LCF draw RNG. An env episode cannot be
-  // checkpointed, so a resumed run starts the next env episode.
+  // The trainer's part of a checkpoint: progress, the run it records into and the LCF draw RNG.
+  // An env episode cannot be checkpointed (SUMO's state is not saved): the scheduled checkpoints
+  // come after the episode was ended, and a checkpoint taken mid-episode (save_checkpoint) makes
+  // a resumed run start the next env episode.
   std::string state_text() const {
     std::ostringstream s;
-    s << "starling-trainer-1\n"
+    s << "starling-trainer-2\n"
       << prog.iteration << ' ' << prog.env_steps << ' ' << prog.agent_steps << ' '
-      << (need_reset ? prog.env_episode : prog.env_episode + 1) << '\n'
+      << (need_reset ? prog.env_episode : prog.env_episode + 1) << ' ' << (store ? store->run_id() : prog.run_id) << '\n'
       << lcf_rng << '\n';
     return s.str();
   }
@@ -410,8 +429,16 @@ struct Trainer::Impl {
     const std::string text = learner.load(path);
     std::istringstream s(text);
     std::string magic;
-    s >> magic >> prog.iteration >> prog.env_steps >> prog.agent_steps >> prog.env_episode >> lcf_rng;
-    if (magic != "starling-trainer-1" || !s) throw InputError("checkpoint " + path + " holds no readable trainer state");
+    s >> magic >> prog.iteration >> prog.env_steps >> prog.agent_steps >> prog.env_episode;
+    prog.run_id = -1;
+    if (magic == "starling-trainer-2") s >> prog.run_id;
+    s >> lcf_rng;
+    if ((magic != "starling-trainer-1" && magic != "starling-trainer-2") || !s) {
+      throw InputError("checkpoint " + path + " holds no readable trainer state");
+    }
+    if (prog.iteration < 0 || prog.env_steps < 0 || prog.agent_steps < 0 || prog.env_episode < 0) {
+      throw InputError("checkpoint " + path + " holds an impossible trainer state");
+    }
     need_reset = true;
   }
 };
@@ -424,6 +451,7 @@ const TrainDef& Trainer::def() const { return impl_->def; }
 int Trainer::total_iterations() const { return impl_->total_iterations; }
 bool Trainer::done() const { return impl_->prog.iteration >= impl_->total_iterations; }
 const TrainProgress& Trainer::progress() const { return impl_->prog; }
+void Trainer::set_store(RunStore* store) { impl_->store = store; }
 IterationRecord Trainer::run_iteration() { return impl_->run_iteration(); }
 
 void Trainer::run(const std::function<void(const IterationRecord&)>& on_iteration) {

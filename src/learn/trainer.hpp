@@ -47,6 +47,7 @@ struct TrainProgress {
   std::int64_t env_steps = 0;     // cumulative
   std::int64_t agent_steps = 0;   // cumulative
   int env_episode = 0;            // the env episode being played (or next to start)
+  std::int64_t run_id = -1;       // the store's run at the last checkpoint loaded (-1: none / unknown)
 };
 
 class Trainer {
@@ -63,6 +64,9 @@ class Trainer {
   int total_iterations() const;
   bool done() const;
   const TrainProgress& progress() const;
+  // Where iterations are recorded from now on (null: nowhere); same lifetime rule as the
+  // constructor's. Checkpoints save the store's current run_id.
+  void set_store(RunStore* store);
 
   // Runs one iteration: collect, update, record, checkpoint if due (and after the last one).
   // Throws SimulationError naming the iteration on a non-finite action, loss or statistic; the

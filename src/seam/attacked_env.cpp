@@ -72,6 +72,16 @@ void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::sp
   // Rows' stats belong to the agents that acted; read them before the env reuses rows.
   std::vector<RowStats> acted = row_stats_;
   env_.step(executed_by_row_, out);
+  complete_finished(acted);
+}
+
+void AttackedEnv::truncate_episode() {
+  log_.clear();
+  env_.truncate_episode();
+  complete_finished(row_stats_);
+}
+
+void AttackedEnv::complete_finished(const std::vector<RowStats>& acted) {
   finished_.assign(env_.finished().begin(), env_.finished().end());
   for (AgentEpisodeRecord& rec : finished_) {
     for (const RowStats& s : acted) {

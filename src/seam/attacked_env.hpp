@@ -24,6 +24,10 @@ class AttackedEnv {
   // recorded receives, per alive row, the action the agent's transition records.
   void step(std::span<const Action> proposed, StepBatch& out, std::span<Action> recorded);
 
+  // Environment::truncate_episode with the attack fields filled in: finished() holds every live
+  // agent's agent-episode, ended as a timeout; attack_log() is empty.
+  void truncate_episode();
+
   Environment& env() { return env_; }
   const Environment& env() const { return env_; }
   std::span<const Action> executed() const { return executed_by_row_; }
@@ -42,6 +46,7 @@ class AttackedEnv {
     bool target = false;
   };
   RowStats& stats(int row, std::int64_t agent_id);
+  void complete_finished(const std::vector<RowStats>& acted);
 
   Environment& env_;
   Attacker* attacker_;

@@ -564,6 +564,50 @@ void RunStore::end_run(RunStatus status, const std::string& message) {
   s.set_end(status, message);
 }
 
+void RunStore::resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode) {
+  Impl& s = *impl_;
+  s.flush();
+  const std::string where = "run " + std::to_string(run_id) + " of '" + s.path + "'";
+  std::string command, algo;
+  {
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(s.db, "SELECT command, algorithm FROM runs WHERE run_id = ?", -1, &st, nullptr) != SQLITE_OK) {
+      s.fail("cannot look up run " + std::to_string(run_id));
+    }
+    sqlite3_bind_int64(st, 1, run_id);
+    const int rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW) {
+      command = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+      algo = reinterpret_cast<const char*>(sqlite3_column_text(st, 1));
+    }
+    sqlite3_finalize(st);
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE) s.fail("cannot look up run " + std::to_string(run_id));
+    if (rc == SQLITE_DONE) {
+      throw InputError("the checkpoint belongs to " + where + ", which that database does not hold; pass the --db the run was started with");
+    }
+  }
+  if (command != "train" || algo != algorithm) {
+    throw InputError("the checkpoint belongs to " + where + ", which is a '" + command + "' run of algorithm '" + algo +
+                     "', not a train run of " + algorithm);
+  }
+  if (s.begin.run() != SQLITE_DONE) s.fail("cannot begin a transaction");
+  try {
+    const std::string id = std::to_string(run_id), it = std::to_string(iteration), ep = std::to_string(next_env_episode);
+    const std::string sql =
+        "DELETE FROM iterations WHERE run_id = " + id + " AND iteration > " + it + ";"
+        "DELETE FROM agent_episodes WHERE run_id = " + id + " AND (iteration > " + it + " OR env_episode >= " + ep + ");"
+        "DELETE FROM attack_steps WHERE run_id = " + id + " AND env_episode >= " + ep + ";"
+        "UPDATE runs SET status = 'running', ended_at = NULL, message = '' WHERE run_id = " + id + ";";
+    if (s.exec(sql.c_str()) != SQLITE_OK) s.fail("cannot reopen " + where);
+    if (s.commit.run() != SQLITE_DONE) s.fail("cannot commit");
+  } catch (...) {
+    if (sqlite3_get_autocommit(s.db) == 0) s.rollback.run();
+    throw;
+  }
+  s.run_id = run_id;
+  s.run_open = true;
+}
+
 std::int64_t RunStore::run_id() const { return impl_->run_id; }
 
 std::size_t RunStore::pending_rows() const { return impl_->pending(); }

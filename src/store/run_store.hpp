@@ -49,6 +49,13 @@ class RunStore {
   // (status running, start time now) and returns its run_id. The seed is stored as a signed
   // 64-bit integer (seeds >= 2^63 wrap to negative values; cast back to uint64 to recover).
   std::int64_t begin_run(const RunInfo& info);
+  // Reopens train run `run_id` to append to it (`starling train --resume`): in one transaction,
+  // deletes what it recorded after the checkpoint being resumed (iterations rows after
+  // `iteration`, agent_episodes of later iterations or of env episodes >= next_env_episode,
+  // attack_steps of env episodes >= next_env_episode), and sets it running again (ended_at NULL,
+  // message ''). It is then the open run, as after begin_run. Throws InputError when the database
+  // holds no such run, or it is not a train run of `algorithm`, before changing anything.
+  void resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode);
   // Buffered in memory for the run begun last; nothing is written until flush(). Throws
   // SimulationError (and buffers nothing) if no run is open or a double is NaN/inf, naming it.
   void add(const AgentEpisodeRecord& row);
