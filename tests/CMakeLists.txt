@@ -37,6 +37,10 @@ starling_test_layer(cli starling_core)
 # The CLI tests run the real binary and read its database back with raw SQL.
 if(TARGET test_cli)
   target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
+  # train_runs_test drives `starling train` / `eval`, which only a LibTorch build has.
+  if(STARLING_WITH_TORCH)
+    target_compile_definitions(test_cli PRIVATE STARLING_CLI_TRAIN=1)
+  endif()
 endif()
 if(STARLING_WITH_TORCH)
   starling_test_layer(learn starling_learn)

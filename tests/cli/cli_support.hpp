@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -77,11 +78,16 @@ inline std::ostream& operator<<(std::ostream& os, const Result& r) {
   return os << "exit " << r.exit_code << "\n--- stdout ---\n" << r.out << "--- stderr ---\n" << r.err;
 }
 
-// Runs `starling args...` with cwd as working directory; stdin is /dev/null, stdout and stderr are
-// captured through files in cwd's parent-less scratch space (a separate temp dir).
-inline Result run_starling(const std::vector<std::string>& args, const fs::path& cwd) {
-  TempDir io;
-  const std::string out_file = io / "stdout", err_file = io / "stderr";
+// A `starling` process started in the background, its stdout and stderr going to files.
+struct Child {
+  pid_t pid = -1;
+  std::string out_file, err_file;
+};
+
+// Starts `starling args...` with cwd as working directory and stdin /dev/null; stdout and stderr
+// go to out_file and err_file.
+inline Child start_starling(const std::vector<std::string>& args, const fs::path& cwd, const std::string& out_file,
+                            const std::string& err_file) {
   std::vector<std::string> argv_s{STARLING_BINARY};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -102,15 +108,27 @@ inline Result run_starling(const std::vector<std::string>& args, const fs::path&
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  return Child{pid, out_file, err_file};
+}
+
+// Waits for a started process; exit_code is -1 when a signal ended it.
+inline Result wait_starling(const Child& c) {
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
+  while (::waitpid(c.pid, &status, 0) < 0) {
     if (errno != EINTR) throw std::runtime_error("waitpid failed");
   }
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out_file);
-  r.err = read_text(err_file);
+  r.out = read_text(c.out_file);
+  r.err = read_text(c.err_file);
   return r;
+}
+
+// Runs `starling args...` with cwd as working directory; stdin is /dev/null, stdout and stderr are
+// captured through files in a separate temp dir.
+inline Result run_starling(const std::vector<std::string>& args, const fs::path& cwd) {
+  TempDir io;
+  return wait_starling(start_starling(args, cwd, io / "stdout", io / "stderr"));
 }
 
 inline std::vector<std::string> lines_of(const std::string& text) {

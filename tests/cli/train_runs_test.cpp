@@ -1,0 +1,268 @@
+// `starling train` and `starling eval` through the real binary: every algorithm end to end, resume
+// equality (a run stopped or SIGKILLed and resumed records exactly what an uninterrupted run
+// does), the database and checkpoint a SIGKILL leaves, the progress lines, and bad input.
+// Tiny runs: 6 agents, 64 env steps per iteration, --minibatch 64 --epochs 2.
+#ifdef STARLING_CLI_TRAIN
+#include "cli/cli_support.hpp"
+
+#include <signal.h>
+
+#include <chrono>
+#include <regex>
+#include <thread>
+
+namespace starling::cli_test {
+namespace {
+
+// Every column but run_id (agent_episodes, attack_steps) or run_id and the wall-time columns
+// (iterations), in a fixed order.
+constexpr const char* kEpisodes =
+    "SELECT iteration, env_episode, agent_id, spawn_index, is_target, outcome, episode_return, length_steps, distance_m,"
+    " route_progress_m, attacked_steps, steps_near_attacker, spawn_lane, exit_edge, spawn_step FROM agent_episodes"
+    " ORDER BY env_episode, agent_id";
+constexpr const char* kAttacks =
+    "SELECT env_episode, step, target_agent, neighbour_count, mean_nb_steering, mean_nb_acceleration, clean_steering,"
+    " clean_acceleration, applied_steering, applied_acceleration FROM attack_steps ORDER BY env_episode, step, target_agent";
+constexpr const char* kIterations =
+    "SELECT iteration, env_steps, agent_steps, agent_episodes, success_rate, crash_rate, out_rate, timeout_rate,"
+    " mean_return, policy_loss, value_loss, entropy, approx_kl, clip_fraction, explained_variance, lcf_mean, lcf_std"
+    " FROM iterations ORDER BY iteration";
+
+// `starling train` on the intersection, tiny, attacked (a random attacker that triggers whenever
+// the target has a neighbour), into db with checkpoints in ckpt_dir.
+std::vector<std::string> train_args(const std::string& algo, int env_steps, const std::string& db,
+                                    const std::string& ckpt_dir, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{"train", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
+                             "--horizon", "200", "--steps-per-iteration", "64", "--minibatch", "64", "--epochs", "2",
+                             "--env-steps", std::to_string(env_steps), "--seed", "5", "--checkpoint-every", "2",
+                             "--attack", "random", "--attack-threshold", "0", "--db", db, "--checkpoint-dir", ckpt_dir};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// args with the value of option `name` (which must be there) replaced.
+std::vector<std::string> with_option(std::vector<std::string> args, const std::string& name, const std::string& value) {
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == name) args[i + 1] = value;
+  }
+  return args;
+}
+
+struct Recorded {
+  std::vector<std::vector<std::string>> episodes, attacks, iterations;
+};
+
+Recorded recorded(const std::string& db) {
+  Db d(db);
+  return {d.rows(kEpisodes), d.rows(kAttacks), d.rows(kIterations)};
+}
+
+void expect_same(const Recorded& a, const Recorded& b) {
+  ASSERT_EQ(a.iterations.size(), b.iterations.size());
+  for (std::size_t i = 0; i < a.iterations.size(); ++i) EXPECT_EQ(a.iterations[i], b.iterations[i]) << "iterations row " << i;
+  ASSERT_EQ(a.episodes.size(), b.episodes.size());
+  for (std::size_t i = 0; i < a.episodes.size(); ++i) EXPECT_EQ(a.episodes[i], b.episodes[i]) << "agent_episodes row " << i;
+  EXPECT_EQ(a.attacks.size(), b.attacks.size());
+  EXPECT_TRUE(a.attacks == b.attacks) << "attack_steps differ";
+}
+
+// Runs train and expects success.
+void train_ok(Cli& t, const std::vector<std::string>& args) {
+  const Result r = run_starling(args, t.work.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+}
+
+// Resume equality: A runs 6 iterations uninterrupted (checkpoints after 2, 4, 6). B is stopped
+// after the checkpoint at iteration 2 (its budget ends there) and resumed to 6. C is SIGKILLed
+// once its first checkpoint exists (mid-run) and resumed. All three record the same rows.
+TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
+  constexpr int kSteps = 6 * 64;
+  const std::string a = work / "a.sqlite", b = work / "b.sqlite", c = work / "c.sqlite";
+  train_ok(*this, train_args("ippo", kSteps, a, work / "ca"));
+  const Recorded ra = recorded(a);
+  ASSERT_EQ(ra.iterations.size(), 6u);
+  ASSERT_GT(ra.attacks.size(), 0u);
+
+  // B: stopped at iteration 2, resumed.
+  train_ok(*this, train_args("ippo", 2 * 64, b, work / "cb"));
+  {
+    Db d(b);
+    EXPECT_EQ(d.one("SELECT count(*) FROM iterations"), "2");
+    EXPECT_EQ(d.one("SELECT status FROM runs"), "completed");
+  }
+  const Result rb = run_starling(train_args("ippo", kSteps, b, work / "cb", {"--resume"}), work.path());
+  ASSERT_EQ(rb.exit_code, 0) << rb;
+  EXPECT_NE(rb.err.find("resuming run 1 at iteration 2/6 (128 env steps)"), std::string::npos) << rb;
+  // The resumed process's progress lines count on from iteration 3 with the run's totals.
+  EXPECT_NE(rb.err.find("iter 3/6  env steps 192/384"), std::string::npos) << rb;
+  EXPECT_EQ(rb.err.find("iter 2/6"), std::string::npos) << rb;
+  {
+    Db d(b);
+    EXPECT_EQ(d.one("SELECT count(*) FROM runs"), "1") << "the resumed process continues run 1";
+    EXPECT_EQ(d.one("SELECT status || ' ' || (ended_at IS NOT NULL) FROM runs"), "completed 1");
+  }
+  expect_same(ra, recorded(b));
+
+  // C: SIGKILL once the first checkpoint exists, then resume.
+  const fs::path ckpt = fs::path(work / "cc") / "latest-ippo.ckpt";
+  const Child child = start_starling(train_args("ippo", kSteps, c, work / "cc"), work.path(), work / "c.out", work / "c.err");
+  bool exited = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(ckpt) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    int status = 0;
+    if (::waitpid(child.pid, &status, WNOHANG) == child.pid) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_FALSE(exited) << "the run ended before it could be killed:\n" << read_text(child.err_file);
+  ASSERT_TRUE(fs::exists(ckpt)) << "no checkpoint within 60 s";
+  ASSERT_EQ(::kill(child.pid, SIGKILL), 0);
+  const Result killed = wait_starling(child);
+  ASSERT_EQ(killed.exit_code, -1) << "the run finished before SIGKILL arrived; the test needs a longer run";
+  int flushed = 0;
+  {
+    Db d(c);
+    EXPECT_EQ(d.one("PRAGMA integrity_check"), "ok");
+    EXPECT_EQ(d.one("SELECT status FROM runs"), "running");
+    flushed = std::stoi(d.one("SELECT count(*) FROM iterations"));
+    EXPECT_GE(flushed, 2) << "the checkpoint at iteration 2 is written after its rows are flushed";
+    EXPECT_LT(flushed, 6);
+    EXPECT_EQ(d.one("SELECT max(iteration) FROM iterations"), std::to_string(flushed)) << "iterations 1..n, no gap";
+    // Every flushed iteration's rows, and nothing of an unflushed one.
+    const auto part = recorded(c);
+    for (std::size_t i = 0; i < part.iterations.size(); ++i) EXPECT_EQ(part.iterations[i], ra.iterations[i]);
+    EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes WHERE iteration > " + std::to_string(flushed)), "0");
+    EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes"),
+              Db(a).one("SELECT count(*) FROM agent_episodes WHERE iteration <= " + std::to_string(flushed)));
+  }
+  const Result rc = run_starling(train_args("ippo", kSteps, c, work / "cc", {"--resume"}), work.path());
+  ASSERT_EQ(rc.exit_code, 0) << rc;
+  {
+    Db d(c);
+    EXPECT_EQ(d.one("PRAGMA integrity_check"), "ok");
+    EXPECT_EQ(d.one("SELECT count(*) || ' ' || status FROM runs"), "1 completed");
+  }
+  expect_same(ra, recorded(c));
+
+  // A finished run cannot be resumed without a larger budget.
+  const Result again = run_starling(train_args("ippo", kSteps, c, work / "cc", {"--resume"}), work.path());
+  EXPECT_EQ(again.exit_code, 2) << again;
+  EXPECT_NE(again.err.find("already completed its 6 iterations"), std::string::npos) << again;
+  EXPECT_EQ(Db(c).one("SELECT status FROM runs"), "completed");
+}
+
+// Each algorithm trains end to end and writes its records; eval of its checkpoint records
+// agent-episodes with iteration -1.
+TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
+  const std::string ckpts = work / "ck";
+  for (const std::string algo : {"ippo", "ippo-local", "mfpo", "copo"}) {
+    SCOPED_TRACE(algo);
+    const std::string tdb = work / (algo + ".sqlite");
+    // 100 env steps at 64 per iteration: ceil = 2 iterations, 128 env steps.
+    const Result r = run_starling(train_args(algo, 100, tdb, ckpts), work.path());
+    ASSERT_EQ(r.exit_code, 0) << r;
+    EXPECT_NE(r.out.find("run 1 trained " + algo + " on intersection (attack random)"), std::string::npos) << r;
+    // One progress line per iteration in a pipe, with the run's totals.
+    const std::regex line(R"(^iter (\d)/2  env steps (\d+)/128  success [0-9.]+ crash [0-9.]+ out [0-9.]+  \d+ agent-steps/s  \d+ s left$)");
+    int seen = 0;
+    for (const auto& l : lines_of(r.err)) {
+      std::smatch m;
+      ASSERT_TRUE(std::regex_match(l, m, line)) << "unexpected stderr line: " << l;
+      ++seen;
+      EXPECT_EQ(m[1], std::to_string(seen));
+      EXPECT_EQ(m[2], std::to_string(64 * seen));
+    }
+    EXPECT_EQ(seen, 2);
+    EXPECT_NE(r.err.find("iter 2/2  env steps 128/128"), std::string::npos);
+    EXPECT_NE(r.err.find(" 0 s left"), std::string::npos);
+    {
+      Db d(tdb);
+      EXPECT_EQ(d.one("SELECT command || ' ' || status || ' ' || algorithm || ' ' || attack FROM runs"),
+                "train completed " + algo + " random");
+      EXPECT_NE(d.one("SELECT torch_version FROM runs"), "");
+      EXPECT_EQ(d.one("SELECT group_concat(iteration || ':' || env_steps, ' ') FROM (SELECT * FROM iterations ORDER BY iteration)"),
+                "1:64 2:128");
+      EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes WHERE iteration NOT IN (1, 2)"), "0");
+      // Each iteration's agent_episodes count is its rows; the checkpoint (and last) iteration
+      // ends the env episode, so at least the 6 live agents end in iteration 2.
+      EXPECT_EQ(d.one("SELECT count(*) FROM iterations i WHERE agent_episodes !="
+                      " (SELECT count(*) FROM agent_episodes e WHERE e.iteration = i.iteration)"),
+                "0");
+      EXPECT_GE(d.number("SELECT count(*) FROM agent_episodes WHERE iteration = 2"), 6.0);
+      EXPECT_GT(d.number("SELECT count(*) FROM attack_steps"), 0.0);
+      EXPECT_GT(d.number("SELECT agent_steps FROM iterations WHERE iteration = 2"), 6.0 * 128 - 1);
+      if (algo == "copo") {
+        EXPECT_GT(d.number("SELECT min(lcf_std) FROM iterations"), 0.0);
+      } else {
+        EXPECT_EQ(d.number("SELECT max(abs(lcf_mean) + lcf_std) FROM iterations"), 0.0);
+      }
+    }
+    const std::string edb = work / (algo + "_eval.sqlite");
+    const Result e = run_starling({"eval", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
+                                   "--horizon", "60", "--max-agent-steps", "120", "--episodes", "1", "--seed", "5",
+                                   "--checkpoint", ckpts + "/latest-" + algo + ".ckpt", "--db", edb},
+                                  work.path());
+    ASSERT_EQ(e.exit_code, 0) << e;
+    Db d(edb);
+    EXPECT_EQ(d.one("SELECT command || ' ' || status || ' ' || algorithm FROM runs"), "eval completed " + algo);
+    EXPECT_GE(d.number("SELECT count(*) FROM agent_episodes"), 6.0);
+    EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes WHERE iteration != -1"), "0");
+  }
+}
+
+TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
+  const std::string ck = work / "ck";
+  auto train = [&](std::vector<std::string> extra) { return train_args("ippo", 64, db, ck, std::move(extra)); };
+  expect_error(train_args("ppo", 64, db, ck), {"unknown algorithm 'ppo'"});
+  expect_error(with_option(train({}), "--env-steps", "0"), {"--env-steps must be at least 1, got 0"});
+  expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be at least 1, got 0"});
+  expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
+  expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
+
+  // A copo checkpoint (made outside the working directory) given as another algorithm's.
+  const std::string copo_db = data / "copo.sqlite", copo_ck = data / "ck";
+  ASSERT_EQ(run_starling(train_args("copo", 64, copo_db, copo_ck), data.path()).exit_code, 0);
+  const std::string copo_file = copo_ck + "/latest-copo.ckpt";
+  auto eval = [&](const std::string& algo, const std::string& checkpoint) {
+    return std::vector<std::string>{"eval", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
+                                    "--episodes", "1", "--checkpoint", checkpoint, "--db", db};
+  };
+  expect_error(eval("ippo", copo_file), {"is for algorithm copo", "this run is ippo"});
+  expect_error(eval("ippo", data / "missing.ckpt"), {"does not exist"});
+  expect_error(eval("bogus", copo_file), {"unknown algorithm 'bogus'"});
+
+  // A corrupt checkpoint: for eval, and under the resume name.
+  write_text(data / "junk.ckpt", "this is not a checkpoint");
+  expect_error(eval("ippo", data / "junk.ckpt"), {"is corrupt or unreadable"});
+  fs::create_directories(data / "ck2");
+  write_text(data / "ck2/latest-copo.ckpt", "this is not a checkpoint");
+  const std::string before = read_text(copo_db);
+  expect_error(train_args("copo", 128, copo_db, data / "ck2", {"--resume"}), {"is corrupt or unreadable"});
+  // A checkpoint resumed against a database without it, or whose run 1 is not that run.
+  expect_error(train_args("copo", 128, db, copo_ck, {"--resume"}), {"--resume: database", "does not exist"});
+  const std::string sim_db = data / "sim.sqlite";
+  ASSERT_EQ(run_starling({"simulate", "--scenario", scenario("intersection"), "--db", sim_db, "--episodes", "1",
+                          "--horizon", "20", "--max-agent-steps", "20", "--agents", "6", "--quiet"},
+                         data.path()).exit_code, 0);
+  const std::string sim_before = read_text(sim_db);
+  expect_error(train_args("copo", 128, sim_db, copo_ck, {"--resume"}), {"belongs to run 1", "a 'simulate' run"});
+  EXPECT_EQ(Db(sim_db).one("SELECT command || ' ' || status FROM runs"), "simulate completed");
+  EXPECT_EQ(read_text(copo_db), before) << "a refused resume changed the run's database";
+}
+
+// A learning rate that blows the networks up: the run is marked failed with the message.
+TEST_F(Cli, TrainWithNonFiniteLossMarksTheRunFailed) {
+  const Result r = run_starling(train_args("ippo", 128, db, work / "ck", {"--lr", "1e30"}), work.path());
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("starling train: failed: non-finite loss in training iteration 1"), std::string::npos) << r;
+  Db d(db);
+  EXPECT_EQ(d.one("SELECT status || ': ' || message FROM runs"), "failed: non-finite loss in training iteration 1");
+  EXPECT_EQ(d.one("SELECT count(*) FROM iterations"), "0");
+  EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes"), "0");
+}
+
+}  // namespace
+}  // namespace starling::cli_test
+#endif
