@@ -1,0 +1,129 @@
+// bench: end-to-end training throughput (agent-steps per second: simulation + inference +
+// update) of `ippo` and `copo` on the intersection at its full agent count (30 at reset, 38 batch
+// rows), over a few iterations of 1024 env steps, with one LibTorch thread, no attacker and no
+// store. Prints the split (sim / inference / update seconds) and the update's achieved FLOP rate
+// against a plain torch::mm of the same width measured in the same run.
+//
+// FLOPs of the update, counted per agent sample (dense layers only; tanh, losses, Adam ignored):
+//   MACs of an MLP in -> h -> h -> out:  m(in, out) = in*h + h*h + h*out   (h = 256)
+//   forward = 2 m FLOPs, backward = 4 m (input and weight gradients), so 6 m per pass
+//   PPO epochs:   epochs * 6 * (m(policy_dim, 2) + heads * m(critic_dim, 1))
+//   CoPO LCF meta step (copo only): iters * 2 * 6 * m(policy_dim, 2) (J_global through the new
+//   policy and log pi_old through the old one, each forward + backward)
+// The baseline multiplies [512 x 256] x [256 x 256]: one hidden layer on one minibatch.
+//
+// Usage: learn_train_bench [iterations=3] [env_steps_per_iteration=1024]
+//   (prints a table; tee it into bench/results/learn_train.txt)
+#ifdef STARLING_BENCH_LEARN
+#include "env/environment.hpp"
+#include "learn/learner.hpp"
+#include "learn/probe.hpp"
+#include "learn/trainer.hpp"
+#include "scenario/scenario.hpp"
+#include "seam/attacked_env.hpp"
+#include "sim/sumo_bridge.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using namespace starling;
+
+namespace {
+
+double mlp_macs(int in, int hidden, int out) {
+  return static_cast<double>(in) * hidden + static_cast<double>(hidden) * hidden + static_cast<double>(hidden) * out;
+}
+
+struct Totals {
+  double sim = 0, inference = 0, update = 0, wall = 0;
+  std::int64_t agent_steps = 0, samples = 0;
+};
+
+Totals run(Environment& env, learn::Algorithm algorithm, int iterations, int steps, double& flops_per_sample) {
+  AttackedEnv seam(env, nullptr);
+  TrainDef def;
+  def.algorithm = algorithm;
+  def.env_steps_per_iteration = steps;
+  def.total_env_steps = static_cast<std::int64_t>(iterations) * steps;
+  def.checkpoint_every = 0;
+  def.torch_threads = 1;
+  def.seed = 1;
+  Trainer trainer(seam, def, nullptr);
+  const learn::Learner& l = trainer.learner();
+  const int h = def.ppo.hidden;
+  flops_per_sample = def.ppo.epochs * 6.0 * (mlp_macs(l.policy_dim(), h, 2) + l.heads() * mlp_macs(l.critic_dim(), h, 1));
+  if (algorithm == learn::Algorithm::Copo) flops_per_sample += def.lcf.iters * 2.0 * 6.0 * mlp_macs(l.policy_dim(), h, 2);
+  Totals t;
+  std::int64_t before = 0;
+  trainer.run([&](const IterationRecord& it) {
+    const std::int64_t n = it.agent_steps - before;
+    before = it.agent_steps;
+    t.sim += it.sim_s;
+    t.inference += it.inference_s;
+    t.update += it.update_s;
+    t.wall += static_cast<double>(n) / it.agent_steps_per_s;
+    t.agent_steps += n;
+    std::printf("  %-5s iteration %d: %lld agent-steps, sim %.2f s, inference %.2f s, update %.2f s, %.0f agent-steps/s\n",
+                std::string(learn::to_string(algorithm)).c_str(), it.iteration, static_cast<long long>(n), it.sim_s,
+                it.inference_s, it.update_s, it.agent_steps_per_s);
+    std::fflush(stdout);
+  });
+  t.samples = t.agent_steps;
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int iterations = argc > 1 ? std::atoi(argv[1]) : 3;
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 1024;
+  const std::string dir = std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/intersection";
+  ManifestDef m = read_manifest(dir);
+  SumoBridge bridge(SumoStartDef{m.sumocfg_file, 1, 0.1, {}});
+  Scenario scenario(m, bridge.read_geometry());
+  EnvDef env_def;
+  env_def.seed = 1;
+  Environment env(scenario, env_def, bridge);
+
+  // The dense baseline, before and after the runs (the machine may be shared).
+  constexpr int kReps = 200;
+  const double mm_flops = 2.0 * 512 * 256 * 256 * kReps;
+  const double mm_before = mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1);
+
+  std::printf("learn_train_bench: intersection, %d agents at reset, %d batch rows, %d iterations x %d env steps, 1 torch thread\n",
+              env.agents(), env.capacity(), iterations, steps);
+  struct Row {
+    const char* name;
+    Totals t;
+    double fps;
+  };
+  Row rows[2] = {{"ippo", {}, 0}, {"copo", {}, 0}};
+  rows[0].t = run(env, learn::Algorithm::Ippo, iterations, steps, rows[0].fps);
+  rows[1].t = run(env, learn::Algorithm::Copo, iterations, steps, rows[1].fps);
+  const double mm_after = mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1);
+  const double mm = 0.5 * (mm_before + mm_after);
+
+  std::printf("\ntorch::mm [512x256]x[256x256]: %.1f GFLOP/s (before %.1f, after %.1f)\n\n", mm * 1e-9, mm_before * 1e-9,
+              mm_after * 1e-9);
+  std::printf("%-5s %12s %14s %8s %12s %9s %14s %10s %12s %10s\n", "algo", "agent-steps", "agent-steps/s", "sim s",
+              "inference s", "update s", "ms/env-step", "update", "GFLOP/s", "vs mm");
+  std::printf("%-5s %12s %14s %8s %12s %9s %14s %10s %12s %10s\n", "", "", "(end to end)", "", "", "", "(inference)",
+              "MFLOP/smp", "(update)", "");
+  for (const Row& r : rows) {
+    const double rate = static_cast<double>(r.t.agent_steps) / r.t.wall;
+    const double gflops = r.fps * static_cast<double>(r.t.samples) / r.t.update * 1e-9;
+    std::printf("%-5s %12lld %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %10.2f\n", r.name,
+                static_cast<long long>(r.t.agent_steps), rate, r.t.sim, r.t.inference, r.t.update,
+                r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops, gflops / (mm * 1e-9));
+  }
+  std::printf("\ngoals: ippo >= 3000 and copo >= 1500 agent-steps/s end to end; update >= 0.5 x the matmul rate\n");
+  return 0;
+}
+#else
+#include <cstdio>
+int main() {
+  std::puts("learn_train_bench: built without starling_learn; link it and define STARLING_BENCH_LEARN in bench/CMakeLists.txt");
+  return 0;
+}
+#endif
