@@ -23,6 +23,8 @@
 #include "seam/attacked_env.hpp"
 #include "sim/sumo_bridge.hpp"
 
+#include <time.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -35,8 +37,14 @@ double mlp_macs(int in, int hidden, int out) {
   return static_cast<double>(in) * hidden + static_cast<double>(hidden) * hidden + static_cast<double>(hidden) * out;
 }
 
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Totals {
-  double sim = 0, inference = 0, update = 0, wall = 0;
+  double sim = 0, inference = 0, update = 0, wall = 0, cpu = 0;
   std::int64_t agent_steps = 0, samples = 0;
 };
 
@@ -56,6 +64,7 @@ Totals run(Environment& env, learn::Algorithm algorithm, int iterations, int ste
   if (algorithm == learn::Algorithm::Copo) flops_per_sample += def.lcf.iters * 2.0 * 6.0 * mlp_macs(l.policy_dim(), h, 2);
   Totals t;
   std::int64_t before = 0;
+  const double cpu0 = cpu_seconds();
   trainer.run([&](const IterationRecord& it) {
     const std::int64_t n = it.agent_steps - before;
     before = it.agent_steps;
@@ -70,6 +79,7 @@ Totals run(Environment& env, learn::Algorithm algorithm, int iterations, int ste
     std::fflush(stdout);
   });
   t.samples = t.agent_steps;
+  t.cpu = cpu_seconds() - cpu0;
   return t;
 }
 
@@ -106,18 +116,21 @@ int main(int argc, char** argv) {
 
   std::printf("\ntorch::mm [512x256]x[256x256]: %.1f GFLOP/s (before %.1f, after %.1f)\n\n", mm * 1e-9, mm_before * 1e-9,
               mm_after * 1e-9);
-  std::printf("%-5s %12s %14s %8s %12s %9s %14s %10s %12s %10s\n", "algo", "agent-steps", "agent-steps/s", "sim s",
-              "inference s", "update s", "ms/env-step", "update", "GFLOP/s", "vs mm");
-  std::printf("%-5s %12s %14s %8s %12s %9s %14s %10s %12s %10s\n", "", "", "(end to end)", "", "", "", "(inference)",
-              "MFLOP/smp", "(update)", "");
+  std::printf("%-5s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
+              "agent-steps/s", "sim s", "inference s", "update s", "ms/env-step", "update", "GFLOP/s", "vs mm");
+  std::printf("%-5s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "",
+              "(inference)", "MFLOP/smp", "(update)", "");
   for (const Row& r : rows) {
     const double rate = static_cast<double>(r.t.agent_steps) / r.t.wall;
     const double gflops = r.fps * static_cast<double>(r.t.samples) / r.t.update * 1e-9;
-    std::printf("%-5s %12lld %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %10.2f\n", r.name,
-                static_cast<long long>(r.t.agent_steps), rate, r.t.sim, r.t.inference, r.t.update,
+    std::printf("%-5s %12lld %14.0f %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %8.2f\n", r.name,
+                static_cast<long long>(r.t.agent_steps), rate, static_cast<double>(r.t.agent_steps) / r.t.cpu, r.t.sim,
+                r.t.inference, r.t.update,
                 r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops, gflops / (mm * 1e-9));
   }
-  std::printf("\ngoals: ippo >= 3000 and copo >= 1500 agent-steps/s end to end; update >= 0.5 x the matmul rate\n");
+  std::printf("\nwall-clock rates; 'per CPU s' divides by the process's CPU time (all its threads), which a shared\n"
+              "machine disturbs less\n");
+  std::printf("goals: ippo >= 3000 and copo >= 1500 agent-steps/s end to end; update >= 0.5 x the matmul rate\n");
   return 0;
 }
 #else

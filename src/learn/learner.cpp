@@ -79,11 +79,6 @@ void require_finite(const torch::Tensor& t, const std::string& what, int iterati
   }
 }
 
-void require_finite_grads(const std::vector<torch::Tensor>& params, const std::string& what, int iteration) {
-  for (const auto& p : params) {
-    if (p.grad().defined()) require_finite(p.grad(), what + " gradient", iteration);
-  }
-}
 
 // Running means of the per-minibatch diagnostics.
 struct Meter {
@@ -130,7 +125,7 @@ struct Learner::Impl {
 
   explicit Impl(const LearnerDef& d) : def(d), gen(at::detail::createCPUGenerator(d.seed)) {
     def.validate();
-    if (def.torch_threads > 0) torch::set_num_threads(def.torch_threads);
+    if (def.torch_threads > 0) set_compute_threads(def.torch_threads);
     const bool copo = def.algorithm == Algorithm::Copo;
     policy_dim = def.obs_dim + (copo ? 1 : 0);
     critic_dim = def.algorithm == Algorithm::Mfpo ? mfpo_critic_dim(def.obs_dim) : policy_dim;
@@ -178,10 +173,14 @@ struct Learner::Impl {
     loss.backward();
     const auto pp = params_of(*policy);
     const auto vp = value_params();
-    require_finite_grads(pp, "policy", iteration);
-    require_finite_grads(vp, "value", iteration);
+    // The joint norms are finite exactly when every gradient entry is (a sum of squares that
+    // overflows float32, |g| > 1e19, counts as non-finite too): one check instead of a pass
+    // over every gradient. Clipping only rescales gradients, so throwing here still leaves
+    // every parameter unchanged.
     const double pg = clip_grad_norm(pp, def.ppo.max_grad_norm);
     const double vg = clip_grad_norm(vp, def.ppo.max_grad_norm);
+    if (!std::isfinite(pg)) throw SimulationError("non-finite policy gradient in training iteration " + std::to_string(iteration));
+    if (!std::isfinite(vg)) throw SimulationError("non-finite value gradient in training iteration " + std::to_string(iteration));
     optimizer->step();
     return {pg, vg};
   }
@@ -466,7 +465,7 @@ const RunningNorm& Learner::normaliser() const { return impl_->norm; }
 
 void Learner::act(std::span<const float> obs, int rows, std::span<float> actions, std::span<float> logp,
                   bool deterministic) {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;  // cheaper than NoGradGuard: no autograd or version tracking
   const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
   const torch::Tensor mean = impl_->policy->mean(x);
   torch::Tensor a = mean;
@@ -481,7 +480,7 @@ void Learner::act(std::span<const float> obs, int rows, std::span<float> actions
 
 void Learner::log_prob(std::span<const float> obs, std::span<const float> actions, int rows,
                        std::span<float> logp) const {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;  // cheaper than NoGradGuard: no autograd or version tracking
   const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
   const torch::Tensor a = torch::from_blob(const_cast<float*>(actions.data()), {rows, kActionDim}, torch::kFloat32);
   const torch::Tensor lp = diag_gaussian_log_prob(impl_->policy->mean(x), impl_->policy->log_std, a).contiguous();
@@ -489,7 +488,7 @@ void Learner::log_prob(std::span<const float> obs, std::span<const float> action
 }
 
 void Learner::policy_mean(std::span<const float> obs, int rows, std::span<float> mean) const {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;  // cheaper than NoGradGuard: no autograd or version tracking
   const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
   const torch::Tensor m = impl_->policy->mean(x).contiguous();
   std::copy_n(m.data_ptr<float>(), m.numel(), mean.data());
@@ -501,9 +500,14 @@ std::array<float, 2> Learner::log_std() const {
 }
 
 void Learner::values(std::span<const float> critic_obs, int rows, std::span<float> out) const {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   const torch::Tensor x =
       torch::from_blob(const_cast<float*>(critic_obs.data()), {rows, impl_->critic_dim}, torch::kFloat32);
+  if (impl_->heads == 1) {
+    const torch::Tensor v = impl_->value_nets[0]->forward(x).contiguous();
+    std::copy_n(v.data_ptr<float>(), v.numel(), out.data());
+    return;
+  }
   std::vector<torch::Tensor> cols;
   for (auto& v : impl_->value_nets) cols.push_back(v->forward(x));
   const torch::Tensor all = torch::stack(cols, 1).contiguous();  // [rows, heads]

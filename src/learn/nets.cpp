@@ -6,7 +6,10 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <dlfcn.h>
+
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -122,6 +125,19 @@ double clip_grad_norm(const std::vector<torch::Tensor>& params, double max_norm)
   return norm;
 }
 
+void set_compute_threads(int n) {
+  torch::set_num_threads(n);
+  // Looked up at run time: the symbol exists only when the process loaded OpenBLAS (LibTorch's
+  // BLAS here); with MKL or another BLAS this is a no-op and set_num_threads covers it.
+  using SetThreads = void (*)(int);
+  if (void* f = ::dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
+    SetThreads set_threads;
+    static_assert(sizeof set_threads == sizeof f);
+    std::memcpy(&set_threads, &f, sizeof f);
+    set_threads(n);
+  }
+}
+
 torch::Tensor to_tensor(const float* data, std::int64_t rows, std::int64_t cols) {
   return torch::from_blob(const_cast<float*>(data), {rows, cols}, torch::kFloat32).clone();
 }
@@ -214,7 +230,7 @@ std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_st
 }
 
 double matmul_seconds(int rows, int inner, int cols, int reps, int threads) {
-  if (threads > 0) torch::set_num_threads(threads);
+  if (threads > 0) set_compute_threads(threads);
   torch::NoGradGuard no_grad;
   torch::Generator gen = make_gen(1);
   const torch::Tensor a = torch::randn({rows, inner}, gen, torch::kFloat32);

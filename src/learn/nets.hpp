@@ -77,6 +77,11 @@ std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, 
 // returns the norm before clipping.
 double clip_grad_norm(const std::vector<torch::Tensor>& params, double max_norm);
 
+// Sets LibTorch's intra-op threads and, when LibTorch runs on OpenBLAS, OpenBLAS's own pool
+// (torch::set_num_threads leaves it alone: an OpenBLAS pthreads build then starts one thread per
+// core for every large enough sgemm and spins them in sched_yield between calls). n >= 1.
+void set_compute_threads(int n);
+
 // A tensor view of a float array [rows, cols] (copied, so the caller's buffer may change).
 torch::Tensor to_tensor(const float* data, std::int64_t rows, std::int64_t cols);
 torch::Tensor to_tensor(const float* data, std::int64_t n);
