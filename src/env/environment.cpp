@@ -451,8 +451,8 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
 }
 
 void Environment::truncate_episode() {
-  if (episode_done_) return;
   finished_.clear();
+  if (episode_done_) return;
   for (auto& a : rows_) {
     if (!a) continue;
     a->record.outcome = EpisodeOutcome::Timeout;

@@ -105,7 +105,7 @@ class Environment {
   // Ends the episode in progress now, without a step: every live agent's agent-episode ends as
   // a timeout (its return, length and progress as of the last step), finished() then holds
   // exactly those records, and episode_done() is true. The batch is left as it was (the ended
-  // agents' last observations stay in their rows). Does nothing when the episode is done.
+  // agents' last observations stay in their rows). On a done episode finished() becomes empty.
   // The trainer uses it to end an env episode at a checkpoint (docs/learning.md section 5).
   void truncate_episode();
   int episode() const { return episode_; }

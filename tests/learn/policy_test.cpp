@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
@@ -109,6 +112,21 @@ TEST(Policy, LearnerBatchInferenceSamplesAroundTheMeanWithItsLogProb) {
   for (float x : v) EXPECT_TRUE(std::isfinite(x));
   EXPECT_NEAR(learner.lcf().mean, 0.0, 1e-9);
   EXPECT_NEAR(learner.lcf().std, 0.1, 1e-6);
+}
+
+// torch_threads also holds OpenBLAS's own pool (when LibTorch runs on OpenBLAS), which
+// torch::set_num_threads leaves at one spinning thread per core.
+TEST(Policy, TorchThreadsAlsoHoldsOpenBlasThreads) {
+  void* get = ::dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+  if (!get) GTEST_SKIP() << "LibTorch does not run on OpenBLAS here";
+  int (*get_threads)() = nullptr;
+  std::memcpy(&get_threads, &get, sizeof get);
+  LearnerDef def;
+  def.obs_dim = 4;
+  def.ppo.hidden = 8;
+  def.torch_threads = 1;
+  const Learner learner(def);
+  EXPECT_EQ(get_threads(), 1);
 }
 
 TEST(Policy, AlgorithmNamesRoundTrip) {

@@ -86,6 +86,9 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
     });
     EXPECT_TRUE(trainer.done());
     EXPECT_EQ(seen, 2);
+    // The last iteration is a checkpoint iteration: it ended the env episode in progress, so
+    // the next (resumed) iteration starts env episode 1.
+    EXPECT_EQ(trainer.progress().env_episode, 1);
     EXPECT_TRUE(std::filesystem::exists(ckpt));
     EXPECT_FALSE(std::filesystem::exists(ckpt + ".tmp"));
   }
@@ -96,9 +99,14 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
     Trainer trainer(seam, def, &store);
     EXPECT_EQ(trainer.progress().iteration, 2);
     EXPECT_EQ(trainer.progress().env_steps, 80);
+    EXPECT_EQ(trainer.progress().env_episode, 1);
+    EXPECT_EQ(trainer.progress().run_id, store.run_id()) << "the checkpoint names the run it recorded into";
     const IterationRecord it = trainer.run_iteration();
     EXPECT_EQ(it.iteration, 3);
     EXPECT_EQ(it.env_steps, 120);
+    // The last iteration ends its env episode: the 8 live agents end as timeouts in it.
+    EXPECT_GE(it.agent_episodes, 8);
+    EXPECT_GT(it.timeout_rate, 0.0);
     EXPECT_TRUE(trainer.done());
     EXPECT_THROW(trainer.run_iteration(), SimulationError);
   }

@@ -1,5 +1,6 @@
 // The seam on a real fleet: the attacker's log matches what the simulator executed, targets are
 // marked in agent-episodes, and the executed-vs-intended setting changes what training records.
+#include "core/errors.hpp"
 #include "drivers/drivers.hpp"
 #include "seam/attacked_env.hpp"
 #include "support/world.hpp"
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 namespace starling {
 namespace {
@@ -103,6 +105,53 @@ TEST(AttackedEnv, ExecutedVersusIntendedChangesWhatTheTransitionHolds) {
 TEST(AttackedEnv, BenignNeverChangesAnAction) {
   const FleetRun run = drive(AttackAction::Benign, false);
   for (const auto& rec : run.log) EXPECT_EQ(rec.applied_action, rec.clean_action);
+}
+
+// Truncating the episode (what a training checkpoint does) ends every live agent once, as a
+// timeout, with the attack fields of its agent-episode so far; the episode is then done.
+TEST(AttackedEnv, TruncateEpisodeEndsEveryLiveAgentAsATimeout) {
+  EnvDef def;
+  def.agents = 10;
+  def.seed = 5;
+  testing::TestWorld w("intersection", def);
+  AttackDef ad;
+  ad.action = AttackAction::Random;
+  ad.threshold = 0;
+  ad.target_index = 0;
+  Attacker attacker(ad, w.env->agents());
+  AttackedEnv seam(*w.env, &attacker);
+  LaneKeeperDriver driver;
+  StepBatch batch;
+  std::vector<Action> proposed(static_cast<std::size_t>(w.env->capacity())), recorded(proposed.size());
+  seam.reset(0, batch);
+  std::set<std::int64_t> ended;
+  for (int k = 0; k < 40 && !w.env->episode_done(); ++k) {
+    driver.act(*w.env, batch, proposed);
+    seam.step(proposed, batch, recorded);
+    for (const auto& rec : seam.finished()) ended.insert(rec.agent_id);
+  }
+  ASSERT_FALSE(w.env->episode_done());
+  std::map<std::int64_t, int> live;  // agent id -> steps acted
+  for (const CarState& c : w.env->cars()) live[c.agent_id] = 0;
+  ASSERT_FALSE(live.empty());
+  seam.truncate_episode();
+  EXPECT_TRUE(w.env->episode_done());
+  EXPECT_TRUE(w.env->cars().empty());
+  EXPECT_TRUE(seam.attack_log().empty());
+  ASSERT_EQ(seam.finished().size(), live.size());
+  for (const auto& rec : seam.finished()) {
+    EXPECT_EQ(live.count(rec.agent_id), 1u);
+    EXPECT_EQ(ended.count(rec.agent_id), 0u) << "an agent ends once";
+    EXPECT_EQ(rec.outcome, EpisodeOutcome::Timeout);
+    EXPECT_EQ(rec.env_episode, 0);
+    EXPECT_LE(rec.length_steps, 40);
+    EXPECT_EQ(rec.is_target, attacker.is_target(rec.agent_id)) << "attack fields filled in";
+  }
+  EXPECT_THROW(seam.step(proposed, batch, recorded), SimulationError);
+  seam.truncate_episode();  // a done episode: nothing more ends
+  EXPECT_TRUE(seam.finished().empty());
+  seam.reset(1, batch);
+  EXPECT_FALSE(w.env->episode_done());
 }
 
 }  // namespace
