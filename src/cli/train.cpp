@@ -52,7 +52,7 @@ int train_command(const std::vector<std::string>& args) {
         ("torch-threads", po::value(&train.torch_threads)->default_value(1), "LibTorch threads (1 = reproducible)")
         ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
         ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of the latest-<algo>.ckpt checkpoint")
-        ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end)")
+        ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
         ("resume", po::bool_switch(&resume), "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id)");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);

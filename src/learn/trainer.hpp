@@ -69,6 +69,10 @@ class Trainer {
   void set_store(RunStore* store);
 
   // Runs one iteration: collect, update, record, checkpoint if due (and after the last one).
+  // A checkpoint iteration (every checkpoint_every-th and the last, whether or not
+  // checkpoint_path is set) ends the env episode in progress: its live agents end as timeouts in
+  // this iteration and the next iteration starts a fresh env episode, so a run resumed from the
+  // checkpoint records what an uninterrupted one does (docs/learning.md section 5).
   // Throws SimulationError naming the iteration on a non-finite action, loss or statistic; the
   // iteration's records are then not written.
   IterationRecord run_iteration();
