@@ -623,6 +623,60 @@ TEST(store, DeletingARunCascadesToItsRows) {
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations"), 0);
 }
 
+// `starling train --resume`: the run is reopened, its rows after the checkpoint (iteration 2,
+// next env episode 2) dropped, the others kept, and new rows appended to the same run_id.
+TEST(store, ResumeRunDropsRowsAfterTheCheckpointAndReopensTheRun) {
+  TempDir tmp;
+  const std::string path = tmp.file("resume.sqlite");
+  RunInfo train = info("train");
+  train.algorithm = "ippo";
+  std::int64_t run = 0, other = 0;
+  {
+    RunStore store(path);
+    other = store.begin_run(info());
+    store.add(episode(0, 0, EpisodeOutcome::Success));
+    store.end_run(RunStatus::Completed);
+    run = store.begin_run(train);
+    for (int it = 1; it <= 3; ++it) {
+      AgentEpisodeRecord e = episode(it - 1, 0, EpisodeOutcome::Timeout);
+      e.iteration = it;
+      store.add(e);
+      store.add(attack(it - 1, 5, 0));
+      store.add(iteration_row(it, 0.5));
+      store.flush();
+    }
+    // killed here: the run stays running
+  }
+  {
+    RunStore store(path);
+    EXPECT_THROW(store.resume_run(run + 5, "ippo", 2, 2), InputError);
+    EXPECT_THROW(store.resume_run(other, "ippo", 2, 2), InputError) << "a simulate run";
+    EXPECT_THROW(store.resume_run(run, "copo", 2, 2), InputError) << "another algorithm";
+    EXPECT_EQ(store.run_id(), -1);
+    store.resume_run(run, "ippo", 2, 2);
+    EXPECT_EQ(store.run_id(), run);
+    {
+      Db db(path);
+      EXPECT_EQ(db.text("SELECT status FROM runs WHERE run_id = " + std::to_string(run)), "running");
+      EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations"), 2);
+      EXPECT_EQ(db.integer("SELECT MAX(iteration) FROM iterations"), 2);
+      EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes WHERE run_id = " + std::to_string(run)), 2);
+      EXPECT_EQ(db.integer("SELECT COUNT(*) FROM attack_steps WHERE run_id = " + std::to_string(run)), 2);
+      EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes WHERE run_id = " + std::to_string(other)), 1);
+    }
+    AgentEpisodeRecord e = episode(2, 0, EpisodeOutcome::Success);
+    e.iteration = 3;
+    store.add(e);
+    store.add(iteration_row(3, 1.0));
+    store.end_run(RunStatus::Completed);
+  }
+  Db db(path);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM runs"), 2);
+  EXPECT_EQ(db.text("SELECT status FROM runs WHERE run_id = " + std::to_string(run)), "completed");
+  EXPECT_EQ(db.text("SELECT outcome FROM agent_episodes WHERE iteration = 3"), "success");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations WHERE run_id = " + std::to_string(run)), 3);
+}
+
 TEST(store, NonFiniteValuesAreRejectedNamingTheField) {
   TempDir tmp;
   const std::string path = tmp.file("nan.sqlite");
