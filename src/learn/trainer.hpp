@@ -47,6 +47,7 @@ struct TrainProgress {
   std::int64_t env_steps = 0;     // cumulative
   std::int64_t agent_steps = 0;   // cumulative
   int env_episode = 0;            // the env episode being played (or next to start)
+  std::int64_t run_id = -1;       // the store's run at the last checkpoint loaded (-1: none / unknown)
 };
 
 class Trainer {
@@ -63,8 +64,15 @@ class Trainer {
   int total_iterations() const;
   bool done() const;
   const TrainProgress& progress() const;
+  // Where iterations are recorded from now on (null: nowhere); same lifetime rule as the
+  // constructor's. Checkpoints save the store's current run_id.
+  void set_store(RunStore* store);
 
   // Runs one iteration: collect, update, record, checkpoint if due (and after the last one).
+  // A checkpoint iteration (every checkpoint_every-th and the last, whether or not
+  // checkpoint_path is set) ends the env episode in progress: its live agents end as timeouts in
+  // this iteration and the next iteration starts a fresh env episode, so a run resumed from the
+  // checkpoint records what an uninterrupted one does (docs/learning.md section 5).
   // Throws SimulationError naming the iteration on a non-finite action, loss or statistic; the
   // iteration's records are then not written.
   IterationRecord run_iteration();
