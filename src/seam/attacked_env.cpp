@@ -72,16 +72,16 @@ void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::sp
   // Rows' stats belong to the agents that acted; the env frees a row no earlier than the next
   // step, so they still describe the agents that finish in this one.
   env_.step(executed_by_row_, out);
-  complete_finished(acted);
+  complete_finished();
 }
 
 void AttackedEnv::truncate_episode() {
   log_.clear();
   env_.truncate_episode();
-  complete_finished(row_stats_);
+  complete_finished();
 }
 
-void AttackedEnv::complete_finished(const std::vector<RowStats>& acted) {
+void AttackedEnv::complete_finished() {
   finished_.assign(env_.finished().begin(), env_.finished().end());
   for (AgentEpisodeRecord& rec : finished_) {
     for (const RowStats& s : row_stats_) {

@@ -46,7 +46,7 @@ class AttackedEnv {
     bool target = false;
   };
   RowStats& stats(int row, std::int64_t agent_id);
-  void complete_finished(const std::vector<RowStats>& acted);
+  void complete_finished();  // finished_ = the env's ended agent-episodes with the attack fields
 
   Environment& env_;
   Attacker* attacker_;
