@@ -199,11 +199,11 @@ void Environment::respawn(StepBatch& out) {
   int live = 0;
   for (const auto& a : rows_) live += a ? 1 : 0;
   if (live >= agents_) return;
-  std::vector<int> order(scenario_.spawn_lanes().size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::shuffle(order.begin(), order.end(), rng_);
+  spawn_order_.resize(scenario_.spawn_lanes().size());
+  for (std::size_t i = 0; i < spawn_order_.size(); ++i) spawn_order_[i] = static_cast<int>(i);
+  std::shuffle(spawn_order_.begin(), spawn_order_.end(), rng_);
   const int slots_per_lane = scenario_.manifest().slots_per_lane;
-  for (int k : order) {
+  for (int k : spawn_order_) {
     if (live >= agents_) break;
     const SpawnSlot& slot = scenario_.slots()[static_cast<std::size_t>(k * slots_per_lane)];
     if (!slot_free(slot)) continue;
@@ -232,9 +232,8 @@ void Environment::collect_boxes() {
     box_row_.push_back(w.owner_row);
   }
   if (def_.background_vph > 0) {
-    static thread_local std::vector<BackgroundCar> background;
-    bridge_.read_background(background);
-    for (const BackgroundCar& b : background) {
+    bridge_.read_background(background_);
+    for (const BackgroundCar& b : background_) {
       boxes_.push_back(Box{b.centre_m, b.heading_rad, 0.5 * b.length_m, 0.5 * b.width_m});
       box_row_.push_back(-1);
     }

@@ -178,6 +178,8 @@ class Environment {
   std::vector<Vec2> agent_centres_;
   std::vector<int> agent_rows_;
   std::vector<int> k_of_row_;
+  std::vector<int> spawn_order_;
+  std::vector<BackgroundCar> background_;
   NeighbourGrid agent_grid_;
 };
 
