@@ -2,7 +2,7 @@
 # One command from a fresh Debian 12 machine to the main job: set up, build, then train the
 # neighbourhood-reward IPPO victims on the intersection twice, benign and under the anti-correlated
 # attack (configs/main.ini), and print the two runs' victim outcome rates side by side.
-# Results go to results/main.sqlite; takes minutes on 2 cores.
+# Results go to results/main.sqlite; about 5 minutes of training on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
