@@ -10,11 +10,13 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 mkdir -p results
 db=results/main.sqlite
 runs=()
+summary=$(mktemp)
+trap 'rm -f "$summary"' EXIT
 for attack in benign anti-correlated; do
   echo "== training ippo-local on the intersection, attack: $attack"
-  out=$(build/src/starling train --config configs/main.ini --attack "$attack" --db "$db" \
-        --checkpoint-dir "results/checkpoints/main-$attack" | tee /dev/stderr | tail -n 1)
-  runs+=("$(echo "$out" | sed -n 's/^run \([0-9]*\) .*/\1/p')")
+  build/src/starling train --config configs/main.ini --attack "$attack" --db "$db" \
+    --checkpoint-dir "results/checkpoints/main-$attack" | tee "$summary"
+  runs+=("$(sed -n 's/^run \([0-9]*\) .*/\1/p' "$summary" | tail -n 1)")
 done
 echo
 echo "== victims' outcome rates (target excluded), whole run and last quarter of training:"
