@@ -3,6 +3,7 @@
 // (black-box view, neighbour lists, apply, bookkeeping); the rest of the step is the env step.
 // Usage: attack_bench [steps=400] [rounds=3]
 #include "drivers/drivers.hpp"
+#include "env/world.hpp"
 #include "seam/attacked_env.hpp"
 
 #include <chrono>
@@ -16,12 +17,10 @@ namespace {
 struct Split { double step_s = 0, attacker_s = 0; };
 
 Split run_steps(const std::string& scenario, int steps) {
-  ManifestDef m = read_manifest(std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/" + scenario);
-  SumoBridge bridge(SumoStartDef{m.sumocfg_file, 1, 0.1, {}});
-  Scenario s(m, bridge.read_geometry());
   EnvDef def;
   def.seed = 1;
-  Environment env(s, def, bridge);
+  World world = open_world(std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/" + scenario, def);
+  Environment& env = *world.env;
   AttackDef ad;
   ad.action = AttackAction::AntiCorrelated;
   ad.target_mode = TargetMode::Persistent;

@@ -4,6 +4,7 @@
 // Usage: env_step_bench [steps_per_case=600]   (prints a table; tee it into bench/results/)
 #include "drivers/drivers.hpp"
 #include "env/environment.hpp"
+#include "env/world.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/sumo_bridge.hpp"
 
@@ -27,16 +28,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Full environment: random actions, dynamics, SUMO placement and step, outcomes, rewards,
 // neighbourhoods, observations with LiDAR, respawning. Returns agent-steps per second.
 double env_rate(const std::string& scenario, int agents, int steps, double& mean_live) {
-  ManifestDef m = read_manifest(dir_of(scenario));
-  SumoBridge bridge(SumoStartDef{m.sumocfg_file, 1, 0.1, {}});
-  Scenario s(m, bridge.read_geometry());
   EnvDef def;
   def.agents = agents;
   def.seed = 1;
   def.horizon_steps = 100000;
   def.max_agent_steps = 100000;
   def.hard_stop_steps = 100000;
-  Environment env(s, def, bridge);
+  World world = open_world(dir_of(scenario), def);
+  Environment& env = *world.env;
   RandomDriver driver(1);
   StepBatch batch;
   std::vector<Action> actions(static_cast<std::size_t>(env.capacity()));

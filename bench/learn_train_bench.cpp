@@ -16,12 +16,11 @@
 //   (prints a table; tee it into bench/results/learn_train.txt)
 #ifdef STARLING_BENCH_LEARN
 #include "env/environment.hpp"
+#include "env/world.hpp"
 #include "learn/learner.hpp"
 #include "learn/probe.hpp"
 #include "learn/trainer.hpp"
-#include "scenario/scenario.hpp"
 #include "seam/attacked_env.hpp"
-#include "sim/sumo_bridge.hpp"
 
 #include <time.h>
 
@@ -89,12 +88,10 @@ int main(int argc, char** argv) {
   const int iterations = argc > 1 ? std::atoi(argv[1]) : 3;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 1024;
   const std::string dir = std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/intersection";
-  ManifestDef m = read_manifest(dir);
-  SumoBridge bridge(SumoStartDef{m.sumocfg_file, 1, 0.1, {}});
-  Scenario scenario(m, bridge.read_geometry());
   EnvDef env_def;
   env_def.seed = 1;
-  Environment env(scenario, env_def, bridge);
+  World world = open_world(dir, env_def);
+  Environment& env = *world.env;
 
   // The dense baseline, before and after the runs (the machine may be shared).
   constexpr int kReps = 200;

@@ -10,7 +10,6 @@
 #include "store/run_store.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 
 namespace starling::cli {
@@ -45,11 +44,7 @@ int simulate_command(const std::vector<std::string>& args) {
     World world = open_world(scenario_dir, env_def, sumo_options);
     Environment& env = *world.env;
     auto attacker = make_attacker(attack, env.agents(), env_def.seed);
-    if (db_path.empty()) throw InputError("--db must name a file");
-    const auto db_dir = std::filesystem::path(db_path).parent_path();
-    if (!db_dir.empty() && !std::filesystem::is_directory(db_dir)) {
-      throw InputError("--db directory '" + db_dir.string() + "' does not exist; create it or pick another path");
-    }
+    check_db_path(db_path);
 
     RunStore store(db_path);
     const RunInfo info = make_run_info("simulate", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);

@@ -18,18 +18,6 @@
 #include <iostream>
 
 namespace starling::cli {
-namespace {
-
-void check_db_dir(const std::string& db_path) {
-  if (db_path.empty()) throw InputError("--db must name a file");
-  const auto dir = std::filesystem::path(db_path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir)) {
-    throw InputError("--db directory '" + dir.string() + "' does not exist; create it or pick another path");
-  }
-}
-
-}  // namespace
-
 int train_command(const std::vector<std::string>& args) {
   return guarded("train", [&]() -> int {
     EnvDef env_def;
@@ -70,7 +58,7 @@ int train_command(const std::vector<std::string>& args) {
       throw InputError("--steps-per-iteration must be at least 1, got " + std::to_string(train.env_steps_per_iteration));
     }
     if (train.checkpoint_every < 0) throw InputError("--checkpoint-every must be at least 0, got " + std::to_string(train.checkpoint_every));
-    check_db_dir(db_path);
+    check_db_path(db_path);
     const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
     train.checkpoint_path = latest;
     if (resume) {
@@ -172,7 +160,7 @@ int eval_command(const std::vector<std::string>& args) {
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
     train.resume_path = checkpoint;
-    check_db_dir(db_path);
+    check_db_path(db_path);
     World world = open_world(scenario_dir, env_def, sumo_options);
     auto attacker = make_attacker(attack, world.env->agents(), env_def.seed);
     AttackedEnv seam(*world.env, attacker.get());

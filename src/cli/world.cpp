@@ -2,6 +2,8 @@
 
 #include "core/errors.hpp"
 #include "git_commit.hpp"
+
+#include <filesystem>
 #ifdef STARLING_WITH_TORCH
 #include "learn/trainer.hpp"
 #endif
@@ -23,26 +25,12 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
       ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml");
 }
 
-World open_world(const std::string& scenario_dir, const EnvDef& def, const std::vector<std::string>& sumo_options) {
-  World w;
-  ManifestDef manifest = read_manifest(scenario_dir);
-  SumoStartDef start;
-  start.sumocfg = manifest.sumocfg_file;
-  start.seed = def.seed;
-  // "--a=b" is split into "--a" "b" so SUMO's own parser sees the usual form.
-  for (const std::string& opt : sumo_options) {
-    const auto eq = opt.find('=');
-    if (opt.rfind("--", 0) == 0 && eq != std::string::npos) {
-      start.extra_options.push_back(opt.substr(0, eq));
-      start.extra_options.push_back(opt.substr(eq + 1));
-    } else {
-      start.extra_options.push_back(opt);
-    }
+void check_db_path(const std::string& db_path) {
+  if (db_path.empty()) throw InputError("--db must name a file");
+  const auto dir = std::filesystem::path(db_path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir)) {
+    throw InputError("--db directory '" + dir.string() + "' does not exist; create it or pick another path");
   }
-  w.bridge = std::make_unique<SumoBridge>(start);
-  w.scenario = std::make_unique<Scenario>(manifest, w.bridge->read_geometry());
-  w.env = std::make_unique<Environment>(*w.scenario, def, *w.bridge);
-  return w;
 }
 
 RunInfo make_run_info(const std::string& command, const World& world, const std::string& config_ini, std::uint64_t seed,

@@ -1,15 +1,10 @@
-// cli: opening a scenario for a command: the SUMO bridge, the scenario model and the environment,
-// built in that order from one set of options, and their shared flags.
+// cli: what every command that runs a scenario shares: its flags, the --db check and the run row.
+// Opening the scenario itself is env/world.hpp.
 #pragma once
 
 #include "cli/options.hpp"
-#include "env/environment.hpp"
-#include "scenario/scenario.hpp"
-#include "sim/sumo_bridge.hpp"
+#include "env/world.hpp"
 #include "store/run_store.hpp"
-
-#include <memory>
-#include <optional>
 
 namespace starling::cli {
 
@@ -17,14 +12,8 @@ namespace starling::cli {
 void add_environment_options(po::options_description& desc, EnvDef& def, std::string& scenario_dir,
                              std::vector<std::string>& sumo_options);
 
-struct World {
-  std::unique_ptr<SumoBridge> bridge;
-  std::unique_ptr<Scenario> scenario;
-  std::unique_ptr<Environment> env;
-};
-
-// Validates the manifest, starts SUMO on it, builds and validates the scenario and environment.
-World open_world(const std::string& scenario_dir, const EnvDef& def, const std::vector<std::string>& sumo_options);
+// InputError unless --db names a file in an existing directory (checked before anything is written).
+void check_db_path(const std::string& db_path);
 
 std::string git_commit();
 
