@@ -1,25 +1,26 @@
 #!/usr/bin/env bash
-# Learning evidence: benign ippo and copo on the intersection, 2 seeds each, ENV_STEPS env steps
-# (default 102400 = 100 iterations), two trainings at a time; then the success/crash/out curve by
-# tenth of training for each run. Usage: tools/learning_evidence.sh [out_dir=results/learning]
+# Learning evidence for the environment-fidelity rules: benign training of the runs below, JOBS at a
+# time (default 2, one per core), ENV_STEPS env steps each (default 300000, the budget at which
+# MetaDrive's curves are compared), then each run's success / crash / out by tenth of training and the
+# progress invariant. Usage: tools/learning_evidence.sh [out_dir=results/learning]
+# RUNS overrides the list: space-separated scenario:algo:seed triples.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 out=${1:-results/learning}
-steps=${ENV_STEPS:-102400}
+steps=${ENV_STEPS:-300000}
+jobs=${JOBS:-2}
 bin=${STARLING_BIN:-build/src/starling}
+runs=${RUNS:-"intersection:ippo:1 intersection:ippo:2 intersection:copo:1 roundabout:ippo:1"}
 mkdir -p "$out"
-for algo in ippo copo; do
-  for seed in 1 2; do
-    "$bin" train --scenario sumo_scenarios/intersection --algo "$algo" --env-steps "$steps" --seed "$seed" \
-      --db "$out/${algo}_s$seed.sqlite" --checkpoint-dir "$out/ck_${algo}_s$seed" > "$out/${algo}_s$seed.log" 2>&1 &
-  done
-  wait
+for run in $runs; do
+  IFS=: read -r scenario algo seed <<< "$run"
+  name="${scenario}_${algo}_s${seed}"
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 5; done
+  echo "== starting $name ($steps env steps), log $out/$name.log"
+  rm -f "$out/$name.sqlite" "$out/$name.sqlite-wal" "$out/$name.sqlite-shm"
+  "$bin" train --scenario "sumo_scenarios/$scenario" --algo "$algo" --env-steps "$steps" --seed "$seed" \
+    --db "$out/$name.sqlite" --checkpoint-dir "$out/ck_$name" > "$out/$name.log" 2>&1 &
 done
-for algo in ippo copo; do
-  for seed in 1 2; do
-    echo "== $algo seed $seed: env steps | success | crash | out (mean over each tenth of training)"
-    sqlite3 -column "$out/${algo}_s$seed.sqlite" "SELECT MAX(env_steps), ROUND(AVG(success_rate),3), ROUND(AVG(crash_rate),3),
-      ROUND(AVG(out_rate),3) FROM iterations GROUP BY (iteration - 1) * 10 / (SELECT MAX(iteration) FROM iterations)"
-  done
-done
+wait
+tools/learning_table.sh "$out" $runs

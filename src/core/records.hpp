@@ -20,12 +20,17 @@ struct AgentEpisodeRecord {
   double episode_return = 0.0;    // undiscounted sum of the agent's own rewards
   int length_steps = 0;           // env steps the agent acted
   double distance_m = 0.0;        // path length driven
-  double route_progress_m = 0.0;  // longitudinal progress along its route reference line
+  double route_progress_m = 0.0;  // its credited position along its route line at the end (m)
+  double spawn_s_m = 0.0;         // its position along its route line at spawn (m); the credited
+                                  // progress route_progress_m - spawn_s_m never exceeds distance_m
   int attacked_steps = 0;         // steps on which its action was replaced by the attacker
   int steps_near_attacker = 0;    // steps it was a neighbour of a triggered attacker
   std::string spawn_lane;         // SUMO lane id it spawned on
   std::string exit_edge;          // SUMO edge id of its destination
   int spawn_step = 0;             // env step it spawned at
+  double end_x_m = 0.0, end_y_m = 0.0;  // footprint centre on its last step (SUMO net frame)
+  std::string end_place;          // lane id, else junction id, where it ended; "" = off every lane
+  std::string crash_with;         // for a crash: "agent", "wreck" or "background"; else ""
 };
 
 // One triggered attack step (SPEC section 6): the attacker replaced the target's action.
@@ -50,6 +55,8 @@ struct IterationRecord {
   double policy_loss = 0.0, value_loss = 0.0, entropy = 0.0;
   double approx_kl = 0.0, clip_fraction = 0.0, explained_variance = 0.0;
   double lcf_mean = 0.0, lcf_std = 0.0;  // CoPO only; 0 otherwise
+  double mean_active_agents = 0.0;  // live agents after each env step, averaged over the iteration
+  double mean_wrecks = 0.0;         // crashed / out / timed-out cars still standing, likewise
   double agent_steps_per_s = 0.0;
   double sim_s = 0.0, inference_s = 0.0, update_s = 0.0;  // wall time split of this iteration
 };

@@ -26,9 +26,9 @@ struct StepBatch {
   std::vector<std::uint8_t> truncated;   // [capacity]; timeout or episode cut (bootstrap)
   std::vector<std::int8_t> outcome;      // [capacity]; EpisodeOutcome when ended, else -1
 
-  // Neighbourhood of each row that acted this step, at the env's neighbour radius, over the cars
-  // that were active at the start of the step (so just-terminated agents still count):
-  // CSR lists of row indices, nearest first.
+  // Neighbourhood of each row after this step, at the env's neighbour radius, over the agents
+  // still active after it (CoPO's rule: a car that ended in this step is nobody's neighbour and
+  // has an empty list itself): CSR lists of row indices, nearest first.
   std::vector<int> neighbour_offsets;  // [capacity + 1]
   std::vector<int> neighbour_rows;
 

@@ -1,5 +1,7 @@
 #include "env/environment.hpp"
 
+#include "env/agent_state.hpp"
+
 #include "core/errors.hpp"
 #include "sim/sumo_bridge.hpp"
 
@@ -28,10 +30,24 @@ void EnvDef::validate(const Scenario& scenario) const {
     throw InputError("neighbour radius must be a positive number of metres, got " + std::to_string(neighbour_radius_m));
   if (!(lidar_range_m > 0) || !std::isfinite(lidar_range_m)) throw InputError("lidar range must be positive");
   if (!(success_tolerance_m >= 0)) throw InputError("success tolerance must not be negative");
+  if (!(progress_margin_m >= 0) || !std::isfinite(progress_margin_m))
+    throw InputError("progress margin must be a non-negative number of metres, got " + std::to_string(progress_margin_m));
   if (!(spawn_jitter_long_m >= 0) || !(spawn_jitter_lat_m >= 0)) throw InputError("spawn jitter must not be negative");
   if (!(background_vph >= 0) || !std::isfinite(background_vph))
     throw InputError("background traffic must be 0 (off) or a positive rate in vehicles per hour, got " + std::to_string(background_vph));
   vehicle.validate();
+  reward.validate();
+}
+
+void RewardDef::validate() const {
+  const auto finite = [](double v, const char* name) {
+    if (!std::isfinite(v)) throw InputError(std::string("reward.") + name + " must be a finite number");
+  };
+  finite(driving_per_m, "driving_per_m");
+  finite(speed, "speed");
+  finite(success, "success");
+  finite(crash_penalty, "crash_penalty");
+  finite(out_penalty, "out_penalty");
 }
 
 // ---- route projection -----------------------------------------------------------------------
@@ -76,6 +92,40 @@ RouteProjection project_on_route(const RouteLine& route, const Vec2& p, int hint
   return best;
 }
 
+RouteProjection track_on_route(const RouteLine& route, const Vec2& p, double prev_s_m, double back_m, double ahead_m) {
+  const int n_seg = static_cast<int>(route.points.size()) - 1;
+  const double lo_s = prev_s_m - back_m, hi_s = prev_s_m + ahead_m;
+  // First segment that ends at or after lo_s.
+  int i = static_cast<int>(std::lower_bound(route.s_m.begin() + 1, route.s_m.end(), lo_s) - route.s_m.begin()) - 1;
+  i = std::clamp(i, 0, n_seg - 1);
+  RouteProjection best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (; i < n_seg && (route.s_m[i] <= hi_s || i == 0); ++i) {
+    const Vec2 a = route.points[i], b = route.points[i + 1];
+    const Vec2 ab = b - a;
+    const double len = ab.norm();
+    if (len <= 0) continue;
+    // The window's part of this segment; the end segments extend past the line's ends.
+    double t_lo = (lo_s - route.s_m[i]) / len, t_hi = (hi_s - route.s_m[i]) / len;
+    if (i > 0) t_lo = std::max(t_lo, 0.0);
+    if (i < n_seg - 1) t_hi = std::min(t_hi, 1.0);
+    if (t_lo > t_hi) continue;
+    const double t = std::clamp((p - a).dot(ab) / (len * len), t_lo, t_hi);
+    const Vec2 q = a + t * ab;
+    const Vec2 rel = p - q;
+    const double d2 = rel.squaredNorm();
+    if (d2 < best_d2 - 1e-12) {
+      best_d2 = d2;
+      best.segment = i;
+      best.s_m = route.s_m[i] + t * len;
+      best.tangent_rad = std::atan2(ab.y(), ab.x());
+      const double cross = ab.x() * rel.y() - ab.y() * rel.x();
+      best.lateral_m = (cross >= 0 ? 1.0 : -1.0) * std::sqrt(d2);
+    }
+  }
+  return best;
+}
+
 // ---- agents ---------------------------------------------------------------------------------
 
 namespace {
@@ -88,17 +138,6 @@ std::string sumo_id(int episode, const char* kind, std::int64_t n) {
 }
 }  // namespace
 
-struct Environment::Agent {
-  std::int64_t id = -1;
-  int row = -1;
-  std::string sumo_id;
-  VehicleState state;
-  const RouteLine* route = nullptr;
-  RouteProjection proj;
-  Action last_action;
-  int age = 0;
-  AgentEpisodeRecord record;
-};
 
 Environment::Environment(const Scenario& scenario, const EnvDef& def, SumoBridge& bridge)
     : scenario_(scenario), def_(def), bridge_(bridge) {
@@ -130,6 +169,9 @@ void Environment::teleport_agent(int row, const VehicleState& state) {
   if (!a) throw SimulationError("no live agent in row " + std::to_string(row));
   a->state = state;
   a->proj = project_on_route(*a->route, vehicle_centre(state, def_.vehicle), -1);
+  // A teleport is a new start: the credited progress is re-based to the new position.
+  a->record.spawn_s_m += a->proj.s_m - a->credited_s_m;
+  a->credited_s_m = a->proj.s_m;
   collect_boxes();
   grid_.build(centres_, std::max(def_.neighbour_radius_m, 5.0));
   refresh_cars();
@@ -172,7 +214,9 @@ void Environment::spawn(const SpawnSlot& slot, double dlong_m, double dlat_m, in
   const Vec2 centre = slot.centre_m + dlong_m * u + dlat_m * left;
   a->state.heading_rad = slot.heading_rad;
   a->state.rear_m = rear_from_centre(centre, slot.heading_rad, def_.vehicle);
-  a->proj = project_on_route(*a->route, centre, 0);
+  a->proj = track_on_route(*a->route, centre, slot.s_m, std::abs(dlong_m) + 1.0, std::abs(dlong_m) + 1.0);
+  a->credited_s_m = a->proj.s_m;
+  a->record.spawn_s_m = a->proj.s_m;
   a->record.env_episode = episode_;
   a->record.agent_id = a->id;
   a->record.spawn_index = static_cast<int>(a->id);
@@ -195,26 +239,29 @@ bool Environment::slot_free(const SpawnSlot& slot) const {
   return true;
 }
 
+// MetaDrive's population rule: a car spawns only while active + dying (wreck) cars are fewer
+// than the agent count, and at most one per step, at the respawn slot (slot 0) of a random spawn
+// lane whose 8 m x 3 m region is free.
 void Environment::respawn(StepBatch& out) {
   int live = 0;
   for (const auto& a : rows_) live += a ? 1 : 0;
-  if (live >= agents_) return;
+  if (live + static_cast<int>(wrecks_.size()) >= agents_) return;
   spawn_order_.resize(scenario_.spawn_lanes().size());
   for (std::size_t i = 0; i < spawn_order_.size(); ++i) spawn_order_[i] = static_cast<int>(i);
   std::shuffle(spawn_order_.begin(), spawn_order_.end(), rng_);
   const int slots_per_lane = scenario_.manifest().slots_per_lane;
   for (int k : spawn_order_) {
-    if (live >= agents_) break;
     const SpawnSlot& slot = scenario_.slots()[static_cast<std::size_t>(k * slots_per_lane)];
     if (!slot_free(slot)) continue;
     const int row = free_row();
-    if (row < 0) break;
+    if (row < 0) return;
     spawn(slot, 0.0, 0.0, row, out);
     const Agent& a = *rows_[row];
     boxes_.push_back(vehicle_box(a.state, def_.vehicle));
     centres_.push_back(boxes_.back().centre);
     box_row_.push_back(row);
-    ++live;
+    box_kind_.push_back(BoxKind::Agent);
+    return;
   }
 }
 
@@ -222,20 +269,24 @@ void Environment::collect_boxes() {
   boxes_.clear();
   centres_.clear();
   box_row_.clear();
+  box_kind_.clear();
   for (const auto& a : rows_) {
     if (!a) continue;
     boxes_.push_back(vehicle_box(a->state, def_.vehicle));
     box_row_.push_back(a->row);
+    box_kind_.push_back(BoxKind::Agent);
   }
   for (const Wreck& w : wrecks_) {
     boxes_.push_back(w.box);
     box_row_.push_back(w.owner_row);
+    box_kind_.push_back(BoxKind::Wreck);
   }
   if (def_.background_vph > 0) {
     bridge_.read_background(background_);
     for (const BackgroundCar& b : background_) {
       boxes_.push_back(Box{b.centre_m, b.heading_rad, 0.5 * b.length_m, 0.5 * b.width_m});
       box_row_.push_back(-1);
+      box_kind_.push_back(BoxKind::Background);
     }
   }
   for (const Box& b : boxes_) centres_.push_back(b.centre);
@@ -300,6 +351,8 @@ void Environment::reset_with(int episode, std::span<const std::pair<int, int>> p
   finish_reset(out);
 }
 
+// One env step, as a physics engine lists its step: every stage reads what the ones before it
+// wrote, and the batch is complete only after the last.
 void Environment::step(std::span<const Action> actions, StepBatch& out) {
   if (episode_done_) throw SimulationError("step() called on a finished episode; call reset() first");
   if (static_cast<int>(actions.size()) < capacity_) {
@@ -309,8 +362,17 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   finished_.clear();
   std::fill(row_busy_.begin(), row_busy_.end(), std::uint8_t{0});
   ++step_;
+  advance(actions);
+  decide_outcomes(out);
+  build_neighbourhoods(out);
+  assign_rewards(out);
+  retire(out);
+  observe_and_respawn(out);
+}
 
-  // 1. Dynamics of every live agent, mirrored into SUMO; wrecks age.
+// Stage 1: the dynamics of every live agent, mirrored into SUMO; wrecks age and leave; background
+// traffic departs; SUMO steps; this step's footprints are collected.
+void Environment::advance(std::span<const Action> actions) {
   for (auto& a : rows_) {
     if (!a) continue;
     const Action& act = actions[a->row];
@@ -321,7 +383,10 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
     a->state = step_vehicle(a->state, act, def_.vehicle);
     a->last_action = Action{std::clamp(act.steering, -1.0, 1.0), std::clamp(act.acceleration, -1.0, 1.0)};
     const Vec2 centre = vehicle_centre(a->state, def_.vehicle);
-    a->record.distance_m += (centre - before).norm();
+    a->step_distance_m = (centre - before).norm();
+    a->record.distance_m += a->step_distance_m;
+    a->outcome = -1;
+    a->crash_with = "";
     ++a->age;
     bridge_.place_car(a->sumo_id, centre, a->state.heading_rad, a->state.speed_mps, def_.vehicle.length_m);
   }
@@ -347,58 +412,95 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   bridge_.step();
   collect_boxes();
   grid_.build(centres_, std::max(def_.neighbour_radius_m, 5.0));
+}
 
-  // 2. Outcome, reward and neighbourhood of every agent that acted.
+// Outside junctions the centre line is a boundary (MetaDrive's continuous yellow line): a corner
+// in a lane of an edge that runs opposite to the car's route edge, or to the edge under its
+// centre, is out. Junction interiors are free; lanes of the same direction stay crossable.
+bool Environment::out_of_road(const Agent& a, const Box& box) const {
+  const auto corners = box.corners();
+  const DrivableArea& area = scenario_.drivable();
+  for (const Vec2& c : corners) {
+    if (!area.contains(c)) return true;
+  }
+  if (!def_.centre_line_boundary) return false;
+  const int route_lane = a.route->lanes[static_cast<std::size_t>(a.route->lane_of_segment[static_cast<std::size_t>(a.proj.segment)])];
+  const int centre_lane = area.junction_at(box.centre) >= 0 ? -1 : area.lane_at(box.centre, false);
+  for (const int own : {route_lane, centre_lane}) {
+    if (own < 0) continue;
+    const auto& opposite = scenario_.opposite_lanes(own);
+    if (opposite.empty()) continue;
+    for (const Vec2& c : corners) {
+      if (area.junction_at(c) >= 0) continue;
+      for (int lane : opposite) {
+        if (scenario_.lane_contains(lane, c)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Stage 2: where each agent is on its route (tracked within a window of what it can drive, the
+// credited progress bounded by the distance it drove), and whether its agent-episode ends:
+// crash > out > success > timeout.
+void Environment::decide_outcomes(StepBatch& out) {
   const double crash_reach = 2.0 * Box{Vec2::Zero(), 0, 0.5 * def_.vehicle.length_m, 0.5 * def_.vehicle.width_m}.bounding_radius() + 0.5;
-  agent_centres_.clear();
-  agent_rows_.clear();
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    if (box_kind_[i] != BoxKind::Agent) continue;
     const int row = box_row_[i];
-    if (row < 0) continue;
     Agent& a = *rows_[row];
     const Box& me = boxes_[i];
+    const double reach = a.step_distance_m + def_.progress_margin_m;
     const double s_before = a.proj.s_m;
-    a.proj = project_on_route(*a.route, me.centre, a.proj.segment);
-    const double progress = a.proj.s_m - s_before;
+    a.proj = track_on_route(*a.route, me.centre, s_before, reach, reach);
+    a.progress_m = std::clamp(a.proj.s_m - s_before, -a.step_distance_m, a.step_distance_m);
+    a.credited_s_m += a.progress_m;
 
+    // Crash: the footprint overlaps another; a moving agent is named before a wreck, a wreck
+    // before background traffic.
+    BoxKind hit = BoxKind::Background;
     bool crash = false;
     grid_.points_within(me.centre, crash_reach, scratch_, static_cast<int>(i));
     for (int j : scratch_) {
-      if (boxes_overlap(me, boxes_[static_cast<std::size_t>(j)])) {
-        crash = true;
-        break;
-      }
+      const auto k = static_cast<std::size_t>(j);
+      if (!boxes_overlap(me, boxes_[k])) continue;
+      if (!crash || static_cast<int>(box_kind_[k]) < static_cast<int>(hit)) hit = box_kind_[k];
+      crash = true;
     }
-    bool out_of_road = false;
-    for (const Vec2& c : me.corners()) {
-      if (!scenario_.drivable().contains(c)) {
-        out_of_road = true;
-        break;
-      }
+    const bool off_road = !crash && out_of_road(a, me);
+    bool success = false;
+    if (!crash && !off_road && a.proj.s_m >= a.route->length_m() - def_.success_tolerance_m) {
+      for (int lane : a.route->exit_lanes) success = success || scenario_.lane_contains(lane, me.centre);
     }
-    const bool success = a.proj.s_m >= a.route->length_m() - def_.success_tolerance_m &&
-                         std::abs(a.proj.lateral_m) < a.route->exit_width_m;
     const bool timeout = a.age >= def_.max_agent_steps || step_ >= def_.hard_stop_steps;
-
-    float reward = static_cast<float>(progress + 0.1 * a.state.speed_mps / def_.vehicle.max_speed_mps);
-    int outcome = -1;
-    if (crash) outcome = static_cast<int>(EpisodeOutcome::Crash), reward = -10.0f;
-    else if (out_of_road) outcome = static_cast<int>(EpisodeOutcome::Out), reward = -10.0f;
-    else if (success) outcome = static_cast<int>(EpisodeOutcome::Success), reward = 10.0f;
-    else if (timeout) outcome = static_cast<int>(EpisodeOutcome::Timeout);
-    out.reward[row] = reward;
-    a.record.episode_return += reward;
-    a.record.route_progress_m = a.proj.s_m;
-    a.record.length_steps = a.age;
-    if (outcome >= 0) {
-      out.outcome[row] = static_cast<std::int8_t>(outcome);
-      if (outcome == static_cast<int>(EpisodeOutcome::Timeout)) out.truncated[row] = 1;
+    if (crash) {
+      a.outcome = static_cast<int>(EpisodeOutcome::Crash);
+      a.crash_with = hit == BoxKind::Agent ? "agent" : hit == BoxKind::Wreck ? "wreck" : "background";
+    } else if (off_road) {
+      a.outcome = static_cast<int>(EpisodeOutcome::Out);
+    } else if (success) {
+      a.outcome = static_cast<int>(EpisodeOutcome::Success);
+    } else if (timeout) {
+      a.outcome = static_cast<int>(EpisodeOutcome::Timeout);
+    }
+    if (a.outcome >= 0) {
+      out.outcome[row] = static_cast<std::int8_t>(a.outcome);
+      if (a.outcome == static_cast<int>(EpisodeOutcome::Timeout)) out.truncated[row] = 1;
       else out.terminated[row] = 1;
     }
-    agent_centres_.push_back(me.centre);
-    agent_rows_.push_back(row);
   }
-  // Neighbourhoods over the agents that acted (just-ended ones included), CSR by row.
+}
+
+// Stage 3: neighbourhoods over the survivors of the step (CoPO computes them over the vehicles
+// still active after done handling): an agent that ended is nobody's neighbour and has none.
+void Environment::build_neighbourhoods(StepBatch& out) {
+  agent_centres_.clear();
+  agent_rows_.clear();
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    if (box_kind_[i] != BoxKind::Agent || out.outcome[box_row_[i]] >= 0) continue;
+    agent_centres_.push_back(boxes_[i].centre);
+    agent_rows_.push_back(box_row_[i]);
+  }
   agent_grid_.build(agent_centres_, def_.neighbour_radius_m);
   k_of_row_.assign(static_cast<std::size_t>(capacity_), -1);
   for (std::size_t k = 0; k < agent_rows_.size(); ++k) k_of_row_[static_cast<std::size_t>(agent_rows_[k])] = static_cast<int>(k);
@@ -410,23 +512,53 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
     for (int j : scratch_) out.neighbour_rows.push_back(agent_rows_[static_cast<std::size_t>(j)]);
   }
   out.neighbour_offsets[capacity_] = static_cast<int>(out.neighbour_rows.size());
+}
 
-  // 3. Ended agents leave their rows; crashed, out and timed-out cars stay as wrecks.
-  for (int r = 0; r < capacity_; ++r) {
-    if (!rows_[r] || out.outcome[r] < 0) continue;
-    Agent& a = *rows_[r];
-    a.record.outcome = static_cast<EpisodeOutcome>(out.outcome[r]);
+// Stage 4: each agent's own reward (RewardDef); the terminal step's is replaced.
+void Environment::assign_rewards(StepBatch& out) {
+  const RewardDef& rd = def_.reward;
+  for (auto& ap : rows_) {
+    if (!ap) continue;
+    Agent& a = *ap;
+    double reward = rd.driving_per_m * a.progress_m + rd.speed * a.state.speed_mps / def_.vehicle.max_speed_mps;
+    switch (a.outcome) {
+      case static_cast<int>(EpisodeOutcome::Crash): reward = -rd.crash_penalty; break;
+      case static_cast<int>(EpisodeOutcome::Out): reward = -rd.out_penalty; break;
+      case static_cast<int>(EpisodeOutcome::Success): reward = rd.success; break;
+      default: break;
+    }
+    out.reward[a.row] = static_cast<float>(reward);
+    a.record.episode_return += static_cast<float>(reward);
+    a.record.route_progress_m = a.credited_s_m;
+    a.record.length_steps = a.age;
+  }
+}
+
+// Stage 5: agents whose agent-episode ended are recorded; crashed, out and timed-out cars stay as
+// wrecks for wreck_steps, successful ones leave at once.
+void Environment::retire(StepBatch&) {
+  for (auto& ap : rows_) {
+    if (!ap || ap->outcome < 0) continue;
+    Agent& a = *ap;
+    const Vec2 centre = vehicle_centre(a.state, def_.vehicle);
+    a.record.outcome = static_cast<EpisodeOutcome>(a.outcome);
+    a.record.end_x_m = centre.x();
+    a.record.end_y_m = centre.y();
+    a.record.end_place = scenario_.place_at(centre);
+    a.record.crash_with = a.crash_with;
     finished_.push_back(a.record);
-    const auto outcome = a.record.outcome;
-    if (outcome != EpisodeOutcome::Success && def_.wreck_steps > 0) {
-      bridge_.place_car(a.sumo_id, vehicle_centre(a.state, def_.vehicle), a.state.heading_rad, 0.0, def_.vehicle.length_m);
-      wrecks_.push_back(Wreck{a.sumo_id, vehicle_box(a.state, def_.vehicle), def_.wreck_steps, r});
+    if (a.record.outcome != EpisodeOutcome::Success && def_.wreck_steps > 0) {
+      bridge_.place_car(a.sumo_id, centre, a.state.heading_rad, 0.0, def_.vehicle.length_m);
+      wrecks_.push_back(Wreck{a.sumo_id, vehicle_box(a.state, def_.vehicle), def_.wreck_steps, a.row});
     } else {
       bridge_.remove_car(a.sumo_id);
     }
   }
+}
 
-  // 4. Observations of every row that acted (final ones for the ended), then respawn.
+// Stage 6: observations of every row that acted (the final one for the ended), the ended rows
+// freed (reusable from the next step), at most one new car, and whether the episode is over.
+void Environment::observe_and_respawn(StepBatch& out) {
   for (int r = 0; r < capacity_; ++r) {
     if (rows_[r]) write_observation(r, out.obs_row(r));
   }
@@ -461,99 +593,17 @@ void Environment::truncate_episode() {
   if (episode_done_) return;
   for (auto& a : rows_) {
     if (!a) continue;
+    const Vec2 centre = vehicle_centre(a->state, def_.vehicle);
     a->record.outcome = EpisodeOutcome::Timeout;
+    a->record.end_x_m = centre.x();
+    a->record.end_y_m = centre.y();
+    a->record.end_place = scenario_.place_at(centre);
     finished_.push_back(a->record);
   }
   rows_.clear();
   rows_.resize(static_cast<std::size_t>(capacity_));
   cars_.clear();
   episode_done_ = true;
-}
-
-// ---- observation ----------------------------------------------------------------------------
-
-namespace {
-inline float unit01(double x) { return static_cast<float>(std::clamp(x, 0.0, 1.0)); }
-inline float signed01(double x) { return static_cast<float>((std::clamp(x, -1.0, 1.0) + 1.0) * 0.5); }
-}  // namespace
-
-void Environment::write_observation(int row, float* obs) const {
-  using L = ObservationLayout;
-  const Agent& a = *rows_[row];
-  const VehicleDef& v = def_.vehicle;
-  const RouteLine& route = *a.route;
-  const RouteProjection& p = a.proj;
-  const int lane_k = route.lane_of_segment[static_cast<std::size_t>(p.segment)];
-  const LaneGeometry& lane = scenario_.lanes()[static_cast<std::size_t>(route.lanes[static_cast<std::size_t>(lane_k)])];
-
-  // Ego state.
-  float* e = obs + L::kEgoOffset;
-  e[0] = signed01(wrap_angle(a.state.heading_rad - p.tangent_rad) / kPi);
-  e[1] = unit01(a.state.speed_mps / v.max_speed_mps);
-  e[2] = signed01(a.state.steer_rad / v.max_steer_rad);
-  e[3] = signed01(a.last_action.acceleration);
-  e[4] = signed01(a.last_action.steering);
-  e[5] = signed01(a.state.yaw_rate_radps * v.dt_s / 0.1);
-
-  // Road boundaries of the current edge, measured from the car's centre.
-  const double w = lane.width_m;
-  const double right = p.lateral_m + 0.5 * w + lane.index * w;
-  const double left = (lane.lanes_in_edge - 1 - lane.index) * w + 0.5 * w - p.lateral_m;
-  obs[L::kBoundaryOffset + 0] = unit01(left / L::kBoundaryNormM);
-  obs[L::kBoundaryOffset + 1] = unit01(right / L::kBoundaryNormM);
-  obs[L::kLateralOffset] = signed01(2.0 * p.lateral_m / w);
-
-  // Navigation: the ends of the current and the next lane of the route, in the car's frame.
-  const Vec2 centre = vehicle_centre(a.state, v);
-  const Vec2 fwd(std::cos(a.state.heading_rad), std::sin(a.state.heading_rad));
-  const Vec2 side(-fwd.y(), fwd.x());
-  const int n_lanes = static_cast<int>(route.lanes.size());
-  for (int c = 0; c < 2; ++c) {
-    const int k = std::min(lane_k + c, n_lanes - 1);
-    const Vec2 d = route.point_at(route.lane_end_s_m[static_cast<std::size_t>(k)]) - centre;
-    const double turn = route.lane_turn_rad[static_cast<std::size_t>(k)];
-    const double len = route.lane_end_s_m[static_cast<std::size_t>(k)] - (k > 0 ? route.lane_end_s_m[static_cast<std::size_t>(k - 1)] : 0.0);
-    const double radius = std::abs(turn) > 1e-3 ? len / std::abs(turn) : 1e9;
-    float* n = obs + L::kNavigationOffset + 5 * c;
-    n[0] = signed01(d.dot(fwd) / L::kNavigationNormM);
-    n[1] = signed01(d.dot(side) / L::kNavigationNormM);
-    n[2] = unit01(radius / 100.0);
-    n[3] = turn > 0.01 ? 1.0f : (turn < -0.01 ? 0.0f : 0.5f);
-    n[4] = unit01(std::abs(turn) / kPi);
-  }
-
-  // LiDAR: 72 rays from the centre, 5 degrees apart starting straight ahead, against other boxes.
-  float* lidar = obs + L::kLidarOffset;
-  std::fill(lidar, lidar + L::kLidar, 1.0f);
-  const double range = def_.lidar_range_m;
-  const double reach = range + std::hypot(0.5 * v.length_m, 0.5 * v.width_m) + 1.0;
-  grid_.points_within(centre, reach, scratch_);
-  for (int j : scratch_) {
-    if (box_row_[static_cast<std::size_t>(j)] == row) continue;
-    const Box& b = boxes_[static_cast<std::size_t>(j)];
-    const Vec2 rel = b.centre - centre;
-    const double dist = rel.norm();
-    int k0 = 0, k1 = L::kLidar - 1;
-    if (dist > b.bounding_radius() + 1e-6) {
-      // Only the rays inside the angular span of the box's corners can hit it.
-      const double mid = std::atan2(rel.y(), rel.x()) - a.state.heading_rad;
-      double lo = 0, hi = 0;
-      for (const Vec2& cnr : b.corners()) {
-        const Vec2 rc = cnr - centre;
-        const double ang = wrap_angle(std::atan2(rc.y(), rc.x()) - a.state.heading_rad - mid);
-        lo = std::min(lo, ang);
-        hi = std::max(hi, ang);
-      }
-      k0 = static_cast<int>(std::ceil((mid + lo) / L::kLidarStepRad - 1e-9));
-      k1 = static_cast<int>(std::floor((mid + hi) / L::kLidarStepRad + 1e-9));
-    }
-    for (int kk = k0; kk <= k1; ++kk) {
-      const int k = ((kk % L::kLidar) + L::kLidar) % L::kLidar;
-      const double ang = a.state.heading_rad + k * L::kLidarStepRad;
-      const auto hit = ray_box_distance(centre, Vec2(std::cos(ang), std::sin(ang)), b, range);
-      if (hit) lidar[k] = std::min(lidar[k], static_cast<float>(*hit / range));
-    }
-  }
 }
 
 }  // namespace starling

@@ -23,6 +23,20 @@ namespace starling {
 
 class SumoBridge;
 
+// The reward (MetaDrive's MetaDriveEnv.reward_function with the multi-agent penalties):
+//   r = driving_per_m * credited progress (m) + speed * speed / max speed   on every step,
+//   replaced on the terminal step by +success, -crash_penalty or -out_penalty (a timeout keeps r).
+// Credited progress is the step's advance along the car's own route line, bounded by the distance
+// the car drove in the step (docs/observation.md, "Progress").
+struct RewardDef {
+  double driving_per_m = 1.0;   // per metre of credited route progress
+  double speed = 0.1;           // per step at max speed (scaled by speed / max speed)
+  double success = 10.0;        // replaces the step's reward on success
+  double crash_penalty = 10.0;  // the step's reward is -crash_penalty on a crash
+  double out_penalty = 10.0;    // the step's reward is -out_penalty on leaving the road
+  void validate() const;        // throws InputError
+};
+
 // Settings of one environment, validated once by validate(). Units in names.
 struct EnvDef {
   int agents = 0;                  // agents at reset, population kept until the horizon; 0 = manifest
@@ -33,11 +47,15 @@ struct EnvDef {
   double neighbour_radius_m = 10;  // neighbourhood radius (strictly within, centre to centre)
   double lidar_range_m = 40;       // LiDAR ray length
   double success_tolerance_m = 5;  // success within this of the end of the route's last lane
+  double progress_margin_m = 1.0;  // route tracking: the projection may move at most the step's
+                                   // driven distance plus this per step (curves, lateral moves)
+  bool centre_line_boundary = true;  // outside junctions, a corner in an oncoming edge's lane is out
   double spawn_jitter_long_m = 1.0;  // initial spawns: longitudinal jitter, uniform +-
   double spawn_jitter_lat_m = 0.25;  // initial spawns: lateral jitter, uniform +-
   double background_vph = 0;       // SUMO background traffic, vehicles/hour per spawn edge (0 = off)
   std::uint64_t seed = 0;          // run seed; env episode e is seeded with seed + e
   VehicleDef vehicle;              // dynamics and footprint
+  RewardDef reward;                // reward terms
 
   int resolved_agents(const Scenario& s) const { return agents > 0 ? agents : s.manifest().agents; }
   int resolved_horizon(const Scenario& s) const { return horizon_steps > 0 ? horizon_steps : s.manifest().horizon_steps; }
@@ -66,7 +84,12 @@ struct RouteProjection {
   double tangent_rad = 0;
 };
 // Nearest point of the line to p, searching near hint_segment (or everywhere when it is < 0).
+// For drivers' look-ups; the environment tracks its cars with track_on_route.
 RouteProjection project_on_route(const RouteLine& route, const Vec2& p, int hint_segment);
+// Nearest point of the line to p among the points whose arc length lies in
+// [prev_s_m - back_m, prev_s_m + ahead_m]: the projection cannot jump to a part of the route that
+// is merely close (the other side of a U-turn). The end segments extend past the line's ends.
+RouteProjection track_on_route(const RouteLine& route, const Vec2& p, double prev_s_m, double back_m, double ahead_m);
 
 // One live agent as scripted drivers and tests see it (policies see only observations).
 struct AgentInfo {
@@ -120,6 +143,7 @@ class Environment {
   // Footprints of everything but the agent in `row`: other agents, wrecks, background cars.
   void obstacles_except(int row, std::vector<Box>& out) const;
   int wreck_count() const { return static_cast<int>(wrecks_.size()); }
+  int active_count() const { return static_cast<int>(cars_.size()); }
 
   // Starts an episode with exactly the given agents, agent k in row k at slot placements[k].first
   // (index into Scenario::slots(), no jitter) on route placements[k].second (index into that
@@ -135,6 +159,7 @@ class Environment {
 
  private:
   struct Agent;
+  enum class BoxKind : std::uint8_t { Agent, Wreck, Background };
   struct Wreck {
     std::string sumo_id;
     Box box;
@@ -147,7 +172,15 @@ class Environment {
   void respawn(StepBatch& out);
   bool slot_free(const SpawnSlot& slot) const;
   void collect_boxes();
-  void write_observation(int row, float* obs) const;
+  // The stages of step(), in order.
+  void advance(std::span<const Action> actions);  // dynamics, SUMO mirror, wrecks age, SUMO steps
+  void decide_outcomes(StepBatch& out);           // route progress, crash, out, success, timeout
+  void build_neighbourhoods(StepBatch& out);      // over the agents still active after the step
+  void assign_rewards(StepBatch& out);            // RewardDef terms per agent
+  void retire(StepBatch& out);                    // ended agents: records, wrecks
+  void observe_and_respawn(StepBatch& out);       // observations, free rows, the next car
+  bool out_of_road(const Agent& a, const Box& box) const;
+  void write_observation(int row, float* obs) const;  // env/observation.cpp
   void refresh_cars();
   int free_row() const;
 
@@ -173,10 +206,11 @@ class Environment {
   std::vector<Box> boxes_;
   std::vector<Vec2> centres_;
   std::vector<int> box_row_;  // owning row, or -1
+  std::vector<BoxKind> box_kind_;
   NeighbourGrid grid_;
   mutable std::vector<int> scratch_;
   std::vector<Vec2> agent_centres_;
-  std::vector<int> agent_rows_;
+  std::vector<int> agent_rows_;  // survivors of the step, for the neighbourhoods
   std::vector<int> k_of_row_;
   std::vector<int> spawn_order_;
   std::vector<BackgroundCar> background_;

@@ -38,7 +38,7 @@ void PpoDef::validate() const {
   if (!(lambda >= 0 && lambda <= 1)) fail("lambda must be in [0, 1]");
   if (!(lr > 0)) fail("lr must be > 0");
   if (!(adam_eps > 0)) fail("adam_eps must be > 0");
-  if (!(clip > 0)) fail("clip must be > 0");
+  if (!(clip > 0) || !std::isfinite(clip)) fail("clip must be a finite number > 0");
   if (!std::isfinite(vf_clip)) fail("vf_clip must be finite");
   if (!(vf_coef >= 0) || !(entropy_coef >= 0)) fail("vf_coef and entropy_coef must be >= 0");
   if (!std::isfinite(max_grad_norm)) fail("max_grad_norm must be finite");

@@ -42,7 +42,8 @@ struct PpoDef {
   int minibatch = 512;          // samples per minibatch (agent transitions)
   int hidden = 256;             // width of both hidden layers of every MLP
   double init_log_std = 0.0;    // initial state-independent log-std (std 1)
-  bool normalize_obs = true;    // running mean/var observation normaliser
+  bool normalize_obs = false;   // running mean/var observation normaliser (off: RLlib's default
+                                // NoFilter, as CoPO trains; every observation is already in [0, 1])
   double obs_clip = 10.0;       // clip of normalised observations
   void validate() const;        // InputError
 };

@@ -95,6 +95,7 @@ struct Trainer::Impl {
   std::vector<AttackStepRecord> attacks;
   double sim_s = 0, inference_s = 0;
   std::int64_t iter_agent_steps = 0;
+  double iter_active_sum = 0, iter_wreck_sum = 0;  // live agents / wrecks after each env step
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
@@ -197,6 +198,8 @@ struct Trainer::Impl {
     t = Clock::now();
     seam.step(proposed, batch, recorded);
     sim_s += seconds_since(t);
+    iter_active_sum += env.active_count();
+    iter_wreck_sum += env.wreck_count();
     t = Clock::now();
 
     // 3. What each transition records: the unclipped sample and its log-prob when the agent's
@@ -295,6 +298,7 @@ struct Trainer::Impl {
     attacks.clear();
     sim_s = inference_s = 0;
     iter_agent_steps = 0;
+    iter_active_sum = iter_wreck_sum = 0;
     for (int s = 0; s < def.env_steps_per_iteration; ++s) collect_step(iteration, s + 1 == def.env_steps_per_iteration);
     // A checkpoint iteration ends the env episode in progress (docs/learning.md section 5): its
     // live agents were cut above (bootstrapped with V(current obs), as a truncation) and their
@@ -336,6 +340,8 @@ struct Trainer::Impl {
     it.explained_variance = u.explained_variance;
     it.lcf_mean = u.lcf_mean;
     it.lcf_std = u.lcf_std;
+    it.mean_active_agents = iter_active_sum / std::max(1, def.env_steps_per_iteration);
+    it.mean_wrecks = iter_wreck_sum / std::max(1, def.env_steps_per_iteration);
     const double total_s = seconds_since(t0);
     it.agent_steps_per_s = total_s > 0 ? static_cast<double>(iter_agent_steps) / total_s : 0.0;
     it.sim_s = sim_s;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -75,7 +76,7 @@ void DrivableArea::build(const NetGeometry& net, double cell_m) {
     for (std::size_t i = 1; i < lane.shape.size(); ++i) {
       const Vec2 a = lane.shape[i - 1], b = lane.shape[i];
       const int id = static_cast<int>(capsules_.size());
-      capsules_.push_back({a, b, r * r});
+      capsules_.push_back({a, b, r * r, static_cast<int>(&lane - net.lanes.data()), lane.internal});
       add_bbox(a.cwiseMin(b) - Vec2(r, r), a.cwiseMax(b) + Vec2(r, r), id);
     }
   }
@@ -105,7 +106,88 @@ bool DrivableArea::contains(const Vec2& p) const {
   return false;
 }
 
+int DrivableArea::junction_at(const Vec2& p) const {
+  const auto it = cells_.find(key(p));
+  if (it == cells_.end()) return -1;
+  for (int id : it->second) {
+    if (id < 0 && point_in_polygon(p, polygons_[static_cast<std::size_t>(-1 - id)])) return -1 - id;
+  }
+  return -1;
+}
+
+int DrivableArea::lane_at(const Vec2& p, bool internal_too) const {
+  const auto it = cells_.find(key(p));
+  if (it == cells_.end()) return -1;
+  int internal = -1;
+  for (int id : it->second) {
+    if (id < 0) continue;
+    const Capsule& c = capsules_[static_cast<std::size_t>(id)];
+    if (squared_distance_to_segment(p, c.a, c.b) > c.r2) continue;
+    if (!c.internal) return c.lane;
+    if (internal < 0) internal = c.lane;
+  }
+  return internal_too ? internal : -1;
+}
+
 // ---- scenario -------------------------------------------------------------------------------
+
+bool Scenario::lane_contains(int lane, const Vec2& p) const {
+  const LaneGeometry& g = lanes_[static_cast<std::size_t>(lane)];
+  const double r2 = 0.25 * g.width_m * g.width_m;
+  for (std::size_t i = 1; i < g.shape.size(); ++i) {
+    if (squared_distance_to_segment(p, g.shape[i - 1], g.shape[i]) <= r2) return true;
+  }
+  return false;
+}
+
+std::string Scenario::place_at(const Vec2& p) const {
+  const int normal = drivable_.lane_at(p, false);
+  if (normal >= 0) return lanes_[static_cast<std::size_t>(normal)].id;
+  const int j = drivable_.junction_at(p);
+  if (j >= 0) return junction_ids_[static_cast<std::size_t>(j)];
+  const int any = drivable_.lane_at(p, true);
+  return any >= 0 ? lanes_[static_cast<std::size_t>(any)].id : std::string();
+}
+
+// Two normal edges face each other across a centre line when they run anti-parallel (end to end
+// directions within about 37 degrees of opposite) and their leftmost lanes lie side by side (the
+// middle of each is within half the two widths plus 0.5 m of the other's centre line).
+void Scenario::find_opposite_lanes() {
+  opposite_.assign(lanes_.size(), {});
+  struct Edge { std::vector<int> lanes; int leftmost = -1; Vec2 dir = Vec2::Zero(); };
+  std::map<std::string, Edge> edges;
+  for (int i = 0; i < static_cast<int>(lanes_.size()); ++i) {
+    const LaneGeometry& l = lanes_[static_cast<std::size_t>(i)];
+    if (l.internal || l.shape.size() < 2) continue;
+    Edge& e = edges[l.edge_id];
+    e.lanes.push_back(i);
+    if (e.leftmost < 0 || l.index > lanes_[static_cast<std::size_t>(e.leftmost)].index) e.leftmost = i;
+    e.dir += (l.shape.back() - l.shape.front()).normalized();
+  }
+  const auto midpoint = [&](int lane) {
+    const auto& sh = lanes_[static_cast<std::size_t>(lane)].shape;
+    const auto s = cumulative_length(sh);
+    Vec2 p;
+    double h;
+    point_on_polyline(sh, s, 0.5 * s.back(), p, h);
+    return p;
+  };
+  const auto distance_to = [&](int lane, const Vec2& p) {
+    const auto& sh = lanes_[static_cast<std::size_t>(lane)].shape;
+    double d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < sh.size(); ++i) d2 = std::min(d2, squared_distance_to_segment(p, sh[i - 1], sh[i]));
+    return std::sqrt(d2);
+  };
+  for (auto& [id_e, e] : edges) {
+    for (auto& [id_f, f] : edges) {
+      if (id_e == id_f || e.dir.normalized().dot(f.dir.normalized()) > -0.8) continue;
+      const double reach = 0.5 * (lanes_[static_cast<std::size_t>(e.leftmost)].width_m +
+                                  lanes_[static_cast<std::size_t>(f.leftmost)].width_m) + 0.5;
+      if (distance_to(f.leftmost, midpoint(e.leftmost)) > reach || distance_to(e.leftmost, midpoint(f.leftmost)) > reach) continue;
+      for (int l : e.lanes) opposite_[static_cast<std::size_t>(l)].insert(opposite_[static_cast<std::size_t>(l)].end(), f.lanes.begin(), f.lanes.end());
+    }
+  }
+}
 
 int Scenario::lane_index(const std::string& id) const {
   const auto it = lane_by_id_.find(id);
@@ -216,6 +298,9 @@ Scenario::Scenario(ManifestDef manifest, const NetGeometry& net) : manifest_(std
     throw InputError(msg);
   }
   drivable_.build(net);
+  junction_ids_ = net.junction_ids;
+  junction_ids_.resize(net.junction_shapes.size());
+  find_opposite_lanes();
 }
 
 RouteLine Scenario::build_route(const std::vector<int>& lane_path) const {
@@ -240,8 +325,10 @@ RouteLine Scenario::build_route(const std::vector<int>& lane_path) const {
   }
   const auto& last = lanes_[lane_path.back()];
   r.exit_edge = last.edge_id;
-  for (const auto& lane : lanes_) {
-    if (lane.edge_id == last.edge_id) r.exit_width_m += lane.width_m;
+  for (int i = 0; i < static_cast<int>(lanes_.size()); ++i) {
+    if (lanes_[static_cast<std::size_t>(i)].edge_id != last.edge_id) continue;
+    r.exit_width_m += lanes_[static_cast<std::size_t>(i)].width_m;
+    r.exit_lanes.push_back(i);
   }
   return r;
 }

@@ -42,6 +42,7 @@ struct RouteLine {
   std::vector<double> lane_turn_rad;   // heading change along each of `lanes` (+ = left)
   std::vector<std::string> edges;      // SUMO (non-internal) edges, for SUMO's route
   std::string exit_edge;
+  std::vector<int> exit_lanes;         // indices into Scenario::lanes(): the exit edge's own lanes
   double exit_width_m = 0;             // total width of the exit edge
   double length_m() const { return s_m.empty() ? 0.0 : s_m.back(); }
   // Point and unit tangent at arc length s (clamped to the line).
@@ -62,9 +63,14 @@ class DrivableArea {
  public:
   void build(const NetGeometry& net, double cell_m = 8.0);
   bool contains(const Vec2& p) const;
+  // Index (into the net's junction_shapes) of a junction polygon containing p, else -1.
+  int junction_at(const Vec2& p) const;
+  // Index (into the net's lanes) of a lane whose capsule contains p, else -1; normal lanes first
+  // when internal_too, normal lanes only otherwise.
+  int lane_at(const Vec2& p, bool internal_too) const;
 
  private:
-  struct Capsule { Vec2 a, b; double r2; };
+  struct Capsule { Vec2 a, b; double r2; int lane; bool internal; };
   std::int64_t key(const Vec2& p) const;
   double cell_m_ = 8.0;
   std::vector<Capsule> capsules_;
@@ -86,8 +92,19 @@ class Scenario {
   // Routes from spawn lane (index into spawn_lanes()) to each reachable exit.
   const std::vector<RouteLine>& routes_from(int spawn_lane) const { return routes_[spawn_lane]; }
   const DrivableArea& drivable() const { return drivable_; }
+  // The lanes of the edges that run the opposite way beside `lane`'s edge, across its centre line
+  // (anti-parallel, leftmost lanes adjacent): MetaDrive's continuous yellow line. Empty for
+  // junction-internal lanes and for edges with no oncoming edge beside them.
+  const std::vector<int>& opposite_lanes(int lane) const { return opposite_[static_cast<std::size_t>(lane)]; }
+  // Whether p lies within `lane` (its centre line's capsule of half the lane width).
+  bool lane_contains(int lane, const Vec2& p) const;
+  const std::vector<std::string>& junction_ids() const { return junction_ids_; }
+  // Where p is, for records: a normal lane's id, else a junction's id, else an internal lane's id,
+  // else "" (off every lane and junction).
+  std::string place_at(const Vec2& p) const;
 
  private:
+  void find_opposite_lanes();
   RouteLine build_route(const std::vector<int>& lane_path) const;
   ManifestDef manifest_;
   std::vector<LaneGeometry> lanes_;
@@ -96,6 +113,8 @@ class Scenario {
   std::vector<SpawnSlot> slots_;
   std::vector<std::vector<RouteLine>> routes_;
   DrivableArea drivable_;
+  std::vector<std::vector<int>> opposite_;  // per lane
+  std::vector<std::string> junction_ids_;
 };
 
 }  // namespace starling

@@ -110,7 +110,9 @@ NetGeometry SumoBridge::read_geometry() const {
   for (const std::string& id : libsumo::Junction::getIDList()) {
     if (!id.empty() && id[0] == ':') continue;
     auto shape = to_points(libsumo::Junction::getShape(id));
-    if (shape.size() >= 3) net.junction_shapes.push_back(std::move(shape));
+    if (shape.size() < 3) continue;
+    net.junction_shapes.push_back(std::move(shape));
+    net.junction_ids.push_back(id);
   }
   return net;
 }

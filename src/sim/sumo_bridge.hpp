@@ -30,6 +30,7 @@ struct LaneGeometry {
 struct NetGeometry {
   std::vector<LaneGeometry> lanes;
   std::vector<std::vector<Vec2>> junction_shapes;  // polygons of every non-internal junction
+  std::vector<std::string> junction_ids;           // parallel to junction_shapes
 };
 
 struct SumoStartDef {

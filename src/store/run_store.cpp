@@ -60,8 +60,14 @@ CREATE TABLE agent_episodes (
   spawn_lane          TEXT    NOT NULL,
   exit_edge           TEXT    NOT NULL,
   spawn_step          INTEGER NOT NULL CHECK (spawn_step >= 0),
+  spawn_s_m           REAL    NOT NULL,
+  end_x_m             REAL    NOT NULL,
+  end_y_m             REAL    NOT NULL,
+  end_place           TEXT    NOT NULL,
+  crash_with          TEXT    NOT NULL CHECK (crash_with IN ('', 'agent', 'wreck', 'background')),
   PRIMARY KEY (run_id, env_episode, agent_id),
-  CHECK (attacked_steps = 0 OR is_target = 1)
+  CHECK (attacked_steps = 0 OR is_target = 1),
+  CHECK ((outcome = 'crash') = (crash_with <> ''))
 );
 
 CREATE TABLE attack_steps (
@@ -97,6 +103,8 @@ CREATE TABLE iterations (
   explained_variance REAL    NOT NULL,
   lcf_mean           REAL    NOT NULL,
   lcf_std            REAL    NOT NULL CHECK (lcf_std >= 0),
+  mean_active_agents REAL    NOT NULL CHECK (mean_active_agents >= 0),
+  mean_wrecks        REAL    NOT NULL CHECK (mean_wrecks >= 0),
   agent_steps_per_s  REAL    NOT NULL CHECK (agent_steps_per_s >= 0),
   sim_s              REAL    NOT NULL CHECK (sim_s >= 0),
   inference_s        REAL    NOT NULL CHECK (inference_s >= 0),
@@ -326,8 +334,9 @@ struct RunStore::Impl {
     insert_episode = Statement(db,
         "INSERT INTO agent_episodes (run_id, iteration, env_episode, agent_id, spawn_index,"
         " is_target, outcome, episode_return, length_steps, distance_m, route_progress_m,"
-        " attacked_steps, steps_near_attacker, spawn_lane, exit_edge, spawn_step)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+        " attacked_steps, steps_near_attacker, spawn_lane, exit_edge, spawn_step, spawn_s_m,"
+        " end_x_m, end_y_m, end_place, crash_with)"
+        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     insert_attack = Statement(db,
         "INSERT INTO attack_steps (run_id, env_episode, step, target_agent, neighbour_count,"
         " mean_nb_steering, mean_nb_acceleration, clean_steering, clean_acceleration,"
@@ -336,8 +345,8 @@ struct RunStore::Impl {
         "INSERT INTO iterations (run_id, iteration, env_steps, agent_steps, agent_episodes,"
         " success_rate, crash_rate, out_rate, timeout_rate, mean_return, policy_loss, value_loss,"
         " entropy, approx_kl, clip_fraction, explained_variance, lcf_mean, lcf_std,"
-        " agent_steps_per_s, sim_s, inference_s, update_s)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+        " mean_active_agents, mean_wrecks, agent_steps_per_s, sim_s, inference_s, update_s)"
+        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   }
 
   // Creates the schema in an empty database, or checks the version of an existing one. Inside
@@ -398,7 +407,8 @@ struct RunStore::Impl {
           .bind(7, to_string(r.outcome)).bind(8, r.episode_return).bind(9, r.length_steps)
           .bind(10, r.distance_m).bind(11, r.route_progress_m).bind(12, r.attacked_steps)
           .bind(13, r.steps_near_attacker).bind(14, r.spawn_lane).bind(15, r.exit_edge)
-          .bind(16, r.spawn_step);
+          .bind(16, r.spawn_step).bind(17, r.spawn_s_m).bind(18, r.end_x_m).bind(19, r.end_y_m)
+          .bind(20, r.end_place).bind(21, r.crash_with);
       if (insert_episode.run() != SQLITE_DONE) {
         fail("cannot insert agent_episodes row (env_episode " + std::to_string(r.env_episode) +
              ", agent_id " + std::to_string(r.agent_id) + ")");
@@ -422,8 +432,9 @@ struct RunStore::Impl {
           .bind(10, r.mean_return).bind(11, r.policy_loss).bind(12, r.value_loss)
           .bind(13, r.entropy).bind(14, r.approx_kl).bind(15, r.clip_fraction)
           .bind(16, r.explained_variance).bind(17, r.lcf_mean).bind(18, r.lcf_std)
-          .bind(19, r.agent_steps_per_s).bind(20, r.sim_s).bind(21, r.inference_s)
-          .bind(22, r.update_s);
+          .bind(19, r.mean_active_agents).bind(20, r.mean_wrecks)
+          .bind(21, r.agent_steps_per_s).bind(22, r.sim_s).bind(23, r.inference_s)
+          .bind(24, r.update_s);
       if (insert_iteration.run() != SQLITE_DONE) {
         fail("cannot insert iterations row (iteration " + std::to_string(r.iteration) + ")");
       }
@@ -492,6 +503,9 @@ void RunStore::add(const AgentEpisodeRecord& row) {
   require_finite(row.episode_return, "agent_episodes", "episode_return", where);
   require_finite(row.distance_m, "agent_episodes", "distance_m", where);
   require_finite(row.route_progress_m, "agent_episodes", "route_progress_m", where);
+  require_finite(row.spawn_s_m, "agent_episodes", "spawn_s_m", where);
+  require_finite(row.end_x_m, "agent_episodes", "end_x_m", where);
+  require_finite(row.end_y_m, "agent_episodes", "end_y_m", where);
   impl_->episodes.push_back(row);
 }
 
@@ -524,6 +538,8 @@ void RunStore::add(const IterationRecord& row) {
       {"entropy", row.entropy},
       {"approx_kl", row.approx_kl},
       {"clip_fraction", row.clip_fraction},
+      {"mean_active_agents", row.mean_active_agents},
+      {"mean_wrecks", row.mean_wrecks},
       {"explained_variance", row.explained_variance},
       {"lcf_mean", row.lcf_mean},
       {"lcf_std", row.lcf_std},

@@ -34,7 +34,7 @@ enum class RunStatus { Running, Completed, Failed };
 class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
 
   // Opens (creating if needed) the database at path and its schema. Throws InputError when the
   // path cannot be opened or holds a database of another schema.

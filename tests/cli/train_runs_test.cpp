@@ -186,13 +186,18 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
                 "1:64 2:128");
       EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes WHERE iteration NOT IN (1, 2)"), "0");
       // Each iteration's agent_episodes count is its rows; the checkpoint (and last) iteration
-      // ends the env episode, so at least the 6 live agents end in iteration 2.
+      // ends the env episode, so every agent spawned has its row (ids count up from 0).
       EXPECT_EQ(d.one("SELECT count(*) FROM iterations i WHERE agent_episodes !="
                       " (SELECT count(*) FROM agent_episodes e WHERE e.iteration = i.iteration)"),
                 "0");
-      EXPECT_GE(d.number("SELECT count(*) FROM agent_episodes WHERE iteration = 2"), 6.0);
+      EXPECT_GE(d.number("SELECT count(*) FROM agent_episodes WHERE iteration = 2"), 1.0);
+      EXPECT_EQ(d.number("SELECT count(*) FROM agent_episodes"),
+                d.number("SELECT sum(n) FROM (SELECT max(agent_id) + 1 AS n FROM agent_episodes GROUP BY env_episode)"));
       EXPECT_GT(d.number("SELECT count(*) FROM attack_steps"), 0.0);
-      EXPECT_GT(d.number("SELECT agent_steps FROM iterations WHERE iteration = 2"), 6.0 * 128 - 1);
+      // 6 agents at reset; active + dying cars never exceed 6, so at most 6 samples per env step.
+      EXPECT_LE(d.number("SELECT agent_steps FROM iterations WHERE iteration = 2"), 6.0 * 128);
+      EXPECT_GT(d.number("SELECT agent_steps FROM iterations WHERE iteration = 2"), 3.0 * 128);
+      EXPECT_LE(d.number("SELECT max(mean_active_agents + mean_wrecks) FROM iterations"), 6.0 + 1e-9);
       if (algo == "copo") {
         EXPECT_GT(d.number("SELECT min(lcf_std) FROM iterations"), 0.0);
       } else {

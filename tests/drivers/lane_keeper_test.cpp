@@ -35,8 +35,12 @@ TEST_P(LoneLaneKeeper, SucceedsOnEveryRoute) {
       EXPECT_EQ(ended[0].outcome, EpisodeOutcome::Success)
           << route << ": " << to_string(ended[0].outcome) << " after " << ended[0].length_steps << " steps at s = "
           << ended[0].route_progress_m << " m of " << w.scenario->routes_from(static_cast<int>(k))[r].length_m();
-      // It drove the whole route: progress within the success tolerance of the end.
-      EXPECT_GE(ended[0].route_progress_m, w.scenario->routes_from(static_cast<int>(k))[r].length_m() - 5.0 - 1e-9) << route;
+      // It drove the whole route: its path covers the route line from its slot to within the success
+      // tolerance of the end (less where it cuts inside a curve: 5% allowed), and it was credited no
+      // more than it drove.
+      const double length = w.scenario->routes_from(static_cast<int>(k))[r].length_m();
+      EXPECT_GE(ended[0].distance_m, 0.95 * (length - 5.0 - ended[0].spawn_s_m)) << route;
+      EXPECT_LE(ended[0].route_progress_m - ended[0].spawn_s_m, ended[0].distance_m + 1e-3) << route;
     }
   }
   EXPECT_GT(routes, 0);

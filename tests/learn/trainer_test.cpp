@@ -80,7 +80,11 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
       ++seen;
       EXPECT_EQ(it.iteration, seen);
       EXPECT_EQ(it.env_steps, 40 * seen);
-      EXPECT_GE(it.agent_steps, 8 * 40 * seen);  // 8 agents kept alive until the horizon
+      // 8 agents at reset; active + dying cars never exceed 8, so at most 8 samples per env step.
+      EXPECT_LE(it.agent_steps, 8 * 40 * seen);
+      EXPECT_GT(it.agent_steps, 4 * 40 * seen);
+      EXPECT_LE(it.mean_active_agents + it.mean_wrecks, 8.0 + 1e-9);
+      EXPECT_GT(it.mean_active_agents, 0.0);
       expect_sane(it);
       EXPECT_EQ(it.lcf_mean, 0.0);
     });

@@ -159,6 +159,9 @@ AgentEpisodeRecord episode(int env_episode, std::int64_t agent, EpisodeOutcome o
   r.spawn_lane = "in_0";
   r.exit_edge = "out";
   r.spawn_step = 0;
+  r.spawn_s_m = 4.0;
+  r.end_place = "out_0";
+  r.crash_with = outcome == EpisodeOutcome::Crash ? "agent" : "";
   return r;
 }
 
@@ -215,6 +218,11 @@ TEST(store, RoundTripEveryColumn) {
   e.spawn_lane = "E0_1";
   e.exit_edge = "E7";
   e.spawn_step = 250;
+  e.spawn_s_m = 12.5 + 1e-9;
+  e.end_x_m = -77.125;
+  e.end_y_m = 1e-12;
+  e.end_place = ":C_3_0";
+  e.crash_with = "";
 
   AttackStepRecord a;
   a.env_episode = 12;
@@ -247,6 +255,8 @@ TEST(store, RoundTripEveryColumn) {
   it.sim_s = 1.01;
   it.inference_s = 2.02;
   it.update_s = 3.03;
+  it.mean_active_agents = 27.25;
+  it.mean_wrecks = 3.5;
 
   std::int64_t id = 0;
   {
@@ -288,8 +298,9 @@ TEST(store, RoundTripEveryColumn) {
 
   r = db.one("SELECT iteration, env_episode, agent_id, spawn_index, is_target, outcome,"
              " episode_return, length_steps, distance_m, route_progress_m, attacked_steps,"
-             " steps_near_attacker, spawn_lane, exit_edge, spawn_step FROM agent_episodes" + run);
-  ASSERT_EQ(r.size(), 15u);
+             " steps_near_attacker, spawn_lane, exit_edge, spawn_step, spawn_s_m, end_x_m, end_y_m,"
+             " end_place, crash_with FROM agent_episodes" + run);
+  ASSERT_EQ(r.size(), 20u);
   EXPECT_EQ(r[0].i, 3);
   EXPECT_EQ(r[1].i, 12);
   EXPECT_EQ(r[2].i, 9'000'000'001);
@@ -305,6 +316,11 @@ TEST(store, RoundTripEveryColumn) {
   EXPECT_EQ(r[12].s, "E0_1");
   EXPECT_EQ(r[13].s, "E7");
   EXPECT_EQ(r[14].i, 250);
+  EXPECT_EQ(r[15].d, 12.5 + 1e-9);
+  EXPECT_EQ(r[16].d, -77.125);
+  EXPECT_EQ(r[17].d, 1e-12);
+  EXPECT_EQ(r[18].s, ":C_3_0");
+  EXPECT_EQ(r[19].s, "");
 
   r = db.one("SELECT env_episode, step, target_agent, neighbour_count, mean_nb_steering,"
              " mean_nb_acceleration, clean_steering, clean_acceleration, applied_steering,"
@@ -323,15 +339,15 @@ TEST(store, RoundTripEveryColumn) {
 
   r = db.one("SELECT iteration, env_steps, agent_steps, agent_episodes, success_rate, crash_rate,"
              " out_rate, timeout_rate, mean_return, policy_loss, value_loss, entropy, approx_kl,"
-             " clip_fraction, explained_variance, lcf_mean, lcf_std, agent_steps_per_s, sim_s,"
-             " inference_s, update_s FROM iterations" + run);
-  ASSERT_EQ(r.size(), 21u);
+             " clip_fraction, explained_variance, lcf_mean, lcf_std, mean_active_agents, mean_wrecks,"
+             " agent_steps_per_s, sim_s, inference_s, update_s FROM iterations" + run);
+  ASSERT_EQ(r.size(), 23u);
   EXPECT_EQ(r[0].i, 3);
   EXPECT_EQ(r[1].i, 123456789012);
   EXPECT_EQ(r[2].i, 987654321098);
   EXPECT_EQ(r[3].i, 77);
   const double expected[] = {0.5,   0.25,  0.125, 0.125, -3.5, 0.011, 2.22,   1.33, 0.0044,
-                             0.155, -0.66, 0.77,  0.088, 9999.5, 1.01, 2.02, 3.03};
+                             0.155, -0.66, 0.77,  0.088, 27.25, 3.5, 9999.5, 1.01, 2.02, 3.03};
   for (std::size_t k = 0; k < std::size(expected); ++k) {
     EXPECT_EQ(r[4 + k].type, SQLITE_FLOAT) << "column " << 4 + k;
     EXPECT_EQ(r[4 + k].d, expected[k]) << "column " << 4 + k;
