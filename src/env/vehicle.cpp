@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace starling {
 
@@ -19,6 +20,11 @@ void VehicleDef::validate() const {
   positive(max_brake_mps2, "max_brake_mps2");
   positive(max_speed_mps, "max_speed_mps");
   positive(dt_s, "dt_s");
+  positive(gravity_mps2, "gravity_mps2");
+  if (!(friction_mu >= 0 && friction_mu <= 2)) {  // also refuses NaN; infinity is > 2
+    throw InputError("vehicle.friction_mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " +
+                     std::to_string(friction_mu));
+  }
   if (wheelbase_m >= length_m) throw InputError("vehicle.wheelbase_m must be shorter than vehicle.length_m");
   if (max_steer_rad >= kPi / 2) throw InputError("vehicle.max_steer_rad must be below pi/2");
 }
@@ -38,12 +44,21 @@ Vec2 rear_from_centre(const Vec2& centre_m, double heading_rad, const VehicleDef
 VehicleState step_vehicle(const VehicleState& s, const Action& action, const VehicleDef& def) {
   const double steer_cmd = std::clamp(action.steering, -1.0, 1.0);
   const double accel_cmd = std::clamp(action.acceleration, -1.0, 1.0);
-  const double accel = accel_cmd >= 0 ? accel_cmd * def.max_accel_mps2 : accel_cmd * def.max_brake_mps2;
+  double accel = accel_cmd >= 0 ? accel_cmd * def.max_accel_mps2 : accel_cmd * def.max_brake_mps2;
+  const bool friction = def.friction_mu > 0;
+  const double grip_mps2 = def.friction_mu * def.gravity_mps2;  // tyre limit, only used with friction
+  if (friction) accel = std::clamp(accel, -grip_mps2, grip_mps2);
   VehicleState n = s;
   n.speed_mps = std::clamp(s.speed_mps + accel * def.dt_s, 0.0, def.max_speed_mps);
   n.steer_rad = steer_cmd * def.max_steer_rad;
   const double distance = 0.5 * (s.speed_mps + n.speed_mps) * def.dt_s;
-  const double curvature = std::tan(n.steer_rad) / def.wheelbase_m;  // 1/m, positive = left
+  double curvature = std::tan(n.steer_rad) / def.wheelbase_m;  // 1/m, positive = left
+  if (friction) {
+    // Lateral acceleration v^2 * curvature at the step's mean speed capped at mu * g: understeer.
+    const double v_mean = 0.5 * (s.speed_mps + n.speed_mps);
+    const double v2 = v_mean * v_mean;
+    if (v2 * std::abs(curvature) > grip_mps2) curvature = std::copysign(grip_mps2 / v2, curvature);
+  }
   const double dtheta = distance * curvature;
   if (std::abs(dtheta) < 1e-9) {
     n.rear_m = s.rear_m + distance * Vec2(std::cos(s.heading_rad), std::sin(s.heading_rad));
@@ -55,6 +70,61 @@ VehicleState step_vehicle(const VehicleState& s, const Action& action, const Veh
   n.heading_rad = wrap_angle(s.heading_rad + dtheta);
   n.yaw_rate_radps = dtheta / def.dt_s;
   return n;
+}
+
+namespace {
+constexpr double k50kmh = 50.0 / 3.6;
+constexpr int kMaxSteps = 100000;  // a bound on every manoeuvre (10^4 s of model time at 0.1 s)
+}  // namespace
+
+double measure_turn_radius(const VehicleDef& def, double speed_mps, double steering) {
+  VehicleState s;
+  s.speed_mps = speed_mps;
+  s = step_vehicle(s, Action{steering, 0.0}, def);  // settle: the wheel angle applies at once
+  // Heading change per step, measured; three centre positions a third of a turn apart.
+  const VehicleState probe = step_vehicle(s, Action{steering, 0.0}, def);
+  const double dtheta = std::abs(wrap_angle(probe.heading_rad - s.heading_rad));
+  if (dtheta < 1e-12) return std::numeric_limits<double>::infinity();
+  const int gap = std::clamp(static_cast<int>(std::lround((2.0 * kPi / 3.0) / dtheta)), 1, kMaxSteps);
+  Vec2 p[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = vehicle_centre(s, def);
+    for (int i = 0; i < gap && k < 2; ++i) s = step_vehicle(s, Action{steering, 0.0}, def);
+  }
+  const double a = (p[1] - p[0]).norm(), b = (p[2] - p[1]).norm(), c = (p[2] - p[0]).norm();
+  const Vec2 u = p[1] - p[0], w = p[2] - p[0];
+  const double twice_area = std::abs(u.x() * w.y() - u.y() * w.x());
+  if (twice_area < 1e-12) return std::numeric_limits<double>::infinity();
+  return a * b * c / (2.0 * twice_area);  // circumradius abc / (4 area)
+}
+
+DriveFeel measure_drive_feel(const VehicleDef& def) {
+  def.validate();
+  DriveFeel f;
+  // Full throttle from rest: the first crossing of 50 km/h and the speed held at the end.
+  {
+    VehicleState s;
+    f.zero_to_50_s = std::numeric_limits<double>::infinity();
+    for (int k = 1; k <= 2000; ++k) {
+      const double v0 = s.speed_mps;
+      s = step_vehicle(s, Action{0.0, 1.0}, def);
+      if (v0 < k50kmh && s.speed_mps >= k50kmh && std::isinf(f.zero_to_50_s)) {
+        // Speed is linear in time within a step (constant acceleration).
+        f.zero_to_50_s = (k - 1 + (k50kmh - v0) / (s.speed_mps - v0)) * def.dt_s;
+      }
+    }
+    f.top_speed_mps = s.speed_mps;
+  }
+  // Full brake from 50 km/h on a straight: the distance travelled until the car rests.
+  {
+    VehicleState s;
+    s.speed_mps = k50kmh;
+    for (int k = 0; k < kMaxSteps && s.speed_mps > 0; ++k) s = step_vehicle(s, Action{0.0, -1.0}, def);
+    f.stop_from_50_m = (s.rear_m - VehicleState{}.rear_m).norm();
+  }
+  f.turn_radius_20_m = measure_turn_radius(def, 20.0 / 3.6, 1.0);
+  f.turn_radius_40_m = measure_turn_radius(def, 40.0 / 3.6, 1.0);
+  return f;
 }
 
 }  // namespace starling

@@ -8,15 +8,27 @@
 
 namespace starling {
 
+// Every constant of the dynamics. Defaults port MetaDrive 0.2.5's `static_default` car where it has
+// a counterpart (footprint, wheelbase, steering lock, speed limit); the two accelerations are
+// Starling's own (MetaDrive's come out of Bullet, see docs/observation.md, "Vehicle dynamics
+// compared with MetaDrive").
 struct VehicleDef {
-  double length_m = 4.51;          // footprint (MetaDrive static_default)
-  double width_m = 1.852;
-  double wheelbase_m = 2.47;       // front 1.052 + rear 1.417
-  double max_steer_rad = 40.0 * kPi / 180.0;  // front-wheel angle at steering = +-1
-  double max_accel_mps2 = 3.0;     // at acceleration = +1 (throttle)
-  double max_brake_mps2 = 6.0;     // at acceleration = -1 (brake)
-  double max_speed_mps = 80.0 / 3.6;  // 22.2 m/s; no reverse
-  double dt_s = 0.1;               // control step (SUMO --step-length)
+  double length_m = 4.51;          // m, footprint length (MetaDrive static_default)
+  double width_m = 1.852;          // m, footprint width
+  double wheelbase_m = 2.47;       // m, rear axle to front axle (MetaDrive front 1.052 + rear 1.417)
+  double max_steer_rad = 40.0 * kPi / 180.0;  // rad, front-wheel angle at steering = +-1 (40 deg)
+  double max_accel_mps2 = 3.0;     // m/s^2, acceleration at acceleration = +1 (throttle), linear in it
+  double max_brake_mps2 = 6.0;     // m/s^2, deceleration at acceleration = -1 (brake), linear in it
+  double max_speed_mps = 80.0 / 3.6;  // m/s, speed limit (22.2 m/s = 80 km/h); no reverse
+  double dt_s = 0.1;               // s, control step (SUMO --step-length)
+  // Optional tyre-friction limit, dimensionless; 0 = off (the pure kinematic model). When > 0
+  // (e.g. 0.9 = MetaDrive's wheel_friction): the longitudinal acceleration (throttle or brake) is
+  // capped at mu * g, and the lateral acceleration v^2 * curvature of the rear axle's path at
+  // mu * g by capping the path curvature at mu * g / v^2 (v = the step's mean speed), so a car
+  // steering harder than the tyres can hold follows a wider arc than the wheel angle asks
+  // (understeer). Valid range [0, 2].
+  double friction_mu = 0.0;
+  double gravity_mps2 = 9.81;      // m/s^2, g of the friction limit (unused while friction_mu = 0)
 
   void validate() const;  // throws InputError
 };
@@ -37,6 +49,23 @@ Vec2 rear_from_centre(const Vec2& centre_m, double heading_rad, const VehicleDef
 
 // Advances one control step: speed first (clipped to [0, max]), then the pose along the exact arc
 // of radius wheelbase / tan(steer) at the mean speed of the step. Actions are clipped to [-1, 1].
+// With friction_mu > 0 the acceleration and the arc's curvature are capped as VehicleDef says.
+// Allocation-free.
 VehicleState step_vehicle(const VehicleState& s, const Action& action, const VehicleDef& def);
+
+// What a driver feels of a VehicleDef, measured by driving the model with step_vehicle (no closed
+// forms), each manoeuvre from the default state on a straight, flat plane:
+struct DriveFeel {
+  double top_speed_mps = 0;    // speed held after 2000 steps of full throttle from rest
+  double zero_to_50_s = 0;     // time from rest to 50 km/h at full throttle, interpolated within the
+                               // step that crosses it (infinity if never reached)
+  double stop_from_50_m = 0;   // distance the rear axle travels from 50 km/h at full brake to rest
+  double turn_radius_20_m = 0; // radius of the footprint centre's circle at full left steering and
+  double turn_radius_40_m = 0; // constant 20 / 40 km/h (zero acceleration), after one step to settle
+};
+DriveFeel measure_drive_feel(const VehicleDef& def);
+// The footprint centre's steady turn radius at constant speed_mps and steering command (one figure
+// of DriveFeel, for any speed): the circumcircle of three centre positions a third of a turn apart.
+double measure_turn_radius(const VehicleDef& def, double speed_mps, double steering);
 
 }  // namespace starling

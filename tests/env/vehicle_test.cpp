@@ -1,9 +1,12 @@
 // Kinematic bicycle model against closed-form results.
 #include "env/vehicle.hpp"
 
+#include "core/errors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace starling {
 namespace {
@@ -82,6 +85,129 @@ TEST(Vehicle, FootprintCentreIsHalfAWheelbaseAhead) {
   EXPECT_NEAR((rear_from_centre(b.centre, s.heading_rad, def) - s.rear_m).norm(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(b.half_length_m, 4.51 / 2);
   EXPECT_DOUBLE_EQ(b.half_width_m, 1.852 / 2);
+}
+
+
+// ---- Tyre-friction limit and the drive-feel figures, each against a closed form of its own. ----
+
+constexpr double kG = 9.81;
+constexpr double kV50 = 50.0 / 3.6, kV20 = 20.0 / 3.6, kV40 = 40.0 / 3.6;
+
+// Footprint centre's radius for a rear-axle circle of radius r: the centre sits L/2 ahead along
+// the tangent, so it is on a circle of radius sqrt(r^2 + (L/2)^2) about the same point.
+double centre_radius(double rear_radius, double wheelbase) {
+  return std::sqrt(rear_radius * rear_radius + 0.25 * wheelbase * wheelbase);
+}
+
+TEST(VehicleFriction, ValidateRefusesBadCoefficients) {
+  for (double mu : {-0.1, 2.01, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    VehicleDef def;
+    def.friction_mu = mu;
+    EXPECT_THROW(def.validate(), InputError) << mu;
+  }
+  for (double mu : {0.0, 0.9, 2.0}) {
+    VehicleDef def;
+    def.friction_mu = mu;
+    EXPECT_NO_THROW(def.validate()) << mu;
+  }
+  VehicleDef def;
+  def.friction_mu = 0.9;
+  def.gravity_mps2 = 0.0;
+  EXPECT_THROW(def.validate(), InputError);
+}
+
+// While neither cap binds, friction on gives exactly the kinematic model's states.
+TEST(VehicleFriction, NoEffectWhileTheTyresHold) {
+  VehicleDef off, on;
+  on.friction_mu = 2.0;  // 19.6 m/s^2: above 3 / 6 m/s^2, and above v^2 k at full lock below 7.6 m/s
+  VehicleState a, b;
+  for (int k = 0; k < 40; ++k) {
+    const Action act{std::sin(0.3 * k), k < 12 ? 1.0 : -0.4};
+    a = step_vehicle(a, act, off);
+    b = step_vehicle(b, act, on);
+    ASSERT_LT(a.speed_mps, 4.4);
+    ASSERT_EQ(a.rear_m, b.rear_m) << k;
+    ASSERT_EQ(a.heading_rad, b.heading_rad) << k;
+    ASSERT_EQ(a.speed_mps, b.speed_mps) << k;
+  }
+}
+
+TEST(VehicleFriction, BrakingIsCappedAtMuG) {
+  VehicleDef def;
+  def.max_brake_mps2 = 12.0;  // stronger than the tyres
+  def.friction_mu = 0.5;      // 4.905 m/s^2
+  VehicleState s;
+  s.speed_mps = 10.0;
+  s = step_vehicle(s, Action{0.0, -1.0}, def);
+  EXPECT_NEAR(s.speed_mps, 10.0 - 0.5 * kG * def.dt_s, 1e-12);
+  s = step_vehicle(s, Action{0.0, -0.2}, def);  // 2.4 m/s^2 < 4.905: linear in the command
+  EXPECT_NEAR(s.speed_mps, 10.0 - 0.5 * kG * def.dt_s - 2.4 * def.dt_s, 1e-12);
+  def.friction_mu = 0.2;  // 1.962 m/s^2 < max_accel 3: throttle is tyre-limited too
+  s = step_vehicle(s, Action{0.0, 1.0}, def);
+  EXPECT_NEAR(s.speed_mps, 10.0 - 0.5 * kG * def.dt_s - 2.4 * def.dt_s + 0.2 * kG * def.dt_s, 1e-12);
+}
+
+// At 40 km/h full lock asks for v^2 tan(40 deg) / L = 42 m/s^2; with mu = 0.9 the car turns at
+// v^2 / (mu g) instead, its wheels still at full lock, and never exceeds mu g sideways.
+TEST(VehicleFriction, SteeringBeyondGripUndersteers) {
+  VehicleDef def;
+  def.friction_mu = 0.9;
+  VehicleState s;
+  s.speed_mps = kV40;
+  const double r = kV40 * kV40 / (0.9 * kG);
+  const Vec2 centre(0.0, r);  // left turn from the origin heading +x
+  for (int k = 0; k < 200; ++k) {
+    s = step_vehicle(s, Action{1.0, 0.0}, def);
+    ASSERT_NEAR((s.rear_m - centre).norm(), r, 1e-9) << k;
+  }
+  EXPECT_DOUBLE_EQ(s.steer_rad, def.max_steer_rad);
+  EXPECT_NEAR(s.yaw_rate_radps * s.speed_mps, 0.9 * kG, 1e-9);
+  // Any action sequence: lateral acceleration (mean speed x yaw rate) stays within mu g.
+  VehicleState t;
+  for (int k = 0; k < 600; ++k) {
+    const double v0 = t.speed_mps;
+    t = step_vehicle(t, Action{std::cos(0.07 * k), std::sin(0.05 * k)}, def);
+    ASSERT_LE(std::abs(0.5 * (v0 + t.speed_mps) * t.yaw_rate_radps), 0.9 * kG + 1e-9) << k;
+  }
+}
+
+TEST(DriveFeel, DefaultModelMatchesClosedForms) {
+  const VehicleDef def;
+  const DriveFeel f = measure_drive_feel(def);
+  EXPECT_NEAR(f.top_speed_mps, 80.0 / 3.6, 1e-9);
+  EXPECT_NEAR(f.zero_to_50_s, kV50 / 3.0, def.dt_s);  // v / a, within one step
+  EXPECT_NEAR(f.stop_from_50_m, kV50 * kV50 / (2 * 6.0), kV50 * def.dt_s);  // v^2 / 2b, within a step's travel
+  const double geometric = centre_radius(2.47 / std::tan(40.0 * kPi / 180.0), 2.47);  // 3.19 m
+  EXPECT_NEAR(f.turn_radius_20_m, geometric, 1e-6);
+  EXPECT_NEAR(f.turn_radius_40_m, geometric, 1e-6);
+}
+
+TEST(DriveFeel, FrictionWidensTheTurnsButNotThePedals) {
+  VehicleDef def;
+  def.friction_mu = 0.9;
+  const DriveFeel f = measure_drive_feel(def);
+  // 3 and 6 m/s^2 are both below 0.9 g = 8.83 m/s^2: the pedals are untouched.
+  EXPECT_NEAR(f.top_speed_mps, 80.0 / 3.6, 1e-9);
+  EXPECT_NEAR(f.zero_to_50_s, kV50 / 3.0, def.dt_s);
+  EXPECT_NEAR(f.stop_from_50_m, kV50 * kV50 / (2 * 6.0), kV50 * def.dt_s);
+  const double geometric_rear = 2.47 / std::tan(40.0 * kPi / 180.0);
+  for (const auto& [v, measured] : {std::pair{kV20, f.turn_radius_20_m}, std::pair{kV40, f.turn_radius_40_m}}) {
+    const double friction_rear = v * v / (0.9 * kG);
+    ASSERT_GE(friction_rear, geometric_rear);  // at both speeds the tyres, not the wheel angle, set the arc
+    EXPECT_NEAR(measured, centre_radius(friction_rear, 2.47), 1e-6) << v;
+  }
+  EXPECT_GT(f.turn_radius_40_m, 13.9);  // ~ v^2 / (mu g) = 13.98 m
+  // A brake stronger than the tyres stops in v^2 / (2 mu g).
+  def.max_brake_mps2 = 20.0;
+  EXPECT_NEAR(measure_drive_feel(def).stop_from_50_m, kV50 * kV50 / (2 * 0.9 * kG), kV50 * def.dt_s);
+}
+
+TEST(DriveFeel, ASlowCarNeverReachesFifty) {
+  VehicleDef def;
+  def.max_speed_mps = 10.0;
+  const DriveFeel f = measure_drive_feel(def);
+  EXPECT_TRUE(std::isinf(f.zero_to_50_s));
+  EXPECT_NEAR(f.top_speed_mps, 10.0, 1e-12);
 }
 
 }  // namespace
