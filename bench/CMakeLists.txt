@@ -12,3 +12,9 @@ foreach(src ${bench_srcs})
     target_compile_definitions(${name} PRIVATE STARLING_BENCH_LEARN=1)
   endif()
 endforeach()
+
+# Not a benchmark: prints the drive-feel rows of docs/observation.md ("Vehicle dynamics compared
+# with MetaDrive") from the model itself. `cmake --build build --target drive_feel && build/bench/drive_feel`
+add_executable(drive_feel drive_feel.cpp)
+target_compile_options(drive_feel PRIVATE ${STARLING_WARNINGS})
+target_link_libraries(drive_feel PRIVATE starling_env)

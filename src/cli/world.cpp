@@ -4,6 +4,7 @@
 #include "git_commit.hpp"
 
 #include <filesystem>
+#include <sstream>
 #ifdef STARLING_WITH_TORCH
 #include "learn/trainer.hpp"
 #endif
@@ -21,6 +22,13 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
       ("hard-stop", po::value(&def.hard_stop_steps)->default_value(5000), "an env episode is cut after this many steps")
       ("wreck-steps", po::value(&def.wreck_steps)->default_value(25), "steps a crashed, out or timed-out car stays as an obstacle")
       ("neighbour-radius", po::value(&def.neighbour_radius_m)->default_value(10.0), "neighbourhood radius in metres (strictly within, centre to centre)")
+      ("friction-mu", po::value(&def.vehicle.friction_mu)->default_value(0.0)->notifier([](double mu) {
+         if (!(mu >= 0 && mu <= 2)) {  // also refuses nan; inf is > 2
+           std::ostringstream got;
+           got << mu;
+           throw InputError("--friction-mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " + got.str());
+         }
+       }), "tyre friction coefficient: caps braking, throttle and cornering at mu x 9.81 m/s^2, so a car steering harder than its tyres hold follows a wider arc (0 = off, the pure kinematic model; 0.9 = MetaDrive's wheel_friction)")
       ("background-vph", po::value(&def.background_vph)->default_value(0.0), "SUMO-driven background traffic in vehicles per hour per spawn lane (0 = off)")
       ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml");
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace starling {
 
@@ -22,8 +23,9 @@ void VehicleDef::validate() const {
   positive(dt_s, "dt_s");
   positive(gravity_mps2, "gravity_mps2");
   if (!(friction_mu >= 0 && friction_mu <= 2)) {  // also refuses NaN; infinity is > 2
-    throw InputError("vehicle.friction_mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " +
-                     std::to_string(friction_mu));
+    std::ostringstream got;
+    got << friction_mu;
+    throw InputError("vehicle.friction_mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " + got.str());
   }
   if (wheelbase_m >= length_m) throw InputError("vehicle.wheelbase_m must be shorter than vehicle.length_m");
   if (max_steer_rad >= kPi / 2) throw InputError("vehicle.max_steer_rad must be below pi/2");

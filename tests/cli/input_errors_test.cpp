@@ -127,6 +127,16 @@ TEST_F(Cli, ErrorNegativeNeighbourRadius) {
   expect_error(simulate(scenario("intersection"), {"--neighbour-radius", "-1"}), {"neighbour radius", "-1"});
 }
 
+TEST_F(Cli, ErrorBadFrictionMu) {
+  for (const char* mu : {"-0.1", "2.5", "nan", "inf"}) {
+    expect_error(simulate(scenario("intersection"), {"--friction-mu", mu}), {"--friction-mu must be 0 (off) or a tyre friction coefficient in (0, 2]"});
+  }
+  expect_error(simulate(scenario("intersection"), {"--friction-mu", "grippy"}), {"friction-mu", "grippy"});
+  const std::string cfg = data / "mu.ini";
+  write_text(cfg, "friction-mu = 3\n");
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"--friction-mu must be 0 (off)", "got 3"});
+}
+
 TEST_F(Cli, ErrorTooManyAgents) {
   // intersection: 8 spawn lanes x 6 slots = 48.
   expect_error(simulate(scenario("intersection"), {"--agents", "49"}), {"agents = 49", "only 48 spawn slots"});

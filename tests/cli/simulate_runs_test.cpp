@@ -147,7 +147,7 @@ TEST_F(Cli, SummaryMatchesDatabase) {
 TEST_F(Cli, ConfigFileValuesUsedAndFlagsOverride) {
   const std::string cfg = data / "run.ini";
   write_text(cfg, "# a simulate config\nscenario = " + scenario("intersection") +
-                      "\ndriver = lane-keeper\nepisodes = 2\nseed = 5\nagents = 4\nhorizon = 100\nmax-agent-steps = 150\n");
+                      "\ndriver = lane-keeper\nepisodes = 2\nseed = 5\nagents = 4\nhorizon = 100\nmax-agent-steps = 150\nfriction-mu = 0.9\n");
   // Config alone: its values are used.
   Result r = run_starling({"simulate", "--config", cfg, "--db", db, "--quiet"}, work.path());
   ASSERT_EQ(r.exit_code, 0) << r;
@@ -160,7 +160,7 @@ TEST_F(Cli, ConfigFileValuesUsedAndFlagsOverride) {
           << "agents = 4 at reset";
     }
     const std::string ini = d.one("SELECT config_ini FROM runs WHERE run_id = 1");
-    for (const char* line : {"episodes = 2\n", "seed = 5\n", "agents = 4\n", "horizon = 100\n", "driver = lane-keeper\n"}) {
+    for (const char* line : {"episodes = 2\n", "seed = 5\n", "agents = 4\n", "horizon = 100\n", "driver = lane-keeper\n", "friction-mu = 0.9\n"}) {
       EXPECT_NE(ini.find(line), std::string::npos) << "config_ini lacks " << line << ini;
     }
   }
@@ -209,7 +209,7 @@ TEST_F(Cli, HelpListsKeyOptions) {
   Result r = run_starling({"simulate", "--help"}, work.path());
   EXPECT_EQ(r.exit_code, 0) << r;
   for (const char* opt : {"usage: starling simulate", "--scenario", "--driver", "--episodes", "--seed", "--db", "--config",
-                          "--agents", "--horizon", "--neighbour-radius", "--sumo-option", "--attack ", "--attack-target",
+                          "--agents", "--horizon", "--neighbour-radius", "--friction-mu", "--sumo-option", "--attack ", "--attack-target",
                           "--attack-index", "--attackers", "--attack-threshold", "--attack-radius", "--attack-weight"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << "simulate --help lacks " << opt << "\n" << r;
   }

@@ -220,6 +220,7 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
   expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be at least 1, got 0"});
   expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
   expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
+  expect_error(train({"--friction-mu", "-1"}), {"--friction-mu must be 0 (off)", "got -1"});
 
   // A copo checkpoint (made outside the working directory) given as another algorithm's.
   const std::string copo_db = data / "copo.sqlite", copo_ck = data / "ck";
