@@ -366,7 +366,7 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   decide_outcomes(out);
   build_neighbourhoods(out);
   assign_rewards(out);
-  retire(out);
+  retire();
   observe_and_respawn(out);
 }
 
@@ -536,7 +536,7 @@ void Environment::assign_rewards(StepBatch& out) {
 
 // Stage 5: agents whose agent-episode ended are recorded; crashed, out and timed-out cars stay as
 // wrecks for wreck_steps, successful ones leave at once.
-void Environment::retire(StepBatch&) {
+void Environment::retire() {
   for (auto& ap : rows_) {
     if (!ap || ap->outcome < 0) continue;
     Agent& a = *ap;

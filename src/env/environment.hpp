@@ -154,7 +154,8 @@ class Environment {
     reset_with(episode, std::span(&one, 1), out);
   }
 
-  // Test hook: puts the agent in `row` at a pose and speed (rear-axle reference).
+  // Test hook: puts the agent in `row` at a pose and speed (rear-axle reference), projected onto
+  // its route anew (globally); its credited progress is re-based there (spawn_s_m moves with it).
   void teleport_agent(int row, const VehicleState& state);
 
  private:
@@ -177,7 +178,7 @@ class Environment {
   void decide_outcomes(StepBatch& out);           // route progress, crash, out, success, timeout
   void build_neighbourhoods(StepBatch& out);      // over the agents still active after the step
   void assign_rewards(StepBatch& out);            // RewardDef terms per agent
-  void retire(StepBatch& out);                    // ended agents: records, wrecks
+  void retire();                                  // ended agents: records, wrecks
   void observe_and_respawn(StepBatch& out);       // observations, free rows, the next car
   bool out_of_road(const Agent& a, const Box& box) const;
   void write_observation(int row, float* obs) const;  // env/observation.cpp
