@@ -1,13 +1,160 @@
 // cli: `starling scenario check DIR`, validating a scenario (committed or user-authored) and
-// describing it: slots, routes per spawn lane, exits and lengths.
+// describing it: slots, routes per spawn lane, exits and lengths. Beyond the manifest and net
+// checks it drives a lone lane-keeper along every spawn-to-exit route and names each route it
+// cannot complete (where and why), and it rejects junction types SUMO 1.15 aborts on.
 #include "cli/commands.hpp"
 #include "cli/world.hpp"
 #include "core/errors.hpp"
+#include "drivers/drivers.hpp"
 
+#include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <limits>
+#include <regex>
 #include <set>
+#include <sstream>
 
 namespace starling::cli {
+namespace {
+
+// Junction types whose links carry foe checks. SUMO 1.15 aborts in those checks
+// (MSLink::getLeaderInfo -> MSVehicle::getBackPositionOnLane, "Assertion 'false' failed") when
+// cars the testbed places with moveToXY meet there; unregulated junctions have none.
+bool regulated(const std::string& type) {
+  static const std::set<std::string> kFree = {"unregulated", "dead_end", "internal", "district", "rail_signal", "rail_crossing"};
+  return kFree.count(type) == 0;
+}
+
+// "<junction id=.. type=..>" of every non-internal junction of the net file, in file order.
+std::vector<std::pair<std::string, std::string>> regulated_junctions(const std::filesystem::path& net_file) {
+  std::ifstream in(net_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const std::regex junction(R"re(<junction\s+id="([^"]*)"\s+type="([^"]*)")re");
+  std::vector<std::pair<std::string, std::string>> out;
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), junction); it != std::sregex_iterator(); ++it) {
+    const std::string id = (*it)[1], type = (*it)[2];
+    if (!id.empty() && id[0] != ':' && regulated(type)) out.emplace_back(id, type);
+  }
+  return out;
+}
+
+double distance_to_polyline(const std::vector<Vec2>& line, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec2 d = line[i + 1] - line[i];
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - line[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (line[i] + t * d - p).norm());
+  }
+  if (line.size() == 1) best = (line[0] - p).norm();
+  return best;
+}
+
+// "on lane L", "in junction J (lane :J_..)" or "off every lane (nearest L, d m away)".
+std::string where(const Scenario& s, const Vec2& p) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.lanes().size(); ++i) {
+    const double d = distance_to_polyline(s.lanes()[i].shape, p) - 0.5 * s.lanes()[i].width_m;
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(i);
+    }
+  }
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << "at x=" << p.x() << ", y=" << p.y() << " ";
+  if (best < 0) return o.str() + "(no lanes)";
+  const LaneGeometry& lane = s.lanes()[static_cast<std::size_t>(best)];
+  if (best_d <= 0.0) {
+    if (lane.internal) {
+      std::string j = lane.id.substr(1);
+      j = j.substr(0, j.rfind('_'));
+      j = j.substr(0, j.rfind('_'));
+      o << "in junction " << j << " (lane " << lane.id << ")";
+    } else {
+      o << "on lane " << lane.id;
+    }
+  } else {
+    o << (s.drivable().contains(p) ? "inside a junction area, " : "") << "off every lane (nearest " << lane.id << ", " << best_d
+      << " m beyond its edge)";
+  }
+  return o.str();
+}
+
+struct RouteFailure {
+  std::string route, why;
+};
+
+// Drives a lone lane-keeper from slot 0 of every spawn lane along every route; returns the
+// routes it cannot complete. `stuck_steps` steps below 0.1 m/s end a drive as stuck.
+std::vector<RouteFailure> drive_every_route(World& world, int& driven) {
+  const Scenario& s = *world.scenario;
+  Environment& env = *world.env;
+  const double dt = env.def().vehicle.dt_s;
+  const int stuck_steps = static_cast<int>(std::lround(10.0 / dt));  // 10 s
+  std::vector<RouteFailure> failures;
+  StepBatch batch;
+  std::vector<Action> actions(static_cast<std::size_t>(env.capacity()));
+  int episode = 0;
+  driven = 0;
+  for (std::size_t k = 0; k < s.spawn_lanes().size(); ++k) {
+    int slot = -1;
+    for (int i = 0; i < s.slot_count(); ++i) {
+      if (s.slots()[static_cast<std::size_t>(i)].lane == s.spawn_lanes()[k] && s.slots()[static_cast<std::size_t>(i)].slot == 0) slot = i;
+    }
+    const std::string lane_id = s.lanes()[static_cast<std::size_t>(s.spawn_lanes()[k])].id;
+    const auto& routes = s.routes_from(static_cast<int>(k));
+    for (std::size_t r = 0; r < routes.size(); ++r, ++driven) {
+      const std::string name = lane_id + " -> " + routes[r].exit_edge;
+      LaneKeeperDriver driver;
+      env.reset_single(episode++, slot, static_cast<int>(r), batch);
+      Vec2 last = Vec2::Zero();
+      double progress = 0.0;
+      int slow = 0, steps = 0;
+      bool ended = false;
+      // Slower than 2 m/s on average over the whole route is a failure, whatever the cause.
+      const int step_limit = 200 + static_cast<int>(std::ceil(routes[r].length_m() / 2.0 / dt));
+      while (!env.episode_done() && !ended) {
+        const AgentInfo a = env.agent(0);
+        last = vehicle_centre(a.state, env.def().vehicle);
+        progress = a.projection.s_m;
+        slow = a.state.speed_mps < 0.1 ? slow + 1 : 0;
+        if (slow >= stuck_steps) {
+          std::ostringstream o;
+          o << "stuck (speed < 0.1 m/s for 10 s) " << where(s, last) << " after " << std::lround(progress) << " m of "
+            << std::lround(routes[r].length_m()) << " m";
+          failures.push_back({name, o.str()});
+          break;
+        }
+        if (++steps > step_limit) {
+          std::ostringstream o;
+          o << "too slow (" << std::lround(progress) << " m of " << std::lround(routes[r].length_m()) << " m in "
+            << std::lround(step_limit * dt) << " s) " << where(s, last);
+          failures.push_back({name, o.str()});
+          break;
+        }
+        driver.act(env, batch, actions);
+        env.step(actions, batch);
+        for (const AgentEpisodeRecord& rec : env.finished()) {
+          ended = true;
+          if (rec.outcome == EpisodeOutcome::Success) continue;
+          std::ostringstream o;
+          o << to_string(rec.outcome) << " " << where(s, last) << " after " << std::lround(rec.route_progress_m) << " m of "
+            << std::lround(routes[r].length_m()) << " m (" << rec.length_steps << " steps)";
+          failures.push_back({name, o.str()});
+        }
+      }
+      if (!env.episode_done()) env.truncate_episode();
+    }
+  }
+  return failures;
+}
+
+}  // namespace
 
 int scenario_command(const std::vector<std::string>& args) {
   return guarded("scenario", [&]() -> int {
@@ -15,7 +162,12 @@ int scenario_command(const std::vector<std::string>& args) {
         "usage: starling scenario check DIR\n\n"
         "Validates a scenario folder: its scenario.ini manifest, that SUMO loads the net, that every spawn lane\n"
         "exists, is a normal lane and holds its slots, that every exit edge exists, that every spawn lane reaches\n"
-        "at least one exit by SUMO connections, and that the agent count fits the slots. Prints what it found.";
+        "at least one exit by SUMO connections, and that the agent count fits the slots. It rejects junctions\n"
+        "with right-of-way rules (priority, traffic_light, ...: SUMO 1.15 aborts on them when the testbed's cars\n"
+        "meet there; tools/unregulate_net.sh makes them unregulated). Then it drives a lone lane-keeper from\n"
+        "slot 0 of every spawn lane along every route to its exit and names each route it cannot complete\n"
+        "(out of road, crash, stuck below 0.1 m/s for 10 s, or slower than 2 m/s on average), with where it ended.\n"
+        "Prints what it found; exit status 2 when anything is wrong.";
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::cout << usage << "\n";
       return args.empty() ? 2 : 0;
@@ -26,15 +178,44 @@ int scenario_command(const std::vector<std::string>& args) {
     }
     if (args[0] != "check") throw InputError("unknown scenario action '" + args[0] + "'; the only one is `starling scenario check DIR`");
     if (args.size() != 2) throw InputError("`starling scenario check` takes exactly one scenario folder, e.g. sumo_scenarios/intersection");
+    {
+      // Before SUMO runs a single car: a regulated junction could abort the whole process.
+      const ManifestDef m = read_manifest(args[1]);
+      const auto bad = regulated_junctions(m.net_file);
+      if (!bad.empty()) {
+        std::ostringstream o;
+        o << "scenario '" << m.name << "' (" << m.net_file.string() << ") has " << bad.size()
+          << " junction" << (bad.size() > 1 ? "s" : "") << " with right-of-way rules, which SUMO 1.15 aborts on when the testbed's cars meet there:";
+        for (const auto& [id, type] : bad) o << "\n  - junction '" << id << "' is type=\"" << type << "\"";
+        o << "\nfix: make every junction unregulated: tools/unregulate_net.sh " << m.net_file.string() << " " << m.net_file.string()
+          << " (or give the nodes type=\"unregulated\" in the .nod.xml, or add --default.junctions.type unregulated"
+             " --tls.guess false to the netconvert options, and rebuild; traffic lights must go too)";
+        throw InputError(o.str());
+      }
+    }
     EnvDef def;
+    def.max_agent_steps = 1000000;  // the drive below has its own per-route limit
+    def.hard_stop_steps = 1000000;
     World world = open_world(args[1], def, {"--no-warnings", "false"});
     const Scenario& s = *world.scenario;
     const auto& m = s.manifest();
+    int driven = 0;
+    const std::vector<RouteFailure> failures = drive_every_route(world, driven);
+    if (!failures.empty()) {
+      std::ostringstream o;
+      o << "scenario '" << m.name << "': a lone lane-keeper cannot complete " << failures.size() << " of " << driven << " routes:";
+      for (const RouteFailure& f : failures) o << "\n  - " << f.route << ": " << f.why;
+      o << "\nfix: make those routes drivable along their lane centre lines in " << m.net_file.filename().string()
+        << " (connections that leave the road, lanes that end without a connection, turns too tight for the car),"
+           " or remove their spawn lanes or exit edges from scenario.ini";
+      throw InputError(o.str());
+    }
     std::cout << "scenario " << m.name << ": OK\n"
               << "  net        " << m.net_file.filename().string() << " (" << s.lanes().size() << " lanes)\n"
               << "  agents     " << m.agents << " of " << s.slot_count() << " spawn slots (" << s.spawn_lanes().size()
               << " lanes x " << m.slots_per_lane << ")\n"
               << "  horizon    " << m.horizon_steps << " steps\n"
+              << "  driven     all " << driven << " routes completed by a lone lane-keeper\n"
               << "  exits      ";
     for (const auto& e : m.exit_edges) std::cout << e << " ";
     std::cout << "\n  routes:\n";
