@@ -159,7 +159,7 @@ std::vector<RouteFailure> drive_every_route(World& world, int& driven) {
 int scenario_command(const std::vector<std::string>& args) {
   return guarded("scenario", [&]() -> int {
     const std::string usage =
-        "usage: starling scenario check DIR\n\n"
+        "usage: starling scenario check DIR [--no-drive]\n\n"
         "Validates a scenario folder: its scenario.ini manifest, that SUMO loads the net, that every spawn lane\n"
         "exists, is a normal lane and holds its slots, that every exit edge exists, that every spawn lane reaches\n"
         "at least one exit by SUMO connections, and that the agent count fits the slots. It rejects junctions\n"
@@ -167,17 +167,20 @@ int scenario_command(const std::vector<std::string>& args) {
         "meet there; tools/unregulate_net.sh makes them unregulated). Then it drives a lone lane-keeper from\n"
         "slot 0 of every spawn lane along every route to its exit and names each route it cannot complete\n"
         "(out of road, crash, stuck below 0.1 m/s for 10 s, or slower than 2 m/s on average), with where it ended.\n"
+        "--no-drive skips the drive (the grid's 1992 routes take about 2 minutes on one core).\n"
         "Prints what it found; exit status 2 when anything is wrong.";
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::cout << usage << "\n";
       return args.empty() ? 2 : 0;
     }
-    if (args.size() == 2 && (args[1] == "--help" || args[1] == "-h")) {
+    if (args.size() >= 2 && (args[1] == "--help" || args[1] == "-h")) {
       std::cout << usage << "\n";
       return 0;
     }
     if (args[0] != "check") throw InputError("unknown scenario action '" + args[0] + "'; the only one is `starling scenario check DIR`");
-    if (args.size() != 2) throw InputError("`starling scenario check` takes exactly one scenario folder, e.g. sumo_scenarios/intersection");
+    const bool drive = !(args.size() == 3 && args[2] == "--no-drive");
+    if (args.size() == 3 && drive) throw InputError("unknown option '" + args[2] + "' of `starling scenario check`; the only one is --no-drive");
+    if (args.size() != 2 && args.size() != 3) throw InputError("`starling scenario check` takes exactly one scenario folder, e.g. sumo_scenarios/intersection");
     {
       // Before SUMO runs a single car: a regulated junction could abort the whole process.
       const ManifestDef m = read_manifest(args[1]);
@@ -187,9 +190,9 @@ int scenario_command(const std::vector<std::string>& args) {
         o << "scenario '" << m.name << "' (" << m.net_file.string() << ") has " << bad.size()
           << " junction" << (bad.size() > 1 ? "s" : "") << " with right-of-way rules, which SUMO 1.15 aborts on when the testbed's cars meet there:";
         for (const auto& [id, type] : bad) o << "\n  - junction '" << id << "' is type=\"" << type << "\"";
-        o << "\nfix: make every junction unregulated: tools/unregulate_net.sh " << m.net_file.string() << " " << m.net_file.string()
-          << " (or give the nodes type=\"unregulated\" in the .nod.xml, or add --default.junctions.type unregulated"
-             " --tls.guess false to the netconvert options, and rebuild; traffic lights must go too)";
+        o << "\n  fix: make every junction unregulated: tools/unregulate_net.sh " << m.net_file.string() << " " << m.net_file.string()
+          << " (or, in the plain-XML sources, give every node that is not a dead end type=\"unregulated\","
+             " drop its tl attributes, and rebuild with netconvert --tls.guess false)";
         throw InputError(o.str());
       }
     }
@@ -200,12 +203,12 @@ int scenario_command(const std::vector<std::string>& args) {
     const Scenario& s = *world.scenario;
     const auto& m = s.manifest();
     int driven = 0;
-    const std::vector<RouteFailure> failures = drive_every_route(world, driven);
+    const std::vector<RouteFailure> failures = drive ? drive_every_route(world, driven) : std::vector<RouteFailure>{};
     if (!failures.empty()) {
       std::ostringstream o;
       o << "scenario '" << m.name << "': a lone lane-keeper cannot complete " << failures.size() << " of " << driven << " routes:";
       for (const RouteFailure& f : failures) o << "\n  - " << f.route << ": " << f.why;
-      o << "\nfix: make those routes drivable along their lane centre lines in " << m.net_file.filename().string()
+      o << "\n  fix: make those routes drivable along their lane centre lines in " << m.net_file.filename().string()
         << " (connections that leave the road, lanes that end without a connection, turns too tight for the car),"
            " or remove their spawn lanes or exit edges from scenario.ini";
       throw InputError(o.str());
@@ -215,7 +218,8 @@ int scenario_command(const std::vector<std::string>& args) {
               << "  agents     " << m.agents << " of " << s.slot_count() << " spawn slots (" << s.spawn_lanes().size()
               << " lanes x " << m.slots_per_lane << ")\n"
               << "  horizon    " << m.horizon_steps << " steps\n"
-              << "  driven     all " << driven << " routes completed by a lone lane-keeper\n"
+              << (drive ? "  driven     all " + std::to_string(driven) + " routes completed by a lone lane-keeper\n"
+                        : std::string("  driven     skipped (--no-drive)\n"))
               << "  exits      ";
     for (const auto& e : m.exit_edges) std::cout << e << " ";
     std::cout << "\n  routes:\n";

@@ -2,6 +2,7 @@
 // a broken one.
 #include "cli/cli_support.hpp"
 
+#include <cstdlib>
 #include <regex>
 
 namespace starling::cli_test {
@@ -10,16 +11,29 @@ namespace {
 struct Committed {
   const char* name;
   int agents, spawn_lanes, slots_per_lane;
+  int routes;  // spawn-to-exit routes (sumo_scenarios/README.md); 0 = not driven here (too long a test)
 };
 
-// Independently of the binary: the counts written in each committed scenario.ini.
-constexpr Committed kCommitted[] = {
-    {"intersection", 30, 8, 6}, {"roundabout", 40, 8, 6}, {"bottleneck", 20, 8, 6}, {"grid", 320, 128, 6}};
+// Independently of the binary: the counts written in each committed scenario.ini and README
+// (intersection, roundabout: 8 lanes x 4 exits; bottleneck: 8 lanes x 1 exit; the grid's 1992
+// routes take ~2 minutes, so it is checked with --no-drive here).
+constexpr Committed kCommitted[] = {{"intersection", 30, 8, 6, 32},
+                                    {"roundabout", 40, 8, 6, 32},
+                                    {"bottleneck", 20, 8, 6, 8},
+                                    {"grid", 320, 128, 6, 0}};
 
 TEST_F(Cli, ScenarioCheckPassesOnCommittedScenarios) {
   for (const Committed& c : kCommitted) {
     SCOPED_TRACE(c.name);
-    const Result r = run_starling({"scenario", "check", scenario(c.name)}, work.path());
+    std::vector<std::string> args{"scenario", "check", scenario(c.name)};
+    if (c.routes == 0) args.push_back("--no-drive");
+    const Result r = run_starling(args, work.path());
+    // Every route was driven to its exit by a lone lane-keeper.
+    if (c.routes > 0) {
+      EXPECT_NE(r.out.find("driven     all " + std::to_string(c.routes) + " routes completed by a lone lane-keeper"), std::string::npos) << r;
+    } else {
+      EXPECT_NE(r.out.find("driven     skipped (--no-drive)"), std::string::npos) << r;
+    }
     EXPECT_EQ(r.exit_code, 0) << r;
     EXPECT_NE(r.out.find(std::string("scenario ") + c.name + ": OK"), std::string::npos) << r;
     std::ostringstream agents;
@@ -116,6 +130,69 @@ TEST_F(Cli, CheckWrongArgumentCount) {
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_TRUE(single_error_message(r.err)) << r;
   EXPECT_NE(r.err.find("exactly one scenario folder"), std::string::npos) << r;
+}
+
+// A three-node net built here with netconvert: in (A -> B, 100 m) and out (B -> C). With C far
+// east the road runs straight through B; with C back beside A, the only connection at B is a
+// hairpin of radius ~1.75 m, tighter than the car's minimum turning radius (2.47 m wheelbase /
+// tan 40 deg = 2.9 m), so a lane-keeper cannot follow it.
+fs::path build_three_node_net(const fs::path& dir, double c_x, double c_y, const std::string& b_type) {
+  fs::create_directories(dir);
+  write_text(dir / "t.nod.xml", "<nodes>\n  <node id=\"A\" x=\"0\" y=\"0\" type=\"dead_end\"/>\n  <node id=\"B\" x=\"100\" y=\"0\" type=\"" +
+                                    b_type + "\"/>\n  <node id=\"C\" x=\"" + std::to_string(c_x) + "\" y=\"" + std::to_string(c_y) +
+                                    "\" type=\"dead_end\"/>\n</nodes>\n");
+  write_text(dir / "t.edg.xml",
+             "<edges>\n  <edge id=\"in\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
+             "  <edge id=\"out\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n</edges>\n");
+  write_text(dir / "t.con.xml", "<connections>\n  <connection from=\"in\" to=\"out\" fromLane=\"0\" toLane=\"0\"/>\n</connections>\n");
+  const std::string cmd = "cd '" + dir.string() +
+                          "' && netconvert --node-files t.nod.xml --edge-files t.edg.xml --connection-files t.con.xml"
+                          " --output-file t.net.xml --offset.disable-normalization true --tls.guess false >netconvert.log 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "netconvert.log");
+  write_text(dir / "t.sumocfg",
+             "<configuration><input><net-file value=\"t.net.xml\"/></input><time><step-length value=\"0.1\"/></time></configuration>\n");
+  write_text(dir / "scenario.ini",
+             "name = " + dir.filename().string() +
+                 "\nnet = t.net.xml\nsumocfg = t.sumocfg\nagents = 1\nhorizon = 1000\n[spawn]\nlanes = in_0\nslots_per_lane = 6\n"
+                 "slot_spacing_m = 8\nfirst_slot_m = 4\n[exits]\nedges = out\n");
+  return dir;
+}
+
+TEST_F(Cli, CheckDrivesStraightThreeNodeNet) {
+  // The control for the hairpin below: same harness, a drivable route, so the check passes.
+  const fs::path dir = build_three_node_net(data.path() / "straight", 200, 0, "unregulated");
+  const Result r = run_starling({"scenario", "check", dir.string()}, work.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("driven     all 1 routes completed by a lone lane-keeper"), std::string::npos) << r;
+}
+
+TEST_F(Cli, CheckNamesRouteALaneKeeperCannotDrive) {
+  const fs::path dir = build_three_node_net(data.path() / "hairpin", 0, 1, "unregulated");
+  const Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("a lone lane-keeper cannot complete 1 of 1 routes:"), std::string::npos) << r;
+  // The route, what happened and where: off the road in the hairpin at B (x ~ 100..102 m).
+  const std::regex failure(R"(\n  - in_0 -> out: (out|crash|stuck|too slow)[^\n]* at x=(\d+\.\d), y=-?\d+\.\d[^\n]*(junction B|off every lane))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, failure)) << r;
+  EXPECT_NEAR(std::stod(m[2]), 100.0, 5.0) << r;
+  EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r;
+}
+
+TEST_F(Cli, CheckRejectsPriorityJunctionAndToolFixesIt) {
+  const fs::path dir = build_three_node_net(data.path() / "priority", 200, 0, "priority");
+  {
+    const Result r = check_broken(*this, dir);
+    EXPECT_NE(r.err.find("junction 'B' is type=\"priority\""), std::string::npos) << r;
+    EXPECT_EQ(r.err.find("junction 'A'"), std::string::npos) << "dead ends are fine\n" << r;
+    EXPECT_NE(r.err.find("tools/unregulate_net.sh"), std::string::npos) << r;
+  }
+  const std::string net = (dir / "t.net.xml").string();
+  const std::string cmd = (source_dir() / "tools" / "unregulate_net.sh").string() + " '" + net + "' '" + net + "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_NE(read_text(net).find("<junction id=\"B\" type=\"unregulated\""), std::string::npos);
+  const Result r = run_starling({"scenario", "check", dir.string()}, work.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("driven     all 1 routes completed by a lone lane-keeper"), std::string::npos) << r;
 }
 
 }  // namespace
