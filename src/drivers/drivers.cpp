@@ -180,16 +180,20 @@ bool LaneKeeperDriver::must_yield(const Environment& env, int row, double& stop_
       const double entry_j = jb.s0_m[static_cast<std::size_t>(c.section_b)];
       if (front_j > entry_j) return true;  // inside the junction: priority
       if (t_j > def_.horizon_s) continue;
+      // It clears the area before I arrive (both estimates from its speed and mine).
+      if (eta_s(c.a0_m - front, v) > eta_s(c.b1_m - (sj - half), vj) + def_.clear_gap_s) continue;
       const bool committed_j = vj * vj / (2.0 * def_.hard_brake_mps2) > entry_j - front_j;
       const bool impatient_j = o.waited_s >= def_.patience_s;
       const bool entered_j = sj - half > jb.s1_m[0];
-      // Does j outrank me? (committed, impatient, entered, earlier arrival at its entry, lower id):
-      // one key per car, not per conflict, so the order is total and waiting cannot go round a cycle.
+      // Does j outrank me? (committed, entered, impatient -- the longer waiter first --, earlier
+      // arrival at its entry, lower id): one key per car, not per conflict, so the order is total
+      // and waiting cannot go round a cycle.
       const double t_entry_j = eta_s(entry_j - front_j, vj);
       bool outranks;
       if (committed_j) outranks = true;  // I am not committed (checked above)
-      else if (impatient_j != impatient) outranks = impatient_j;
       else if (entered_j != entered) outranks = entered_j;
+      else if (impatient_j != impatient) outranks = impatient_j;
+      else if (impatient && o.waited_s != me.waited_s) outranks = o.waited_s > me.waited_s;
       else if (t_entry_j != t_entry) outranks = t_entry_j < t_entry;
       else outranks = o.info.agent_id < me.info.agent_id;
       if (outranks) return true;
@@ -212,6 +216,24 @@ bool LaneKeeperDriver::must_yield(const Environment& env, int row, double& stop_
     for (std::size_t i = 0; i < ja.samples.size(); ++i) {
       if (ja.sample_section[i] == k && (ja.samples[i] - b.centre).squaredNorm() < r * r) return true;
     }
+  }
+  return false;
+}
+
+// True when the obstacle b on my line is another agent that has me on its own line ahead as
+// well and ranks above me by lower agent id: it sees me as its leader and stops, so I go.
+// Without this, two cars crossing inside a junction each take the other for a standing leader
+// and wait for ever.
+bool LaneKeeperDriver::blocked_mutually(const Environment& env, int row, const AgentInfo& me, const Box& b) const {
+  if (row >= static_cast<int>(rows_.size())) return false;
+  for (const RowState& o : rows_) {
+    if (!o.live || o.info.row == row || (o.centre - b.centre).squaredNorm() > 0.25) continue;
+    if (o.info.agent_id < me.agent_id) return false;  // it has priority: I keep it as my leader
+    const Vec2 my_centre = vehicle_centre(me.state, env.def().vehicle);
+    const RouteProjection p = project_on_route(*o.info.route, my_centre, o.info.projection.segment);
+    const double ahead = p.s_m - o.info.projection.s_m;
+    return ahead > 0.0 && ahead <= def_.scan_ahead_m &&
+           std::abs(p.lateral_m) <= def_.path_half_width_m + 0.5 * env.def().vehicle.width_m;
   }
   return false;
 }
@@ -269,6 +291,7 @@ Action LaneKeeperDriver::act_one(const Environment& env, int row) const {
     if (ahead <= 0.0 || ahead > def_.scan_ahead_m) continue;
     if (std::abs(p.lateral_m) > def_.path_half_width_m + b.half_width_m) continue;
     const double g = ahead - 0.5 * v.length_m - b.half_length_m;
+    if (g < gap && def_.yield_at_junctions && blocked_mutually(env, row, a, b)) continue;
     if (g < gap) {
       gap = g;
       leader_speed = 0.0;  // conservative: treat obstacles as standing

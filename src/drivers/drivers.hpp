@@ -53,14 +53,18 @@ class IdleDriver final : public Driver {
 //   - a car already inside the junction (front past its own entry) that reaches the conflict
 //     area before I would clear it plus clear_gap_s, and to anything else (wreck, background car)
 //     standing in the area;
-//   - an approaching car that outranks it and arrives before I clear the area plus clear_gap_s.
+//   - an approaching car that outranks it, arrives before I clear the area plus clear_gap_s and
+//     does not itself clear the area clear_gap_s before I arrive.
 // Rank, highest first: committed (cannot stop before its entry braking at hard_brake_mps2),
-// impatient (has waited patience_s), entered (past its route's first junction: ring traffic
-// over entering traffic), earlier arrival at the conflict area, lower agent id. Arrival and
-// clearing times assume the car accelerates at start_accel_mps2 up to desired_speed_mps. Both
-// cars of a pair use the same conflict area and the same formulas, so exactly one of them
-// yields; a committed car and a car inside the junction never yield. Impatience breaks waiting
-// cycles: an impatient car still waits for cars inside the junction and for committed cars.
+// entered (past its route's first junction: ring traffic over entering traffic), impatient
+// (has waited patience_s; among impatient cars the longer waiter first, so nobody starves),
+// earlier arrival at its junction entry, lower agent id. The key is one per car, not per
+// conflict, so the order is total and waiting cannot go round a cycle; a committed car and a
+// car inside the junction never yield. Arrival and clearing times assume the car accelerates at
+// start_accel_mps2 up to desired_speed_mps; both cars of a pair use the same conflict area and
+// the same formulas, so they agree on who goes. Following: when two agents each have the other
+// on their line ahead (crossing inside a junction), only the higher agent id treats the other
+// as its leader; otherwise both would wait for ever.
 struct LaneKeeperDef {
   double lookahead_min_m = 4.0;     // pure-pursuit lookahead = max(min, gain * speed)
   double lookahead_gain_s = 0.6;
@@ -79,9 +83,9 @@ struct LaneKeeperDef {
   double stop_margin_m = 1.0;       // virtual stop line: this far before the junction entry, m
   double start_accel_mps2 = 1.5;    // arrival-time estimates accelerate at this (m/s^2) ...
   double hard_brake_mps2 = 5.0;     // committed = cannot stop before the entry braking at this, m/s^2
-  double clear_gap_s = 1.5;         // required time between my clearing the area and the other's arrival, s
+  double clear_gap_s = 0.8;         // required time between one car clearing the area and the other's arrival, s
   double horizon_s = 8.0;           // approaching cars arriving later than this are ignored, s
-  double patience_s = 6.0;          // waiting this long (s) makes a car impatient (see rank)
+  double patience_s = 12.0;         // waiting this long (s) makes a car impatient (see rank)
   double waiting_speed_mps = 0.5;   // yielding below this speed counts as waiting, m/s
   double occupant_margin_m = 0.3;   // a non-agent box is in the area within its radius + half my width + this, m
 };
@@ -135,6 +139,7 @@ class LaneKeeperDriver final : public Driver {
   // True when the row must wait before its next junction; stop_s = arc length of the stop line.
   bool must_yield(const Environment& env, int row, double& stop_s) const;
   double eta_s(double dist_m, double speed_mps) const;
+  bool blocked_mutually(const Environment& env, int row, const AgentInfo& me, const Box& b) const;
 
   LaneKeeperDef def_;
   mutable std::vector<Box> obstacles_;

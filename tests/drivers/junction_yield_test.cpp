@@ -136,7 +136,9 @@ TEST(JunctionYield, LoneCarIsNotSlowed) {
         speeds[yield].push_back(w.env->agent(0).state.speed_mps);
         driver.act(*w.env, batch, actions);
         w.env->step(actions, batch);
-        if (!w.env->finished().empty()) EXPECT_EQ(w.env->finished()[0].outcome, EpisodeOutcome::Success);
+        if (!w.env->finished().empty()) {
+          EXPECT_EQ(w.env->finished()[0].outcome, EpisodeOutcome::Success);
+        }
       }
     }
     ASSERT_EQ(speeds[0].size(), speeds[1].size());
