@@ -13,7 +13,8 @@ constexpr const char* kUsage =
     "Starling: a SUMO co-simulation testbed for action-poisoning attacks on multi-agent RL driving.\n\n"
     "commands:\n"
     "  simulate         drive a scenario with scripted drivers (random, idle, lane-keeper), optionally attacked\n"
-    "  scenario check   validate a scenario folder (manifest, net, spawn lanes, exits, routes)\n"
+    "  scenario check   validate a scenario folder (manifest, net, junction types, spawn lanes, exits) and\n"
+    "                   drive a lone lane-keeper along every route\n"
     "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
     "  eval             evaluate a trained checkpoint\n\n"
     "`starling <command> --help` explains each command's options.";

@@ -26,7 +26,7 @@ int simulate_command(const std::vector<std::string>& args) {
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
-        ("driver", po::value(&driver_name)->default_value("lane-keeper"), "scripted driver of every agent: random, idle, lane-keeper")
+        ("driver", po::value(&driver_name)->default_value("lane-keeper"), "scripted driver of every agent: random, idle, lane-keeper (follows its lane, keeps its gap, yields at junction and ring entries)")
         ("episodes", po::value(&episodes)->default_value(1), "env episodes to run (>= 1)")
         ("db", po::value(&db_path)->default_value("results/simulate.sqlite"), "SQLite run store the run is recorded in (created if missing)")
         ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines");
