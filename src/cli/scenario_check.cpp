@@ -167,7 +167,8 @@ int scenario_command(const std::vector<std::string>& args) {
         "meet there; tools/unregulate_net.sh makes them unregulated). Then it drives a lone lane-keeper from\n"
         "slot 0 of every spawn lane along every route to its exit and names each route it cannot complete\n"
         "(out of road, crash, stuck below 0.1 m/s for 10 s, or slower than 2 m/s on average), with where it ended.\n"
-        "--no-drive skips the drive (the grid's 1992 routes take about 2 minutes on one core).\n"
+        "--no-drive skips the drive (the grid's 1992 routes take about 2 minutes on an idle core) and shows SUMO's\n"
+        "warnings about the net instead (the drive runs with them off).\n"
         "Prints what it found; exit status 2 when anything is wrong.";
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::cout << usage << "\n";
@@ -199,7 +200,9 @@ int scenario_command(const std::vector<std::string>& args) {
     EnvDef def;
     def.max_agent_steps = 1000000;  // the drive below has its own per-route limit
     def.hard_stop_steps = 1000000;
-    World world = open_world(args[1], def, {"--no-warnings", "false"});
+    // SUMO's warnings show what it thinks of the net; during the drive they would be a flood of
+    // "moved by TraCI" lines around our one message, so the drive runs with them off.
+    World world = open_world(args[1], def, {"--no-warnings", drive ? "true" : "false"});
     const Scenario& s = *world.scenario;
     const auto& m = s.manifest();
     int driven = 0;
