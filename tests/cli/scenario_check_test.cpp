@@ -22,9 +22,14 @@ constexpr Committed kCommitted[] = {{"intersection", 30, 8, 6, 32},
                                     {"bottleneck", 20, 8, 6, 8},
                                     {"grid", 320, 128, 6, 0}};
 
-TEST_F(Cli, ScenarioCheckPassesOnCommittedScenarios) {
-  for (const Committed& c : kCommitted) {
-    SCOPED_TRACE(c.name);
+void PrintTo(const Committed& c, std::ostream* os) { *os << c.name; }
+
+// One test per scenario, so each stays well under 30 s.
+class ScenarioCheckCommitted : public Cli, public ::testing::WithParamInterface<Committed> {};
+
+TEST_P(ScenarioCheckCommitted, PassesEveryRoute) {
+  {
+    const Committed& c = GetParam();
     std::vector<std::string> args{"scenario", "check", scenario(c.name)};
     if (c.routes == 0) args.push_back("--no-drive");
     const Result r = run_starling(args, work.path());
@@ -49,6 +54,9 @@ TEST_F(Cli, ScenarioCheckPassesOnCommittedScenarios) {
   }
   EXPECT_TRUE(listing(work.path()).empty()) << "scenario check writes nothing";
 }
+
+INSTANTIATE_TEST_SUITE_P(Builtin, ScenarioCheckCommitted, ::testing::ValuesIn(kCommitted),
+                         [](const ::testing::TestParamInfo<Committed>& i) { return std::string(i.param.name); });
 
 TEST_F(Cli, ScenarioCheckHelp) {
   const Result r = run_starling({"scenario", "--help"}, work.path());
