@@ -6,6 +6,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <initializer_list>
 #include <iostream>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -38,7 +40,7 @@ CREATE TABLE runs (
   started_at    TEXT    NOT NULL,
   ended_at      TEXT,
   status        TEXT    NOT NULL DEFAULT 'running'
-                CHECK (status IN ('running', 'completed', 'failed')),
+                CHECK (status IN ('running', 'completed', 'failed', 'interrupted')),
   message       TEXT    NOT NULL DEFAULT '',
   CHECK ((status = 'running') = (ended_at IS NULL))
 );
@@ -185,6 +187,7 @@ std::string_view status_text(RunStatus status) {
     case RunStatus::Running: return "running";
     case RunStatus::Completed: return "completed";
     case RunStatus::Failed: return "failed";
+    case RunStatus::Interrupted: return "interrupted";
   }
   return "failed";
 }
@@ -262,6 +265,7 @@ struct RunStore::Impl {
   Statement insert_run, end_run;
   Statement insert_episode, insert_attack, insert_iteration;
 
+  int busy_retry_ms = RunStore::kBusyRetryMs;
   std::int64_t run_id = -1;
   bool run_open = false;  // begun and not yet ended: add() accepted
   std::vector<AgentEpisodeRecord> episodes;
@@ -310,7 +314,8 @@ struct RunStore::Impl {
                   "); check that its directory exists and is writable, or pass another path");
     }
     sqlite3_extended_result_codes(db, 1);
-    sqlite3_busy_timeout(db, 10000);
+    // Each statement waits up to 1 s for a lock itself; transaction() retries on top of that.
+    sqlite3_busy_timeout(db, 1000);
     // The first statement reads the file header: a file that is not SQLite fails here.
     if (exec("PRAGMA journal_mode=WAL") != SQLITE_OK) {
       input_error(std::string("cannot use it (") + sqlite3_errmsg(db) +
@@ -352,8 +357,16 @@ struct RunStore::Impl {
   // Creates the schema in an empty database, or checks the version of an existing one. Inside
   // BEGIN IMMEDIATE so two processes creating the same new file do not race.
   void ensure_schema() {
-    if (exec("BEGIN IMMEDIATE") != SQLITE_OK) {
-      input_error(std::string("cannot lock it: ") + sqlite3_errmsg(db));
+    {
+      const auto start = std::chrono::steady_clock::now();
+      auto pause = std::chrono::milliseconds(20);
+      while (exec("BEGIN IMMEDIATE") != SQLITE_OK) {
+        if (!busy_now() || std::chrono::steady_clock::now() - start + pause > std::chrono::milliseconds(busy_retry_ms)) {
+          input_error(std::string("cannot lock it: ") + sqlite3_errmsg(db));
+        }
+        std::this_thread::sleep_for(pause);
+        pause = std::min(pause * 2, std::chrono::milliseconds(1000));
+      }
     }
     int version = 0;
     int tables = 0;
@@ -383,6 +396,45 @@ struct RunStore::Impl {
       const std::string msg = sqlite3_errmsg(db);
       exec("ROLLBACK");
       input_error("cannot create the schema: " + msg);
+    }
+  }
+
+  // The last error was a lock held by another connection (worth retrying).
+  bool busy_now() const {
+    const int code = sqlite3_errcode(db) & 0xff;
+    return code == SQLITE_BUSY || code == SQLITE_LOCKED;
+  }
+
+  // Runs body inside BEGIN IMMEDIATE ... COMMIT. On an error the transaction is rolled back; a
+  // busy database (another connection's write lock, at BEGIN, any statement or COMMIT) is
+  // retried with backoff (20 ms doubling to 1 s) until busy_retry_ms have passed since the first
+  // attempt, then the error is thrown (SimulationError) saying how long it waited. body must
+  // be safe to repeat: it only binds and runs statements.
+  template <class Body>
+  void transaction(Body&& body) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    auto pause = std::chrono::milliseconds(20);
+    for (int attempt = 1;; ++attempt) {
+      try {
+        if (begin.run() != SQLITE_DONE) fail("cannot begin a transaction");
+        body();
+        if (commit.run() != SQLITE_DONE) fail("cannot commit");
+        return;
+      } catch (const SimulationError& e) {
+        const bool busy = busy_now();
+        if (sqlite3_get_autocommit(db) == 0) rollback.run();
+        if (!busy) throw;
+        const auto waited = Clock::now() - start;
+        if (waited + pause > std::chrono::milliseconds(busy_retry_ms)) {
+          throw SimulationError(std::string(e.what()) + " (database busy: gave up after " + std::to_string(attempt) +
+                                " attempts over " +
+                                std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(waited).count()) +
+                                " ms)");
+        }
+        std::this_thread::sleep_for(pause);
+        pause = std::min(pause * 2, std::chrono::milliseconds(1000));
+      }
     }
   }
 
@@ -441,26 +493,24 @@ struct RunStore::Impl {
     }
   }
 
+  // Rows are cleared only once their transaction committed: a failed flush keeps them all.
   void flush() {
     if (pending() == 0) return;
-    if (begin.run() != SQLITE_DONE) fail("cannot begin a transaction");
-    try {
-      write_all();
-      if (commit.run() != SQLITE_DONE) fail("cannot commit");
-    } catch (...) {
-      // The message is already in the exception; an automatic rollback may have happened.
-      if (sqlite3_get_autocommit(db) == 0) rollback.run();
-      throw;
-    }
+    transaction([&] { write_all(); });
     episodes.clear();
     attacks.clear();
     iterations.clear();
   }
 
   void set_end(RunStatus status, const std::string& message) {
-    end_run.bind(1, status_text(status)).bind(2, now_utc_iso8601()).bind(3, message).bind(4, run_id);
-    if (end_run.run() != SQLITE_DONE) fail("cannot end run " + std::to_string(run_id));
-    if (sqlite3_changes(db) != 1) {
+    const std::string ended = now_utc_iso8601();
+    int changed = 0;
+    transaction([&] {
+      end_run.bind(1, status_text(status)).bind(2, ended).bind(3, message).bind(4, run_id);
+      if (end_run.run() != SQLITE_DONE) fail("cannot end run " + std::to_string(run_id));
+      changed = sqlite3_changes(db);
+    });
+    if (changed != 1) {
       throw SimulationError("store: run " + std::to_string(run_id) + " vanished from '" + path + "'");
     }
     run_open = false;
@@ -485,12 +535,17 @@ RunStore::~RunStore() {
 std::int64_t RunStore::begin_run(const RunInfo& info) {
   Impl& s = *impl_;
   s.flush();
-  s.insert_run.bind(1, info.command).bind(2, info.scenario)
-      .bind(3, static_cast<std::int64_t>(info.seed)).bind(4, info.config_ini)
-      .bind(5, info.git_commit).bind(6, info.sumo_version).bind(7, info.torch_version)
-      .bind(8, now_utc_iso8601()).bind(9, info.attack).bind(10, info.algorithm);
-  if (s.insert_run.run() != SQLITE_DONE) s.fail("cannot insert the run row");
-  s.run_id = sqlite3_last_insert_rowid(s.db);
+  const std::string started = now_utc_iso8601();
+  std::int64_t id = -1;
+  s.transaction([&] {
+    s.insert_run.bind(1, info.command).bind(2, info.scenario)
+        .bind(3, static_cast<std::int64_t>(info.seed)).bind(4, info.config_ini)
+        .bind(5, info.git_commit).bind(6, info.sumo_version).bind(7, info.torch_version)
+        .bind(8, started).bind(9, info.attack).bind(10, info.algorithm);
+    if (s.insert_run.run() != SQLITE_DONE) s.fail("cannot insert the run row");
+    id = sqlite3_last_insert_rowid(s.db);
+  });
+  s.run_id = id;
   s.run_open = true;
   return s.run_id;
 }
@@ -560,7 +615,7 @@ void RunStore::end_run(RunStatus status, const std::string& message) {
     throw SimulationError("store: end_run with no run open (call begin_run first)");
   }
   if (status == RunStatus::Running) {
-    throw SimulationError("store: end_run needs RunStatus::Completed or RunStatus::Failed");
+    throw SimulationError("store: end_run needs RunStatus::Completed, Failed or Interrupted");
   }
   try {
     s.flush();
@@ -580,7 +635,8 @@ void RunStore::end_run(RunStatus status, const std::string& message) {
   s.set_end(status, message);
 }
 
-void RunStore::resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode) {
+void RunStore::resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode,
+                          const std::string& config_ini) {
   Impl& s = *impl_;
   s.flush();
   const std::string where = "run " + std::to_string(run_id) + " of '" + s.path + "'";
@@ -606,8 +662,7 @@ void RunStore::resume_run(std::int64_t run_id, const std::string& algorithm, int
     throw InputError("the checkpoint belongs to " + where + ", which is a '" + command + "' run of algorithm '" + algo +
                      "', not a train run of " + algorithm);
   }
-  if (s.begin.run() != SQLITE_DONE) s.fail("cannot begin a transaction");
-  try {
+  s.transaction([&] {
     const std::string id = std::to_string(run_id), it = std::to_string(iteration), ep = std::to_string(next_env_episode);
     const std::string sql =
         "DELETE FROM iterations WHERE run_id = " + id + " AND iteration > " + it + ";"
@@ -615,14 +670,41 @@ void RunStore::resume_run(std::int64_t run_id, const std::string& algorithm, int
         "DELETE FROM attack_steps WHERE run_id = " + id + " AND env_episode >= " + ep + ";"
         "UPDATE runs SET status = 'running', ended_at = NULL, message = '' WHERE run_id = " + id + ";";
     if (s.exec(sql.c_str()) != SQLITE_OK) s.fail("cannot reopen " + where);
-    if (s.commit.run() != SQLITE_DONE) s.fail("cannot commit");
-  } catch (...) {
-    if (sqlite3_get_autocommit(s.db) == 0) s.rollback.run();
-    throw;
-  }
+    if (!config_ini.empty()) {
+      Statement update(s.db, "UPDATE runs SET config_ini = ? WHERE run_id = ?");
+      update.bind(1, config_ini).bind(2, run_id);
+      if (update.run() != SQLITE_DONE) s.fail("cannot update the configuration of " + where);
+    }
+  });
   s.run_id = run_id;
   s.run_open = true;
 }
+
+std::optional<StoredRun> RunStore::find_run(std::int64_t run_id) {
+  Impl& s = *impl_;
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(s.db,
+                         "SELECT command, scenario, config_ini, attack, algorithm, status, seed FROM runs WHERE run_id = ?",
+                         -1, &st, nullptr) != SQLITE_OK) {
+    s.fail("cannot look up run " + std::to_string(run_id));
+  }
+  sqlite3_bind_int64(st, 1, run_id);
+  const int rc = sqlite3_step(st);
+  std::optional<StoredRun> out;
+  if (rc == SQLITE_ROW) {
+    auto text = [&](int c) {
+      const unsigned char* t = sqlite3_column_text(st, c);
+      return t ? std::string(reinterpret_cast<const char*>(t)) : std::string();
+    };
+    out = StoredRun{text(0), text(1), text(2), text(3), text(4), text(5),
+                    static_cast<std::uint64_t>(sqlite3_column_int64(st, 6))};
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_ROW && rc != SQLITE_DONE) s.fail("cannot look up run " + std::to_string(run_id));
+  return out;
+}
+
+void RunStore::set_busy_retry_ms(int ms) { impl_->busy_retry_ms = ms; }
 
 std::int64_t RunStore::run_id() const { return impl_->run_id; }
 

@@ -4,8 +4,12 @@
 // transaction, so a killed run leaves a valid database holding everything flushed so far.
 //
 // Not thread-safe: one RunStore per thread (several processes may share one file; WAL and the
-// busy timeout serialise their writes). A run left 'running' with no live process was
-// interrupted (killed, or the store destroyed without end_run).
+// busy retry serialise their writes). A run left 'running' with no live process was killed (or
+// the store destroyed without end_run); a run ended 'interrupted' was stopped by a signal.
+//
+// Contention: every write transaction that finds the database busy (another connection holds
+// the write lock) is rolled back and retried with backoff until kBusyRetryMs have passed since
+// its first attempt; only then does it fail. Rows stay buffered until they commit.
 #pragma once
 
 #include "core/records.hpp"
@@ -13,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace starling {
@@ -29,12 +34,22 @@ struct RunInfo {
   std::string algorithm;       // victim algorithm of train/eval runs; empty for simulate
 };
 
-enum class RunStatus { Running, Completed, Failed };
+// Interrupted: stopped by SIGTERM, SIGINT or SIGHUP after flushing what it had computed.
+enum class RunStatus { Running, Completed, Failed, Interrupted };
+
+// A run row as stored (RunStore::find_run).
+struct StoredRun {
+  std::string command, scenario, config_ini, attack, algorithm, status;
+  std::uint64_t seed = 0;
+};
 
 class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
   static constexpr int kSchemaVersion = 2;
+  // How long a write transaction that finds the database busy is retried (rolled back, then
+  // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.
+  static constexpr int kBusyRetryMs = 60'000;
 
   // Opens (creating if needed) the database at path and its schema. Throws InputError when the
   // path cannot be opened or holds a database of another schema.
@@ -55,7 +70,12 @@ class RunStore {
   // attack_steps of env episodes >= next_env_episode), and sets it running again (ended_at NULL,
   // message ''). It is then the open run, as after begin_run. Throws InputError when the database
   // holds no such run, or it is not a train run of `algorithm`, before changing anything.
-  void resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode);
+  // When config_ini is not empty it replaces runs.config_ini (the resumed run's configuration,
+  // which may differ from the stored one in its budget only; the CLI checks that).
+  void resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode,
+                  const std::string& config_ini = "");
+  // The stored row of run_id; nullopt when the database holds no such run. Reads only.
+  std::optional<StoredRun> find_run(std::int64_t run_id);
   // Buffered in memory for the run begun last; nothing is written until flush(). Throws
   // SimulationError (and buffers nothing) if no run is open or a double is NaN/inf, naming it.
   void add(const AgentEpisodeRecord& row);
@@ -64,13 +84,16 @@ class RunStore {
   // Writes all buffered rows in one transaction (BEGIN IMMEDIATE ... COMMIT). On error rolls
   // back, keeps the rows buffered and throws SimulationError with SQLite's message.
   void flush();
-  // Flushes, then sets status (Completed or Failed), end time and message. If the flush fails
-  // the run is recorded as failed with the flush error appended to the message; that error is
-  // rethrown for Completed and swallowed for Failed (the caller is already handling a failure).
+  // Flushes, then sets status (Completed, Failed or Interrupted), end time and message. If the
+  // flush fails (after the busy retries) the run is recorded as failed with the flush error
+  // appended to the message; that error is rethrown for Completed and swallowed for Failed and
+  // Interrupted (the caller is already handling a failure or a signal).
   void end_run(RunStatus status, const std::string& message = "");
 
   std::int64_t run_id() const;        // of the run begun last; -1 before begin_run
   std::size_t pending_rows() const;   // rows buffered and not yet flushed
+  // For tests: the busy retry budget of this store (default kBusyRetryMs).
+  void set_busy_retry_ms(int ms);
 
  private:
   struct Impl;

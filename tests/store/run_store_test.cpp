@@ -14,14 +14,17 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace starling {
@@ -691,6 +694,129 @@ TEST(store, ResumeRunDropsRowsAfterTheCheckpointAndReopensTheRun) {
   EXPECT_EQ(db.text("SELECT status FROM runs WHERE run_id = " + std::to_string(run)), "completed");
   EXPECT_EQ(db.text("SELECT outcome FROM agent_episodes WHERE iteration = 3"), "success");
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations WHERE run_id = " + std::to_string(run)), 3);
+}
+
+// Holds the write lock of path on its own connection (BEGIN EXCLUSIVE) from construction until
+// hold_ms later, on a thread; the constructor returns once the lock is held.
+class WriteLockHolder {
+ public:
+  WriteLockHolder(const std::string& path, int hold_ms) {
+    std::promise<bool> locked;
+    auto held = locked.get_future();
+    thread_ = std::thread([path, hold_ms, &locked] {
+      sqlite3* db = nullptr;
+      bool ok = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) == SQLITE_OK &&
+                sqlite3_exec(db, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr) == SQLITE_OK;
+      locked.set_value(ok);
+      if (ok) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(hold_ms));
+        sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
+      }
+      sqlite3_close_v2(db);
+    });
+    ok_ = held.get();
+  }
+  ~WriteLockHolder() { thread_.join(); }
+  bool ok() const { return ok_; }
+
+ private:
+  std::thread thread_;
+  bool ok_ = false;
+};
+
+// A flush that finds another connection holding the write lock for 11 s (longer than any single
+// statement's busy wait, and than the 10 s busy timeout the store once had) is retried until the
+// lock is released, and commits every row.
+TEST(store, FlushRetriesABusyDatabaseUntilTheLockIsReleased) {
+  TempDir tmp;
+  const std::string path = tmp.file("busy.sqlite");
+  RunStore store(path);
+  const std::int64_t run = store.begin_run(info());
+  for (int a = 0; a < 50; ++a) store.add(episode(0, a, EpisodeOutcome::Success));
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    WriteLockHolder holder(path, 11000);
+    ASSERT_TRUE(holder.ok());
+    store.flush();  // waits for the holder
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(waited, 10.5) << "the flush committed while another connection held the write lock";
+    EXPECT_EQ(store.pending_rows(), 0u);
+    for (int a = 50; a < 60; ++a) store.add(episode(1, a, EpisodeOutcome::Crash));
+  }
+  store.end_run(RunStatus::Completed);
+  Db db(path);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes WHERE run_id = " + std::to_string(run)), 60);
+  EXPECT_EQ(db.text("SELECT status || '|' || message FROM runs"), "completed|");
+}
+
+// With a retry budget shorter than the lock is held, the flush fails saying the database was
+// busy, keeps every row buffered, and a later flush writes them all.
+TEST(store, BusyBeyondTheRetryBudgetFailsKeepingTheRowsBuffered) {
+  TempDir tmp;
+  const std::string path = tmp.file("busy2.sqlite");
+  RunStore store(path);
+  store.begin_run(info());
+  store.set_busy_retry_ms(1500);
+  for (int a = 0; a < 7; ++a) store.add(episode(0, a, EpisodeOutcome::Timeout));
+  {
+    WriteLockHolder holder(path, 5000);
+    ASSERT_TRUE(holder.ok());
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      store.flush();
+      ADD_FAILURE() << "flush succeeded while the database was locked";
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("database busy: gave up after"), std::string::npos) << e.what();
+    }
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(waited, 1.0);
+    EXPECT_LT(waited, 4.5);
+    EXPECT_EQ(store.pending_rows(), 7u);
+  }
+  store.flush();
+  EXPECT_EQ(store.pending_rows(), 0u);
+  Db db(path);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes"), 7);
+}
+
+// 'interrupted' is a status of its own: ended, with its message; find_run reads the row back
+// and resume_run replaces config_ini when given one.
+TEST(store, InterruptedStatusFindRunAndResumeWithANewConfig) {
+  TempDir tmp;
+  const std::string path = tmp.file("int.sqlite");
+  RunStore store(path);
+  EXPECT_FALSE(store.find_run(1).has_value());
+  RunInfo train = info("train", 42);
+  train.algorithm = "copo";
+  train.attack = "random";
+  train.config_ini = "[train]\nenv-steps = 128\n";
+  const std::int64_t run = store.begin_run(train);
+  store.add(episode(0, 0, EpisodeOutcome::Success));
+  store.end_run(RunStatus::Interrupted, "interrupted by SIGTERM");
+  {
+    Db db(path);
+    EXPECT_EQ(db.text("SELECT status || '|' || message || '|' || (ended_at IS NOT NULL) FROM runs"),
+              "interrupted|interrupted by SIGTERM|1");
+    EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes"), 1);
+  }
+  const auto found = store.find_run(run);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->command, "train");
+  EXPECT_EQ(found->scenario, "roundabout");
+  EXPECT_EQ(found->config_ini, "[train]\nenv-steps = 128\n");
+  EXPECT_EQ(found->attack, "random");
+  EXPECT_EQ(found->algorithm, "copo");
+  EXPECT_EQ(found->status, "interrupted");
+  EXPECT_EQ(found->seed, 42u);
+  store.resume_run(run, "copo", 0, 1, "[train]\nenv-steps = 256\n");
+  store.end_run(RunStatus::Completed);
+  Db db(path);
+  EXPECT_EQ(db.text("SELECT status || '|' || config_ini FROM runs"), "completed|[train]\nenv-steps = 256\n");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes"), 1);
+  // The CHECK constraint knows the statuses and no other.
+  char* err = nullptr;
+  EXPECT_NE(sqlite3_exec(db.get(), "UPDATE runs SET status = 'paused'", nullptr, nullptr, &err), SQLITE_OK);
+  sqlite3_free(err);
 }
 
 TEST(store, NonFiniteValuesAreRejectedNamingTheField) {
