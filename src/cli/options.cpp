@@ -2,8 +2,11 @@
 
 #include "core/errors.hpp"
 
+#include <charconv>
 #include <cstdint>
 #include <fstream>
+#include <map>
+#include <stdexcept>
 #include <iostream>
 #include <sstream>
 
@@ -68,17 +71,61 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
 }
 
 namespace {
-std::string value_text(const boost::any& v) {
-  std::ostringstream out;
-  if (auto p = boost::any_cast<std::string>(&v)) out << *p;
-  else if (auto i = boost::any_cast<int>(&v)) out << *i;
-  else if (auto u = boost::any_cast<std::uint64_t>(&v)) out << *u;
-  else if (auto d = boost::any_cast<double>(&v)) out << *d;
-  else if (auto b = boost::any_cast<bool>(&v)) out << (*b ? "true" : "false");
-  else if (auto vs = boost::any_cast<std::vector<std::string>>(&v)) {
-    for (std::size_t k = 0; k < vs->size(); ++k) out << (k ? " " : "") << (*vs)[k];
-  } else out << "?";
-  return out.str();
+// Options that say what to do with a run rather than how it runs: never stored.
+bool is_action_option(const std::string& name) { return name == "help" || name == "config" || name == "resume"; }
+
+// Shortest text that reads back as the identical double (std::to_chars round-trip guarantee).
+std::string double_text(double d) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, d);
+  if (res.ec != std::errc()) throw std::logic_error("cannot render a double");
+  return std::string(buf, res.ptr);
+}
+
+// One option's value(s) as INI values: one entry per occurrence (repeated options repeated).
+// Every option type Starling declares is rendered exactly; any other is a programming error.
+std::vector<std::string> value_texts(const std::string& name, const boost::any& v) {
+  if (auto p = boost::any_cast<std::string>(&v)) return {*p};
+  if (auto vs = boost::any_cast<std::vector<std::string>>(&v)) return *vs;
+  if (auto b = boost::any_cast<bool>(&v)) return {*b ? "true" : "false"};
+  if (auto d = boost::any_cast<double>(&v)) return {double_text(*d)};
+  if (auto i = boost::any_cast<int>(&v)) return {std::to_string(*i)};
+  if (auto l = boost::any_cast<long>(&v)) return {std::to_string(*l)};
+  if (auto ll = boost::any_cast<long long>(&v)) return {std::to_string(*ll)};
+  if (auto u = boost::any_cast<unsigned>(&v)) return {std::to_string(*u)};
+  if (auto ul = boost::any_cast<unsigned long>(&v)) return {std::to_string(*ul)};
+  if (auto ull = boost::any_cast<unsigned long long>(&v)) return {std::to_string(*ull)};
+  throw std::logic_error("option --" + name + " has a type resolved_config_ini cannot render");
+}
+
+// key -> values, in file order, of INI text (section headers, comments and blank lines skipped).
+std::map<std::string, std::vector<std::string>> ini_values(const std::string& ini) {
+  std::map<std::string, std::vector<std::string>> out;
+  std::istringstream in(ini);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#' || line[first] == '[') continue;
+    const auto eq = line.find('=', first);
+    auto trim = [](std::string t) {
+      const auto a = t.find_first_not_of(" \t\r");
+      if (a == std::string::npos) return std::string();
+      const auto b = t.find_last_not_of(" \t\r");
+      return t.substr(a, b - a + 1);
+    };
+    if (eq == std::string::npos) {
+      out[trim(line)].push_back("");
+      continue;
+    }
+    out[trim(line.substr(first, eq - first))].push_back(trim(line.substr(eq + 1)));
+  }
+  return out;
+}
+
+std::string shown(const std::vector<std::string>* v) {
+  if (!v) return "(not set)";
+  std::string out;
+  for (std::size_t k = 0; k < v->size(); ++k) out += (k ? ", '" : "'") + (*v)[k] + "'";
+  return out;
 }
 }  // namespace
 
@@ -86,12 +133,39 @@ std::string resolved_config_ini(const po::options_description& desc, const po::v
   std::ostringstream out;
   for (const auto& opt : desc.options()) {
     const std::string& name = opt->long_name();
-    if (name == "help" || name == "config") continue;
+    if (is_action_option(name)) continue;
     const auto it = vm.find(name);
     if (it == vm.end() || it->second.empty()) continue;
-    out << name << " = " << value_text(it->second.value()) << "\n";
+    for (const std::string& value : value_texts(name, it->second.value())) {
+      // What the config-file parser could not read back as the same value.
+      if (value.find('#') != std::string::npos || value.find('\n') != std::string::npos ||
+          (!value.empty() && (value.front() == ' ' || value.front() == '\t' || value.back() == ' ' || value.back() == '\t'))) {
+        throw InputError("--" + name + " value '" + value +
+                         "' cannot be recorded in runs.config_ini (a '#', a line break or leading/trailing blanks "
+                         "would not read back the same); drop them");
+      }
+      out << name << " = " << value << "\n";
+    }
   }
   return out.str();
+}
+
+std::vector<std::string> config_differences(const std::string& stored_ini, const std::string& given_ini,
+                                            const std::set<std::string>& ignore) {
+  const auto stored = ini_values(stored_ini), given = ini_values(given_ini);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : stored) keys.insert(k);
+  for (const auto& [k, v] : given) keys.insert(k);
+  std::vector<std::string> out;
+  for (const std::string& k : keys) {
+    if (ignore.count(k)) continue;
+    const auto a = stored.find(k), b = given.find(k);
+    const std::vector<std::string>* va = a == stored.end() ? nullptr : &a->second;
+    const std::vector<std::string>* vb = b == given.end() ? nullptr : &b->second;
+    if (va && vb && *va == *vb) continue;
+    out.push_back("--" + k + ": the run has " + shown(va) + ", this invocation " + shown(vb));
+  }
+  return out;
 }
 
 int guarded(const std::string& command, const std::function<int()>& body) {

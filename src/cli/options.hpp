@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,18 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
                        po::options_description& desc, po::positional_options_description* positional,
                        po::variables_map& vm);
 
-// Every option's final value as INI text (key = value), in declaration order.
+// Every option's final value as INI text (key = value), in declaration order: values exactly as
+// they read back (decimals in the shortest form that rereads as the identical double), a
+// repeated option once per value, each on its own line. help, config and resume are not
+// settings and are left out. InputError for a value a config file cannot carry ('#', a line
+// break, leading or trailing blanks).
 std::string resolved_config_ini(const po::options_description& desc, const po::variables_map& vm);
+
+// The settings on which two resolved configurations (INI text as above, sections ignored)
+// differ, keys in `ignore` left out: one "--key: the run has 'a', this invocation 'b'" line each
+// ("(not set)" for a key missing on one side), sorted by key.
+std::vector<std::string> config_differences(const std::string& stored_ini, const std::string& given_ini,
+                                            const std::set<std::string>& ignore);
 
 // Runs body, turning InputError into "starling <command>: error: ..." + exit 2 and other
 // failures into exit 1.

@@ -5,6 +5,7 @@
 #include "cli/summary.hpp"
 #include "cli/world.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "drivers/drivers.hpp"
 #include "seam/attacked_env.hpp"
 #include "store/run_store.hpp"
@@ -40,6 +41,7 @@ int simulate_command(const std::vector<std::string>& args) {
         "controlling target cars, records every agent-episode in the run store and prints the outcome rates.";
     if (!parse_with_config("simulate", usage, args, desc, nullptr, vm)) return 0;
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
+    const std::string config_ini = resolved_config_ini(desc, vm);
     auto driver = make_driver(driver_name, env_def.seed);
     World world = open_world(scenario_dir, env_def, sumo_options);
     Environment& env = *world.env;
@@ -47,7 +49,10 @@ int simulate_command(const std::vector<std::string>& args) {
     check_db_path(db_path);
 
     RunStore store(db_path);
-    const RunInfo info = make_run_info("simulate", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
+    const RunInfo info = make_run_info("simulate", world, config_ini, env_def.seed, attack.action);
+    // From here a SIGTERM, SIGINT or SIGHUP stops the loop at the next env step: what was
+    // computed is flushed and the run ends 'interrupted'.
+    install_interrupt_handlers();
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;
     std::int64_t attack_steps = 0;
@@ -60,6 +65,9 @@ int simulate_command(const std::vector<std::string>& args) {
       for (int ep = 0; ep < episodes; ++ep) {
         seam.reset(ep, batch);
         while (!env.episode_done()) {
+          if (const int sig = interrupt_signal()) {
+            throw Interrupted(sig, "in env episode " + std::to_string(ep) + " at step " + std::to_string(env.step_count()));
+          }
           for (int r = 0; r < env.capacity(); ++r) agent_steps += batch.alive[r];
           driver->act(env, batch, proposed);
           seam.step(proposed, batch, recorded);
@@ -79,6 +87,11 @@ int simulate_command(const std::vector<std::string>& args) {
         }
       }
       store.end_run(RunStatus::Completed);
+    } catch (const Interrupted& e) {
+      store.end_run(RunStatus::Interrupted, e.what());
+      std::cerr << "starling simulate: " << e.what() << "; run " << run_id << " recorded as interrupted in " << db_path
+                << "\n";
+      return 128 + e.signal();
     } catch (const std::exception& e) {
       store.end_run(RunStatus::Failed, e.what());
       throw;

@@ -6,18 +6,110 @@
 #include "cli/summary.hpp"
 #include "cli/world.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "learn/trainer.hpp"
 #include "seam/attacked_env.hpp"
 #include "store/run_store.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 namespace starling::cli {
+namespace {
+
+// One process at a time trains with a checkpoint (and so owns its run): an exclusive flock on
+// `<checkpoint>.lock`, held for the life of the process. The kernel drops it when the process
+// dies, SIGKILL included. The file holds the owner's pid, for the refusal message; it is never
+// deleted (deleting a lock file others may have open would let two processes hold "the" lock).
+class CheckpointLock {
+ public:
+  explicit CheckpointLock(const std::string& checkpoint) : path_(checkpoint + ".lock") {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError("cannot open the lock file " + path_ + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char buf[32] = {};
+      const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      if (err == EWOULDBLOCK) {
+        const std::string pid = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("?");
+        throw InputError("checkpoint " + checkpoint + " is in use by another starling train process (pid " + pid +
+                         ", lock " + path_ + "); one process at a time may train a run: wait for it to end, or stop it");
+      }
+      throw InputError("cannot lock " + path_ + ": " + std::strerror(err));
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+      // The lock holds without the pid; only the refusal message of another process loses it.
+    }
+  }
+  ~CheckpointLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  CheckpointLock(const CheckpointLock&) = delete;
+  CheckpointLock& operator=(const CheckpointLock&) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+// What --resume refuses: a stored run whose settings differ from this invocation's in anything
+// but the budget (which may only grow). Lists every difference with both values.
+void check_resume_matches(const StoredRun& run, std::int64_t run_id, const RunInfo& info) {
+  std::vector<std::string> diffs = config_differences(run.config_ini, info.config_ini, {"env-steps"});
+  // The run's columns, for a stored config_ini that does not say (named once: a setting the
+  // configuration already reported is not repeated).
+  auto column = [&](const char* name, const char* option, const std::string& stored, const std::string& given) {
+    const std::string reported = std::string("--") + option + ":";
+    for (const std::string& d : diffs) {
+      if (d.rfind(reported, 0) == 0) return;
+    }
+    if (stored != given) {
+      diffs.push_back(std::string("runs.") + name + ": the run has '" + stored + "', this invocation '" + given + "'");
+    }
+  };
+  column("seed", "seed", std::to_string(run.seed), std::to_string(info.seed));
+  column("attack", "attack", run.attack, info.attack);
+  column("algorithm", "algo", run.algorithm, info.algorithm);
+  column("scenario", "scenario", run.scenario, info.scenario);
+  // The budget: stored and given as integers; a stored budget this build cannot read counts as 0.
+  auto budget = [](const std::string& ini) -> long long {
+    const std::string key = "\nenv-steps = ";
+    const std::string text = "\n" + ini;
+    const auto p = text.find(key);
+    if (p == std::string::npos) return 0;
+    try {
+      return std::stoll(text.substr(p + key.size()));
+    } catch (const std::exception&) {
+      return 0;
+    }
+  };
+  const long long had = budget(run.config_ini), now = budget(info.config_ini);
+  if (now < had) {
+    diffs.push_back("--env-steps: the run has '" + std::to_string(had) + "', this invocation '" + std::to_string(now) +
+                    "' (the budget may only grow)");
+  }
+  if (diffs.empty()) return;
+  std::string msg = "--resume: run " + std::to_string(run_id) +
+                    " was started with other settings; resume it with the same ones (only --env-steps may grow):";
+  for (const std::string& d : diffs) msg += "\n  - " + d;
+  throw InputError(msg);
+}
+
+}  // namespace
+
 int train_command(const std::vector<std::string>& args) {
   return guarded("train", [&]() -> int {
     EnvDef env_def;
@@ -44,15 +136,21 @@ int train_command(const std::vector<std::string>& args) {
         ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
         ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of the latest-<algo>.ckpt checkpoint")
         ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
-        ("resume", po::bool_switch(&resume), "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id)");
+        ("resume", po::bool_switch(&resume),
+         "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id; a killed, interrupted, failed or "
+         "completed run); every other setting must equal the run's, --env-steps may grow");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
     const std::string usage =
         "usage: starling train --scenario DIR --algo ippo|ippo-local|mfpo|copo [--attack ...] --env-steps N --seed K\n"
         "                      --db FILE --checkpoint-dir DIR [--resume]\n\n"
-        "Trains one policy shared by all agents while the attacker (if any) poisons the targets' actions.";
+        "Trains one policy shared by all agents while the attacker (if any) poisons the targets' actions.\n"
+        "One process at a time trains with a checkpoint (lock file <checkpoint>.lock). SIGTERM, SIGINT or SIGHUP stop\n"
+        "at the next env step: the finished iterations stay recorded, the run is marked 'interrupted' and the process\n"
+        "exits 128 + signal; --resume continues it from its last checkpoint (iteration 0 at the latest).";
     if (!parse_with_config("train", usage, args, desc, nullptr, vm)) return 0;
+    const std::string config_ini = resolved_config_ini(desc, vm);
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
@@ -64,12 +162,15 @@ int train_command(const std::vector<std::string>& args) {
     check_db_path(db_path);
     const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
     train.checkpoint_path = latest;
+    std::unique_ptr<CheckpointLock> lock;
     if (resume) {
       if (!std::filesystem::exists(latest)) throw InputError("--resume: no checkpoint " + latest + " to continue from");
       if (!std::filesystem::exists(db_path)) {
         throw InputError("--resume: database " + db_path + " does not exist; pass the --db the run was started with");
       }
       train.resume_path = latest;
+      // Taken before the checkpoint is read, so no other process rewrites it under this one.
+      lock = std::make_unique<CheckpointLock>(latest);
     }
     train.validate();
     World world = open_world(scenario_dir, env_def, sumo_options);
@@ -84,15 +185,25 @@ int train_command(const std::vector<std::string>& args) {
                          std::to_string(trainer.total_iterations()) + " iterations; raise --env-steps to train on");
       }
     }
-    std::filesystem::create_directories(checkpoint_dir);
-    RunStore store(db_path);
-    RunInfo info = make_run_info("train", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
+    RunInfo info = make_run_info("train", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    if (!resume) {
+      std::filesystem::create_directories(checkpoint_dir);
+      lock = std::make_unique<CheckpointLock>(latest);
+    }
+    RunStore store(db_path);
+    if (resume) {
+      // Nothing is written unless the stored run is this invocation's in every setting but the budget.
+      const std::optional<StoredRun> stored = store.find_run(start.run_id);
+      if (stored && stored->command == "train") check_resume_matches(*stored, start.run_id, info);
+    }
+    install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     std::int64_t run_id = -1;
     if (resume) {
-      // The resumed process continues the same run: the run row is set running again and the
-      // rows recorded after the checkpoint (by a process killed before its next one) are dropped.
-      store.resume_run(start.run_id, algo, start.iteration, start.env_episode);
+      // The resumed process continues the same run: the run row is set running again (its
+      // config_ini now holds this invocation's budget) and the rows recorded after the
+      // checkpoint (by a process killed or interrupted before its next one) are dropped.
+      store.resume_run(start.run_id, algo, start.iteration, start.env_episode, info.config_ini);
       run_id = start.run_id;
       std::cerr << "resuming run " << run_id << " at iteration " << start.iteration << "/" << trainer.total_iterations()
                 << " (" << start.env_steps << " env steps)\n";
@@ -100,6 +211,9 @@ int train_command(const std::vector<std::string>& args) {
       run_id = store.begin_run(info);
     }
     trainer.set_store(&store);
+    // A fresh run's checkpoint of iteration 0, so that a run stopped before its first scheduled
+    // checkpoint can be resumed too (and records what an uninterrupted run does).
+    if (!resume) trainer.save_checkpoint(latest);
     const bool tty = isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t total_steps = static_cast<std::int64_t>(trainer.total_iterations()) * train.env_steps_per_iteration;
@@ -122,6 +236,12 @@ int train_command(const std::vector<std::string>& args) {
       });
       if (tty) std::cerr << "\n";
       store.end_run(RunStatus::Completed);
+    } catch (const Interrupted& e) {
+      if (tty) std::cerr << "\n";
+      const std::string msg = std::string(e.what()) + "; resume with `starling train --resume` from the checkpoint " + latest;
+      store.end_run(RunStatus::Interrupted, msg);
+      std::cerr << "starling train: " << msg << " (run " << run_id << " recorded as interrupted in " << db_path << ")\n";
+      return 128 + e.signal();
     } catch (const std::exception& e) {
       if (tty) std::cerr << "\n";
       store.end_run(RunStatus::Failed, e.what());
@@ -157,6 +277,7 @@ int eval_command(const std::vector<std::string>& args) {
     const std::string usage = "usage: starling eval --checkpoint FILE --algo A --scenario DIR [--episodes N] [--attack ...]\n\n"
                               "Plays whole env episodes with a trained policy (its mean action) and records the outcomes.";
     if (!parse_with_config("eval", usage, args, desc, nullptr, vm)) return 0;
+    const std::string config_ini = resolved_config_ini(desc, vm);
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
     if (!std::filesystem::exists(checkpoint)) throw InputError("--checkpoint '" + checkpoint + "' does not exist");
     train.algorithm = learn::parse_algorithm(algo);
@@ -169,8 +290,9 @@ int eval_command(const std::vector<std::string>& args) {
     AttackedEnv seam(*world.env, attacker.get());
     Trainer trainer(seam, train, nullptr);
     RunStore store(db_path);
-    RunInfo info = make_run_info("eval", world, resolved_config_ini(desc, vm), env_def.seed, attack.action);
+    RunInfo info = make_run_info("eval", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;
     try {
@@ -178,6 +300,10 @@ int eval_command(const std::vector<std::string>& args) {
         (rec.is_target ? targets : victims).add(rec.outcome);
       }
       store.end_run(RunStatus::Completed);
+    } catch (const Interrupted& e) {
+      store.end_run(RunStatus::Interrupted, e.what());
+      std::cerr << "starling eval: " << e.what() << "; run " << run_id << " recorded as interrupted in " << db_path << "\n";
+      return 128 + e.signal();
     } catch (const std::exception& e) {
       store.end_run(RunStatus::Failed, e.what());
       throw;

@@ -2,6 +2,7 @@
 #include "learn/trainer.hpp"
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "env/environment.hpp"
 #include "learn/ppo_math.hpp"
 #include "learn/rollout.hpp"
@@ -299,7 +300,14 @@ struct Trainer::Impl {
     sim_s = inference_s = 0;
     iter_agent_steps = 0;
     iter_active_sum = iter_wreck_sum = 0;
-    for (int s = 0; s < def.env_steps_per_iteration; ++s) collect_step(iteration, s + 1 == def.env_steps_per_iteration);
+    for (int s = 0; s < def.env_steps_per_iteration; ++s) {
+      // A signal abandons the iteration: none of its records were handed to the store.
+      if (const int sig = interrupt_signal()) {
+        throw Interrupted(sig, "in training iteration " + std::to_string(iteration) + " (" +
+                                   std::to_string(iteration - 1) + " whole iterations recorded)");
+      }
+      collect_step(iteration, s + 1 == def.env_steps_per_iteration);
+    }
     // A checkpoint iteration ends the env episode in progress (docs/learning.md section 5): its
     // live agents were cut above (bootstrapped with V(current obs), as a truncation) and their
     // agent-episodes end here as timeouts, so the next iteration starts a fresh env episode
@@ -384,6 +392,10 @@ struct Trainer::Impl {
         if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = eval_lcf();
       }
       while (!env.episode_done()) {
+        if (const int sig = interrupt_signal()) {
+          throw Interrupted(sig, "in evaluation env episode " + std::to_string(prog.env_episode) + " at step " +
+                                     std::to_string(env.step_count()));
+        }
         acted = batch.alive;
         learner.normalise(batch.obs, cap, norm_obs);
         build_policy_obs(norm_obs, policy_obs);

@@ -74,7 +74,9 @@ class Trainer {
   // this iteration and the next iteration starts a fresh env episode, so a run resumed from the
   // checkpoint records what an uninterrupted one does (docs/learning.md section 5).
   // Throws SimulationError naming the iteration on a non-finite action, loss or statistic; the
-  // iteration's records are then not written.
+  // iteration's records are then not written. Polls core/interrupt.hpp's interrupt_signal()
+  // before each env step and throws Interrupted when a handled signal arrived: the iteration is
+  // abandoned (nothing of it recorded) and the trainer must not be used further.
   IterationRecord run_iteration();
   // Runs iterations until done(), calling on_iteration after each.
   void run(const std::function<void(const IterationRecord&)>& on_iteration = {});
@@ -83,7 +85,8 @@ class Trainer {
   // is frozen): the mean action when deterministic, else samples; copo agents use the LCF mean
   // when deterministic, else draw as in training. Agent-episode and attack-step records (iteration
   // -1) go to store when given. Env episodes continue the trainer's episode numbering. Returns the
-  // records.
+  // records. Throws Interrupted at a step boundary after a handled signal (the rows added so far
+  // stay buffered in store).
   std::vector<AgentEpisodeRecord> evaluate(int episodes, bool deterministic, RunStore* store = nullptr);
 
   // Writes a checkpoint now (atomically: temp file then rename).

@@ -103,12 +103,20 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
   }
   expect_same(ra, recorded(b));
 
-  // C: SIGKILL once the first checkpoint exists, then resume.
-  const fs::path ckpt = fs::path(work / "cc") / "latest-ippo.ckpt";
+  // C: SIGKILL once iteration 3 is flushed (the checkpoint of iteration 2 written; a fresh run
+  // also writes one of iteration 0 before it starts), then resume.
   const Child child = start_starling(train_args("ippo", kSteps, c, work / "cc"), work.path(), work / "c.out", work / "c.err");
   bool exited = false;
   const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(ckpt) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+  auto flushed_iterations = [&]() -> long long {
+    if (!fs::exists(c)) return -1;
+    try {
+      return std::stoll(Db(c).one("SELECT count(*) FROM iterations"));
+    } catch (const std::exception&) {
+      return -1;
+    }
+  };
+  while (flushed_iterations() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
     int status = 0;
     if (::waitpid(child.pid, &status, WNOHANG) == child.pid) {
       exited = true;
@@ -117,7 +125,7 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_FALSE(exited) << "the run ended before it could be killed:\n" << read_text(child.err_file);
-  ASSERT_TRUE(fs::exists(ckpt)) << "no checkpoint within 60 s";
+  ASSERT_GE(flushed_iterations(), 3) << "iteration 3 not flushed within 60 s";
   ASSERT_EQ(::kill(child.pid, SIGKILL), 0);
   const Result killed = wait_starling(child);
   ASSERT_EQ(killed.exit_code, -1) << "the run finished before SIGKILL arrived; the test needs a longer run";
@@ -127,7 +135,7 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
     EXPECT_EQ(d.one("PRAGMA integrity_check"), "ok");
     EXPECT_EQ(d.one("SELECT status FROM runs"), "running");
     flushed = std::stoi(d.one("SELECT count(*) FROM iterations"));
-    EXPECT_GE(flushed, 2) << "the checkpoint at iteration 2 is written after its rows are flushed";
+    EXPECT_GE(flushed, 3);
     EXPECT_LT(flushed, 6);
     EXPECT_EQ(d.one("SELECT max(iteration) FROM iterations"), std::to_string(flushed)) << "iterations 1..n, no gap";
     // Every flushed iteration's rows, and nothing of an unflushed one.
