@@ -158,7 +158,8 @@ std::vector<std::string> config_differences(const std::string& stored_ini, const
   for (const auto& [k, v] : given) keys.insert(k);
   std::vector<std::string> out;
   for (const std::string& k : keys) {
-    if (ignore.count(k)) continue;
+    // Action options never count (a configuration stored by an older build may hold resume = false).
+    if (ignore.count(k) || is_action_option(k)) continue;
     const auto a = stored.find(k), b = given.find(k);
     const std::vector<std::string>* va = a == stored.end() ? nullptr : &a->second;
     const std::vector<std::string>* vb = b == given.end() ? nullptr : &b->second;

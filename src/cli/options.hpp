@@ -27,7 +27,7 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
 std::string resolved_config_ini(const po::options_description& desc, const po::variables_map& vm);
 
 // The settings on which two resolved configurations (INI text as above, sections ignored)
-// differ, keys in `ignore` left out: one "--key: the run has 'a', this invocation 'b'" line each
+// differ, keys in `ignore` (and help, config, resume) left out: one "--key: the run has 'a', this invocation 'b'" line each
 // ("(not set)" for a key missing on one side), sorted by key.
 std::vector<std::string> config_differences(const std::string& stored_ini, const std::string& given_ini,
                                             const std::set<std::string>& ignore);

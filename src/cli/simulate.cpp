@@ -38,7 +38,9 @@ int simulate_command(const std::vector<std::string>& args) {
         "usage: starling simulate --scenario DIR [--driver random|idle|lane-keeper] [--episodes N] [--seed K] [--db FILE]\n"
         "                         [--attack benign|random|anti-correlated|human-like ...] [--sumo-option=--fcd-output=x.xml]\n\n"
         "Drives every agent of the scenario with a scripted driver for N env episodes, optionally with an attacker\n"
-        "controlling target cars, records every agent-episode in the run store and prints the outcome rates.";
+        "controlling target cars, records every agent-episode in the run store and prints the outcome rates.\n"
+        "SIGTERM, SIGINT or SIGHUP stop it at the next env step: the agent-episodes that ended are recorded, the run is\n"
+        "marked 'interrupted' and the process exits 128 + signal.";
     if (!parse_with_config("simulate", usage, args, desc, nullptr, vm)) return 0;
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
     const std::string config_ini = resolved_config_ini(desc, vm);

@@ -275,7 +275,9 @@ int eval_command(const std::vector<std::string>& args) {
     add_attack_options(desc, attack);
     po::variables_map vm;
     const std::string usage = "usage: starling eval --checkpoint FILE --algo A --scenario DIR [--episodes N] [--attack ...]\n\n"
-                              "Plays whole env episodes with a trained policy (its mean action) and records the outcomes.";
+                              "Plays whole env episodes with a trained policy (its mean action) and records the outcomes.\n"
+                              "SIGTERM, SIGINT or SIGHUP stop it at the next env step: the agent-episodes that ended are\n"
+                              "recorded, the run is marked 'interrupted' and the process exits 128 + signal.";
     if (!parse_with_config("eval", usage, args, desc, nullptr, vm)) return 0;
     const std::string config_ini = resolved_config_ini(desc, vm);
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
