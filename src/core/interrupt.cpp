@@ -11,9 +11,14 @@ namespace {
 std::atomic<int> g_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the handler needs a lock-free atomic");
 
+// The first signal is recorded; a second one (Ctrl-C again, say, while a flush waits for a busy
+// database) ends the process at once with the default action, as before the handlers.
 extern "C" void on_signal(int sig) {
   int none = 0;
-  g_signal.compare_exchange_strong(none, sig);  // the first one wins
+  if (!g_signal.compare_exchange_strong(none, sig)) {
+    ::signal(sig, SIG_DFL);  // both async-signal-safe
+    ::raise(sig);
+  }
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // run is about to begin; a handler only records the signal number. The loops that produce
 // records (the simulate loop, Trainer collection and evaluation) poll interrupt_signal() at step
 // boundaries and throw Interrupted; the command then flushes what was computed, ends the run
-// 'interrupted' and exits 128 + signal (docs/results-schema.md).
+// 'interrupted' and exits 128 + signal (docs/results-schema.md). A second handled signal ends
+// the process at once (default action: the run is left 'running', as after SIGKILL).
 #pragma once
 
 #include <stdexcept>

@@ -155,6 +155,21 @@ TEST_F(Cli, SigtermInterruptsASimulateRunKeepingWhatItComputed) {
   const auto ref_rows = Db(ref).rows(episodes_of(1));
   const std::set<std::vector<std::string>> ref_set(ref_rows.begin(), ref_rows.end());
   for (const auto& row : rows) EXPECT_TRUE(ref_set.count(row)) << "a recorded row the uninterrupted run lacks: " << row[1] << "/" << row[2];
+
+  // SIGINT and SIGHUP too: 128 + 2 and 128 + 1.
+  for (const auto& [sig, name] : {std::pair{SIGINT, "SIGINT"}, std::pair{SIGHUP, "SIGHUP"}}) {
+    const std::string other = work / (std::string(name) + ".sqlite");
+    const Child c = start_starling(concat({"simulate", "--scenario", scenario("intersection"), "--db", other, "--quiet",
+                                           "--episodes", "500"},
+                                          args),
+                                   work.path(), work / "o.out", work / "o.err");
+    ASSERT_TRUE(wait_until(c, [&] { return poll_count(other, "SELECT count(*) FROM runs") == 1; }));
+    ASSERT_EQ(::kill(c.pid, sig), 0);
+    const Result rr = wait_starling(c);
+    EXPECT_EQ(rr.exit_code, 128 + sig) << rr;
+    EXPECT_EQ(Db(other).one("SELECT status || ' ' || substr(message, 1, 22 + length('" + std::string(name) + "')) FROM runs"),
+              std::string("interrupted interrupted by ") + name + " in env");
+  }
 }
 
 // ---- contention ---------------------------------------------------------------------------
