@@ -23,6 +23,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace starling::cli {
 namespace {
@@ -66,8 +67,12 @@ class CheckpointLock {
 };
 
 // What --resume refuses: a stored run whose settings differ from this invocation's in anything
-// but the budget (which may only grow). Lists every difference with both values.
-void check_resume_matches(const StoredRun& run, std::int64_t run_id, const RunInfo& info) {
+// but the budget (which may only grow). Lists every difference with both values. Returns the
+// configuration to store for the resumed run: this invocation's, followed by the stored one's
+// comment lines and, when the budget grew, one saying so (a run whose budget grew at a
+// non-checkpoint iteration, or with lr annealing, is not what a fresh run of the new budget
+// records, and its config_ini must say so).
+std::string check_resume_matches(const StoredRun& run, std::int64_t run_id, const RunInfo& info, int iteration) {
   std::vector<std::string> diffs = config_differences(run.config_ini, info.config_ini, {"env-steps"});
   // The run's columns, for a stored config_ini that does not say (named once: a setting the
   // configuration already reported is not repeated).
@@ -101,7 +106,18 @@ void check_resume_matches(const StoredRun& run, std::int64_t run_id, const RunIn
     diffs.push_back("--env-steps: the run has '" + std::to_string(had) + "', this invocation '" + std::to_string(now) +
                     "' (the budget may only grow)");
   }
-  if (diffs.empty()) return;
+  if (diffs.empty()) {
+    std::string out = info.config_ini;
+    std::istringstream in(run.config_ini);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("# ", 0) == 0) out += line + "\n";
+    }
+    if (now != had) {
+      out += "# resumed at iteration " + std::to_string(iteration) + " with env-steps grown from " + std::to_string(had) +
+             " to " + std::to_string(now) + "\n";
+    }
+    return out;
+  }
   std::string msg = "--resume: run " + std::to_string(run_id) +
                     " was started with other settings; resume it with the same ones (only --env-steps may grow):";
   for (const std::string& d : diffs) msg += "\n  - " + d;
@@ -195,7 +211,7 @@ int train_command(const std::vector<std::string>& args) {
     if (resume) {
       // Nothing is written unless the stored run is this invocation's in every setting but the budget.
       const std::optional<StoredRun> stored = store.find_run(start.run_id);
-      if (stored && stored->command == "train") check_resume_matches(*stored, start.run_id, info);
+      if (stored && stored->command == "train") info.config_ini = check_resume_matches(*stored, start.run_id, info, start.iteration);
     }
     install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     std::int64_t run_id = -1;

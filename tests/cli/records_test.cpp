@@ -261,7 +261,7 @@ TEST_F(Cli, StoredConfigRepeatsTrainAndEvalRunsBitForBit) {
   for (const char* line : {"\nenv-steps = 128\n", "\nlr = 0.000123456789\n", "\nclip = 0.30000000000000004\n"}) {
     EXPECT_NE(ini.find(line), std::string::npos) << "config_ini lacks '" << line << "':\n" << ini;
   }
-  EXPECT_EQ(ini.find("resume"), std::string::npos) << ini;
+  EXPECT_EQ(ini.find("\nresume ="), std::string::npos) << ini;
   EXPECT_EQ(ini.find('?'), std::string::npos) << ini;
   r = run_starling({"train", "--config", stored_config(*this, db, 1, "train.ini")}, work.path());
   ASSERT_EQ(r.exit_code, 0) << r;
@@ -393,7 +393,8 @@ TEST_F(Cli, ResumeRefusesOtherSettingsAndASecondProcess) {
   EXPECT_EQ(d.one("SELECT count(*) FROM iterations"), "30");
   const std::string ini = d.one("SELECT config_ini FROM runs");
   EXPECT_NE(ini.find("\nenv-steps = 1920\n"), std::string::npos) << ini;
-  EXPECT_EQ(ini.find("resume"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("\n# resumed at iteration 2 with env-steps grown from 128 to 1920\n"), std::string::npos) << ini;
+  EXPECT_EQ(ini.find("\nresume ="), std::string::npos) << ini;
 }
 #endif
 
