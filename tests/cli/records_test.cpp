@@ -295,6 +295,25 @@ TEST_F(Cli, StoredConfigRepeatsTrainAndEvalRunsBitForBit) {
   EXPECT_EQ(fnv1a(d.rows(attacks_of(2))), fnv1a(d.rows(attacks_of(1))));
 }
 
+// SIGTERM to `starling eval`: exit 143, 'interrupted', the agent-episodes that ended recorded.
+TEST_F(Cli, SigtermInterruptsAnEvalRun) {
+  const std::string ck = work / "ck";
+  ASSERT_EQ(run_starling(train_args(64, work / "t.sqlite", ck, kRunSettings), work.path()).exit_code, 0);
+  const Child child = start_starling({"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6",
+                                      "--horizon", "100", "--max-agent-steps", "150", "--episodes", "500", "--seed", "5",
+                                      "--checkpoint", ck + "/latest-ippo.ckpt", "--db", db},
+                                     work.path(), work / "e.out", work / "e.err");
+  ASSERT_TRUE(wait_until(child, [&] { return poll_count(db, "SELECT count(*) FROM agent_episodes") > 0; }));
+  ASSERT_EQ(::kill(child.pid, SIGTERM), 0);
+  const Result r = wait_starling(child);
+  EXPECT_EQ(r.exit_code, 143) << r;
+  Db d(db);
+  EXPECT_EQ(d.one("SELECT status || ' ' || (ended_at IS NOT NULL) FROM runs"), "interrupted 1");
+  EXPECT_EQ(d.one("SELECT message FROM runs").rfind("interrupted by SIGTERM in evaluation env episode ", 0), 0u);
+  EXPECT_GT(d.number("SELECT count(*) FROM agent_episodes"), 0.0);
+  EXPECT_LT(d.number("SELECT max(env_episode) FROM agent_episodes"), 499.0);
+}
+
 // SIGTERM to `starling train` after `after` holds: exit 143, 'interrupted', whole iterations
 // only; `--resume` then completes the run with the uninterrupted run's records.
 void sigterm_then_resume(Cli& t, const std::function<bool(const std::string& db, const fs::path& ckpt)>& after,
