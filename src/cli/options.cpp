@@ -3,7 +3,9 @@
 #include "core/errors.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -74,10 +76,14 @@ namespace {
 // Options that say what to do with a run rather than how it runs: never stored.
 bool is_action_option(const std::string& name) { return name == "help" || name == "config" || name == "resume"; }
 
-// Shortest text that reads back as the identical double (std::to_chars round-trip guarantee).
+// Shortest text that reads back as the identical double (std::to_chars round-trip guarantee):
+// plain decimals for everyday magnitudes (0.0003, 7.77777777), exponents outside them (1e+30).
 std::string double_text(double d) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, d);
+  char buf[400];
+  const double a = std::fabs(d);
+  const bool plain = a == 0 || (a >= 1e-5 && a < 1e16);
+  const auto res = plain ? std::to_chars(buf, buf + sizeof buf, d, std::chars_format::fixed)
+                         : std::to_chars(buf, buf + sizeof buf, d);
   if (res.ec != std::errc()) throw std::logic_error("cannot render a double");
   return std::string(buf, res.ptr);
 }
@@ -119,6 +125,28 @@ std::map<std::string, std::vector<std::string>> ini_values(const std::string& in
     out[trim(line.substr(first, eq - first))].push_back(trim(line.substr(eq + 1)));
   }
   return out;
+}
+
+// Two stored values are the same setting when equal as text, or as numbers (a configuration
+// stored by an older build wrote 0.0003 where this one might write 3e-04).
+bool same_value(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  auto number = [](const std::string& t, double* out) {
+    if (t.empty()) return false;
+    char* end = nullptr;
+    *out = std::strtod(t.c_str(), &end);
+    return end == t.c_str() + t.size();
+  };
+  double x = 0, y = 0;
+  return number(a, &x) && number(b, &y) && x == y;
+}
+
+bool same_values(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!same_value(a[k], b[k])) return false;
+  }
+  return true;
 }
 
 std::string shown(const std::vector<std::string>* v) {
@@ -163,7 +191,7 @@ std::vector<std::string> config_differences(const std::string& stored_ini, const
     const auto a = stored.find(k), b = given.find(k);
     const std::vector<std::string>* va = a == stored.end() ? nullptr : &a->second;
     const std::vector<std::string>* vb = b == given.end() ? nullptr : &b->second;
-    if (va && vb && *va == *vb) continue;
+    if (va && vb && same_values(*va, *vb)) continue;
     out.push_back("--" + k + ": the run has " + shown(va) + ", this invocation " + shown(vb));
   }
   return out;
