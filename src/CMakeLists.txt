@@ -62,7 +62,9 @@ if(STARLING_WITH_TORCH)
   find_package(Torch REQUIRED)
   # The learning layer is the only code that includes LibTorch.
   starling_layer(learn)
-  starling_link(learn PUBLIC starling_seam starling_store PRIVATE ${TORCH_LIBRARIES})
+  # zlib: checkpoint integrity recomputes the CRC-32 of every record of the torch archive.
+  find_package(ZLIB REQUIRED)
+  starling_link(learn PUBLIC starling_seam starling_store PRIVATE ${TORCH_LIBRARIES} ZLIB::ZLIB)
   target_include_directories(starling_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 endif()
 

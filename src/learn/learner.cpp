@@ -2,6 +2,7 @@
 #include "learn/learner.hpp"
 
 #include "core/errors.hpp"
+#include "learn/checkpoint_file.hpp"
 #include "learn/nets.hpp"
 #include "learn/trainer.hpp"
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -361,10 +363,19 @@ struct Learner::Impl {
     ar.write("rng", gen.get_state(), true);
     ar.write("extra", c10::IValue(extra));
     const std::string tmp = path + ".tmp";
+    // The archive, then the integrity trailer (checkpoint_file.hpp) that load() checks first.
+    std::ostringstream archive;
     try {
-      ar.save_to(tmp);
+      ar.save_to(archive);
     } catch (const c10::Error& e) {
       throw InputError("cannot write checkpoint " + tmp + ": " + e.what_without_backtrace());
+    }
+    {
+      const std::string sealed = seal_checkpoint(std::move(archive).str());
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out.write(sealed.data(), static_cast<std::streamsize>(sealed.size()));
+      out.close();
+      if (!out) throw InputError("cannot write checkpoint " + tmp + " (disk full or no permission?)");
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
@@ -374,8 +385,10 @@ struct Learner::Impl {
   std::string load(const std::string& path) {
     if (!std::filesystem::is_regular_file(path)) throw InputError("checkpoint " + path + " does not exist");
     try {
+      // Every byte is checked (trailer checksum, every record's CRC-32) before torch reads any.
+      const std::string bytes = read_verified_checkpoint(path);
       torch::serialize::InputArchive ar;
-      ar.load_from(path);
+      ar.load_from(bytes.data(), bytes.size());
       c10::IValue v;
       if (!ar.try_read("format", v) || !v.isString() || v.toStringRef() != kFormat) {
         throw InputError("checkpoint " + path + " is not a Starling learner checkpoint (" + kFormat + ")");
