@@ -63,6 +63,16 @@ void AttackDef::validate() const {
   if (!(weight >= 0.0 && weight <= 1.0)) bad_setting("weight", "in [0, 1]", weight);
 }
 
+void AttackDef::validate_against_spawns(int max_spawns) const {
+  if (target_mode == TargetMode::Index && target_index >= max_spawns) {
+    throw InputError("attack setting 'target_index' = " + std::to_string(target_index) +
+                     " can never fire: an env episode spawns at most " + std::to_string(max_spawns) +
+                     " cars (spawn indices 0.." + std::to_string(max_spawns - 1) +
+                     ": the agents at reset plus at most one per step of the horizon); pick an index below " +
+                     std::to_string(max_spawns));
+  }
+}
+
 void AttackDef::validate_against_agents(int n_agents) const {
   if (attackers > n_agents) {
     throw InputError("attack setting 'attackers' must be <= the scenario's number of agents (" +

@@ -56,6 +56,9 @@ struct AttackDef {
   void validate() const;  // throws InputError
   // The CLI calls this once it knows the scenario's agent count: attackers must be <= n_agents.
   void validate_against_agents(int n_agents) const;
+  // Index mode: an attack whose target_index is >= max_spawns (the most cars an env episode can
+  // spawn) can never fire, and is refused.
+  void validate_against_spawns(int max_spawns) const;
 };
 
 // Parsers for the command line; each throws InputError listing the valid names.

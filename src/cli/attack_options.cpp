@@ -48,7 +48,7 @@ void add_attack_options(po::options_description& desc, AttackFlags& f) {
        "training records the target's own intended action instead of the executed (poisoned) one");
 }
 
-std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, std::uint64_t seed) {
+std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, int max_spawns, std::uint64_t seed) {
   if (f.action == "none") return nullptr;
   f.def.action = parse_attack_action(f.action);
   f.def.target_mode = parse_target_mode(f.target_mode);
@@ -57,6 +57,7 @@ std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, std::uint64_
   try {
     f.def.validate();
     f.def.validate_against_agents(agents);
+    f.def.validate_against_spawns(max_spawns);
   } catch (const InputError& e) {
     rethrow_with_flag_names(e);
   }

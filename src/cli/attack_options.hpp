@@ -16,7 +16,8 @@ struct AttackFlags {
 };
 
 void add_attack_options(po::options_description& desc, AttackFlags& flags);
-// nullptr for --attack none; otherwise a validated attacker (InputError on bad settings).
-std::unique_ptr<Attacker> make_attacker(AttackFlags& flags, int agents, std::uint64_t seed);
+// nullptr for --attack none; otherwise a validated attacker (InputError on bad settings, and on an
+// index-mode --attack-index >= max_spawns, the most cars an env episode can spawn).
+std::unique_ptr<Attacker> make_attacker(AttackFlags& flags, int agents, int max_spawns, std::uint64_t seed);
 
 }  // namespace starling::cli

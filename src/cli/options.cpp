@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -43,21 +44,56 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
     po::command_line_parser parser(args);
     parser.options(desc);
     if (positional) parser.positional(*positional);
-    po::store(parser.run(), vm);
+    const po::parsed_options from_args = parser.run();
+    if (!positional) {
+      // Without a positional description boost drops stray words silently; every setting is a flag.
+      for (const auto& o : from_args.options) {
+        if (o.position_key >= 0 || o.string_key.empty()) {
+          const std::string word = o.original_tokens.empty() ? std::string("?") : o.original_tokens.front();
+          throw InputError("unexpected argument '" + word + "': every setting is a --flag (e.g. --scenario DIR)");
+        }
+      }
+    }
+    po::store(from_args, vm);
     if (vm.count("help")) {
       std::cout << usage << "\n" << desc << "\n";
       return false;
     }
+    std::vector<po::option> given = from_args.options;
     if (vm.count("config")) {
       const std::string file = vm["config"].as<std::string>();
+      if (std::filesystem::is_directory(file)) {
+        throw InputError("config file '" + file + "' is a directory; pass an INI file (e.g. configs/simulate.ini)");
+      }
       std::ifstream in(file);
       if (!in) throw InputError("config file '" + file + "' cannot be read; check the path (e.g. configs/simulate.ini)");
+      if (in.peek() == 0xEF) {  // a UTF-8 byte order mark would become part of the first key
+        char bom[3] = {};
+        in.read(bom, 3);
+        if (!(bom[1] == '\xBB' && bom[2] == '\xBF')) {
+          in.clear();
+          in.seekg(0);
+        }
+      }
       try {
         std::istringstream text(without_own_section(in, command));
-        po::store(po::parse_config_file(text, desc, false), vm);
+        const po::parsed_options from_file = po::parse_config_file(text, desc, false);
+        given.insert(given.end(), from_file.options.begin(), from_file.options.end());
+        po::store(from_file, vm);
       } catch (const po::error& e) {
         throw InputError("config file '" + file + "': " + e.what() + " (keys are the long option names of `starling " +
                          command + " --help`)");
+      }
+    }
+    // boost reads "-1" into an unsigned option as 2^64 - 1; a negative count or seed is refused.
+    for (const auto& o : given) {
+      const auto it = vm.find(o.string_key);
+      if (it == vm.end() || !boost::any_cast<std::uint64_t>(&it->second.value())) continue;
+      for (const std::string& v : o.value) {
+        const auto first = v.find_first_not_of(" \t");
+        if (first != std::string::npos && v[first] == '-') {
+          throw InputError("--" + o.string_key + " must be a non-negative integer, got " + v);
+        }
       }
     }
     po::notify(vm);

@@ -43,7 +43,7 @@ int simulate_command(const std::vector<std::string>& args) {
     auto driver = make_driver(driver_name, env_def.seed);
     World world = open_world(scenario_dir, env_def, sumo_options);
     Environment& env = *world.env;
-    auto attacker = make_attacker(attack, env.agents(), env_def.seed);
+    auto attacker = make_attacker(attack, env.agents(), env.max_spawns(), env_def.seed);
     check_db_path(db_path);
 
     RunStore store(db_path);

@@ -12,12 +12,48 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
+#include <thread>
 
 namespace starling::cli {
+namespace {
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Every numeric training flag against its range, before anything starts (a learning rate of inf
+// or 1e300 would otherwise start a run that fails at its first update).
+void check_train_flags(const TrainDef& t) {
+  const auto bad = [](const std::string& flag, const std::string& want, const std::string& got) {
+    throw InputError(flag + " must be " + want + ", got " + got);
+  };
+  if (t.total_env_steps < 1) bad("--env-steps", "at least 1", std::to_string(t.total_env_steps));
+  if (t.env_steps_per_iteration < 1) bad("--steps-per-iteration", "at least 1", std::to_string(t.env_steps_per_iteration));
+  if (t.env_steps_per_iteration > 1'000'000) bad("--steps-per-iteration", "at most 1000000", std::to_string(t.env_steps_per_iteration));
+  if (!(t.ppo.lr > 0 && t.ppo.lr <= 1)) bad("--lr", "a learning rate in (0, 1]", number_text(t.ppo.lr));
+  if (t.ppo.minibatch < 2) bad("--minibatch", "at least 2", std::to_string(t.ppo.minibatch));
+  if (t.ppo.epochs < 1 || t.ppo.epochs > 1000) bad("--epochs", "in 1..1000", std::to_string(t.ppo.epochs));
+  if (!(t.ppo.clip > 0 && t.ppo.clip <= 10)) bad("--clip", "a ratio clip in (0, 10]", number_text(t.ppo.clip));
+  if (!(t.ppo.max_grad_norm >= 0) || !std::isfinite(t.ppo.max_grad_norm)) {
+    bad("--max-grad-norm", "a finite norm >= 0 (0 = off)", number_text(t.ppo.max_grad_norm));
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (t.torch_threads < 0 || t.torch_threads > cores) {
+    bad("--torch-threads", "in 0..the machine's " + std::to_string(cores) + " hardware threads (0 = LibTorch's default)",
+        std::to_string(t.torch_threads));
+  }
+  if (t.checkpoint_every < 0) bad("--checkpoint-every", "at least 0", std::to_string(t.checkpoint_every));
+}
+}  // namespace
+
 int train_command(const std::vector<std::string>& args) {
   return guarded("train", [&]() -> int {
     EnvDef env_def;
@@ -33,14 +69,14 @@ int train_command(const std::vector<std::string>& args) {
         ("algo", po::value(&algo)->default_value("ippo"), "victim algorithm: ippo, ippo-local, mfpo, copo")
         ("env-steps", po::value(&train.total_env_steps)->default_value(1'000'000), "training budget in env steps (each carries every live agent's sample)")
         ("steps-per-iteration", po::value(&train.env_steps_per_iteration)->default_value(1024), "env steps collected per PPO update")
-        ("lr", po::value(&train.ppo.lr)->default_value(3e-4), "Adam learning rate")
+        ("lr", po::value(&train.ppo.lr)->default_value(3e-4), "Adam learning rate, in (0, 1]")
         ("lr-anneal", po::bool_switch(&train.ppo.lr_anneal), "decay the learning rate linearly to 0")
         ("minibatch", po::value(&train.ppo.minibatch)->default_value(512), "agent transitions per minibatch")
         ("epochs", po::value(&train.ppo.epochs)->default_value(5), "passes over each rollout")
         ("clip", po::value(&train.ppo.clip)->default_value(0.2), "PPO surrogate ratio clip (RLlib's TF default, which CoPO used: 0.3)")
         ("max-grad-norm", po::value(&train.ppo.max_grad_norm)->default_value(0.5), "global gradient-norm clip; 0 = off (RLlib's default)")
         ("obs-norm", po::value(&train.ppo.normalize_obs)->default_value(false), "running mean/variance observation normaliser: true or false (RLlib's default, NoFilter, is false)")
-        ("torch-threads", po::value(&train.torch_threads)->default_value(1), "LibTorch threads (1 = reproducible)")
+        ("torch-threads", po::value(&train.torch_threads)->default_value(1), "LibTorch threads, 0..the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")
         ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
         ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of the latest-<algo>.ckpt checkpoint")
         ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
@@ -56,11 +92,7 @@ int train_command(const std::vector<std::string>& args) {
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
-    if (train.total_env_steps < 1) throw InputError("--env-steps must be at least 1, got " + std::to_string(train.total_env_steps));
-    if (train.env_steps_per_iteration < 1) {
-      throw InputError("--steps-per-iteration must be at least 1, got " + std::to_string(train.env_steps_per_iteration));
-    }
-    if (train.checkpoint_every < 0) throw InputError("--checkpoint-every must be at least 0, got " + std::to_string(train.checkpoint_every));
+    check_train_flags(train);
     check_db_path(db_path);
     const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
     train.checkpoint_path = latest;
@@ -73,7 +105,7 @@ int train_command(const std::vector<std::string>& args) {
     }
     train.validate();
     World world = open_world(scenario_dir, env_def, sumo_options);
-    auto attacker = make_attacker(attack, world.env->agents(), env_def.seed);
+    auto attacker = make_attacker(attack, world.env->agents(), world.env->max_spawns(), env_def.seed);
     AttackedEnv seam(*world.env, attacker.get());
     Trainer trainer(seam, train, nullptr);  // loads the checkpoint first: a bad one writes nothing
     const TrainProgress start = trainer.progress();
@@ -165,7 +197,7 @@ int eval_command(const std::vector<std::string>& args) {
     train.resume_path = checkpoint;
     check_db_path(db_path);
     World world = open_world(scenario_dir, env_def, sumo_options);
-    auto attacker = make_attacker(attack, world.env->agents(), env_def.seed);
+    auto attacker = make_attacker(attack, world.env->agents(), world.env->max_spawns(), env_def.seed);
     AttackedEnv seam(*world.env, attacker.get());
     Trainer trainer(seam, train, nullptr);
     RunStore store(db_path);

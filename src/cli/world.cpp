@@ -30,7 +30,9 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
          }
        }), "tyre friction coefficient: caps braking, throttle and cornering at mu x 9.81 m/s^2, so a car steering harder than its tyres hold follows a wider arc (0 = off, the pure kinematic model; 0.9 = MetaDrive's wheel_friction)")
       ("background-vph", po::value(&def.background_vph)->default_value(0.0), "SUMO-driven background traffic in vehicles per hour per spawn lane (0 = off)")
-      ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml");
+      ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml; options the testbed owns are refused: "
+       "--remote-port, --num-clients, --step-length, --begin, --end, --seed, --random, --save-configuration, --save-template, "
+       "--save-schema, --configuration-file, --net-file");
 }
 
 void check_db_path(const std::string& db_path) {

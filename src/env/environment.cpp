@@ -16,6 +16,7 @@ namespace starling {
 
 void EnvDef::validate(const Scenario& scenario) const {
   const int n = resolved_agents(scenario);
+  if (agents > kMaxAgents) throw InputError("agents must be at most " + std::to_string(kMaxAgents) + ", got " + std::to_string(agents));
   if (agents < 0) throw InputError("agents must be at least 1 (0 means the manifest's " + std::to_string(scenario.manifest().agents) + "), got " + std::to_string(agents));
   if (n > scenario.slot_count()) {
     throw InputError("agents = " + std::to_string(n) + " but scenario '" + scenario.manifest().name + "' has only " +

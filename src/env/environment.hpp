@@ -12,6 +12,7 @@
 #include "geom/neighbour_grid.hpp"
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -112,6 +113,10 @@ class Environment {
   int obs_dim() const { return ObservationLayout::kDim; }
   int capacity() const { return capacity_; }  // batch rows: agents + spawn lanes
   int agents() const { return agents_; }
+  int horizon() const { return horizon_; }  // resolved: respawning stops after this step
+  // The most cars an env episode can spawn: the agents at reset plus at most one per step while
+  // respawning lasts (the horizon, cut by the hard stop). Spawn indices run 0 .. max_spawns() - 1.
+  int max_spawns() const { return agents_ + std::min(horizon_, def_.hard_stop_steps); }
   const EnvDef& def() const { return def_; }
   const Scenario& scenario() const { return scenario_; }
 

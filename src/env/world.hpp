@@ -21,8 +21,14 @@ struct World {
 };
 
 // Reads and validates the manifest in scenario_dir, starts SUMO on it (seeded with def.seed, plus
-// sumo_options verbatim; "--key=value" is split into "--key" "value"), builds and validates the
+// sumo_options verbatim after check_sumo_option; "--key=value" is split into "--key" "value"), builds and validates the
 // scenario and the environment. Throws InputError on bad input.
+// InputError naming the option when a --sumo-option is one the testbed owns: --remote-port,
+// --num-clients (hang), --step-length, --begin/-b, --end/-e, --seed, --random (desynchronise),
+// --save-configuration/-C, --save-template, --save-schema (write and exit), --configuration-file/-c,
+// --net-file/-n (the manifest names them). Both "--key value" and "--key=value" forms are caught.
+void check_sumo_option(const std::string& option);
+
 World open_world(const std::filesystem::path& scenario_dir, const EnvDef& def,
                  const std::vector<std::string>& sumo_options = {});
 

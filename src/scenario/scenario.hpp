@@ -29,7 +29,16 @@ struct ManifestDef {
   std::vector<std::string> exit_edges;
 };
 
-// Parses <dir>/scenario.ini. Throws InputError on a missing or malformed manifest.
+// Manifest bounds: a car is 4.51 m long, so neighbouring slots closer than 5 m would overlap.
+inline constexpr double kMinSlotSpacingM = 5.0;
+inline constexpr int kMaxAgents = 1000;
+inline constexpr int kMaxSlotsPerLane = 1000;
+inline constexpr int kMaxHorizonSteps = 1'000'000;
+
+// Parses <dir>/scenario.ini. Throws InputError on a missing or malformed manifest, naming the key
+// and the fix: `name` must equal the folder's name; `net` and `sumocfg` must lie inside the folder;
+// `net` must be a SUMO net (root element <net>); a <net-file> in the sumocfg must be that same net;
+// agents in 1..kMaxAgents, slots_per_lane in 1..kMaxSlotsPerLane, slot_spacing_m >= kMinSlotSpacingM.
 ManifestDef read_manifest(const std::filesystem::path& dir);
 
 // A route's reference line: the centre line of the lane sequence from spawn lane to exit lane.

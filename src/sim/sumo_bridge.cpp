@@ -40,6 +40,7 @@ SumoBridge::SumoBridge(const SumoStartDef& def) {
   // Fixed options as (key, value) pairs; an extra option of the same key replaces the fixed one.
   std::vector<std::pair<std::string, std::string>> fixed = {
       {"-c", def.sumocfg.string()},
+      {"--net-file", def.net_file.string()},  // the manifest's net, whatever the sumocfg says
       {"--step-length", std::to_string(def.step_length_s)},
       {"--seed", std::to_string(def.seed % 2147483647ULL)},
       {"--time-to-teleport", "-1"},          // never teleport
@@ -54,6 +55,7 @@ SumoBridge::SumoBridge(const SumoStartDef& def) {
     if (opt.rfind("-", 0) != 0) continue;
     std::erase_if(fixed, [&](const auto& kv) { return kv.first == opt; });
   }
+  if (def.net_file.empty()) std::erase_if(fixed, [](const auto& kv) { return kv.first == "--net-file"; });
   std::vector<std::string> args;
   for (const auto& [k, v] : fixed) {
     args.push_back(k);

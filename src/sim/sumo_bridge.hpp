@@ -38,6 +38,7 @@ struct SumoStartDef {
   std::uint64_t seed = 0;
   double step_length_s = 0.1;
   std::vector<std::string> extra_options;  // passed to SUMO verbatim, after the fixed ones
+  std::filesystem::path net_file;  // the manifest's net, passed as --net-file (wins over the sumocfg's); empty = the sumocfg's
 };
 
 // A car SUMO drives itself (background traffic), as seen this step.

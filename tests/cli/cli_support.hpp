@@ -254,9 +254,10 @@ inline std::uint64_t fnv1a(const std::vector<std::vector<std::string>>& rows) {
 
 // ---- fixture -------------------------------------------------------------------------------
 
-// A copy of a committed scenario in a temp dir, to break on purpose.
+// A copy of a committed scenario in a temp dir, to break on purpose. The folder keeps the
+// scenario's name (the manifest's `name` must equal it).
 inline fs::path copy_scenario(const TempDir& tmp, const std::string& name) {
-  const fs::path dst = tmp.path() / ("scn_" + name);
+  const fs::path dst = tmp.path() / name;
   fs::copy(scenario(name), dst, fs::copy_options::recursive);
   return dst;
 }
