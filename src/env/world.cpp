@@ -29,7 +29,7 @@ void check_sumo_option(const std::string& option) {
       {"--seed", "use Starling's --seed, which seeds SUMO too and is recorded with the run"},
       {"--random", "SUMO would draw its own seed; use Starling's --seed"},
   };
-  const std::string key = option.rfind("--", 0) == 0 ? option.substr(0, option.find('=')) : option;
+  const std::string key = option.rfind("-", 0) == 0 ? option.substr(0, option.find('=')) : option;
   for (const auto& [name, why] : kRefused) {
     if (key == name) {
       throw InputError("--sumo-option " + option + " is refused: " + why +

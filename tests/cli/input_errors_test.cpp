@@ -164,6 +164,63 @@ TEST_F(Cli, ErrorUnknownAttackTarget) {
   expect_error(simulate(scenario("intersection"), {"--attack", "random", "--attack-target", "everyone"}), {"'everyone'"});
 }
 
+TEST_F(Cli, ErrorSumoOptionsTheTestbedOwns) {
+  // Each would hang (TraCI server), desynchronise SUMO from the environment, write outside the run
+  // or replace the manifest's files; both the "--key value" and "--key=value" forms are refused.
+  const std::vector<std::pair<std::string, std::string>> owned = {
+      {"--remote-port", "8813"}, {"--num-clients", "2"},  {"--step-length", "0.2"},       {"--begin", "5"},
+      {"--end", "100"},          {"--save-configuration", "x.sumocfg"}, {"--save-template", "t.xml"},
+      {"--seed", "3"},           {"--net-file", "other.net.xml"},       {"-c", "other.sumocfg"}};
+  for (const auto& [key, value] : owned) {
+    SCOPED_TRACE(key);
+    expect_error(simulate(scenario("intersection"), {"--sumo-option=" + key + "=" + value}), {"--sumo-option " + key, "is refused"});
+    expect_error(simulate(scenario("intersection"), {"--sumo-option=" + key, "--sumo-option=" + value}), {"--sumo-option " + key + " is refused"});
+  }
+  EXPECT_FALSE(fs::exists(work / "x.sumocfg"));
+  EXPECT_FALSE(fs::exists(work / "t.xml"));
+}
+
+TEST_F(Cli, ErrorNegativeSeed) {
+  expect_error(simulate(scenario("intersection"), {"--seed", "-1"}), {"--seed must be a non-negative integer, got -1"});
+  const std::string cfg = data / "seed.ini";
+  write_text(cfg, "seed = -7\n");
+  expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"--seed must be a non-negative integer, got -7"});
+}
+
+TEST_F(Cli, ErrorStrayPositionalWord) {
+  expect_error(simulate(scenario("intersection"), {"fast"}), {"unexpected argument 'fast'"});
+}
+
+TEST_F(Cli, ErrorConfigIsADirectory) {
+  expect_error(simulate(scenario("intersection"), {"--config", data.path().string()}),
+               {"config file '" + data.path().string() + "' is a directory"});
+}
+
+TEST_F(Cli, ConfigWithByteOrderMarkReadsItsFirstKey) {
+  // With the BOM kept, the first key would be "\xEF\xBB\xBFepisodes", an unknown option; stripped,
+  // it is episodes and its value is checked.
+  const std::string cfg = data / "bom.ini";
+  write_text(cfg, "\xEF\xBB\xBF" "episodes = 0\n");
+  const Result r = expect_error(simulate(scenario("intersection"), {"--config", cfg}), {"--episodes must be at least 1, got 0"});
+  EXPECT_EQ(r.err.find("unrecognised"), std::string::npos) << r;
+}
+
+TEST_F(Cli, ErrorAttackIndexThatCanNeverFire) {
+  // 30 agents at reset plus at most one spawn per step of a 20-step horizon: spawn indices 0..49.
+  const int agents = 30, horizon = 20, bound = agents + horizon;
+  auto args = [&](int index, const std::string& mode) {
+    return std::vector<std::string>{"simulate", "--scenario", scenario("intersection"), "--db", db, "--horizon",
+                                    std::to_string(horizon), "--hard-stop", "60", "--quiet", "--attack", "random",
+                                    "--attack-target", mode, "--attack-index", std::to_string(index)};
+  };
+  expect_error(args(bound, "index"), {"--attack-index = " + std::to_string(bound) + " can never fire",
+                                      "at most " + std::to_string(bound) + " cars"});
+  expect_error(args(100000, "index"), {"--attack-index = 100000 can never fire"});
+  // The last possible index is accepted and the run completes.
+  const Result r = run_starling(args(bound - 1, "index"), work.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
+}
+
 TEST_F(Cli, ErrorDbDirectoryMissing) {
   db = data / "no_such_dir/r.sqlite";
   expect_error(simulate(scenario("intersection")), {"--db directory", data / "no_such_dir", "does not exist"});

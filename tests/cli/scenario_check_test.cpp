@@ -52,6 +52,75 @@ Result check_broken(Cli& t, const fs::path& dir, bool allow_foreign_prefix = fal
   return r;
 }
 
+// The manifest is the scenario's one source of truth: each violation is one message from
+// `scenario check` and from every command, naming the manifest, the key and the fix.
+TEST_F(Cli, CheckNameMustEqualTheFolder) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "name = intersection", "name = crossing");
+  const Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find((dir / "scenario.ini").string()), std::string::npos) << r;
+  EXPECT_NE(r.err.find("name = crossing but the scenario folder is 'intersection'"), std::string::npos) << r;
+  expect_error(simulate(dir.string()), {"name = crossing", "set name = intersection"});
+}
+
+TEST_F(Cli, CheckNetAndSumocfgMustLieInsideTheFolder) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  fs::copy_file(dir / "intersection.net.xml", data.path() / "outside.net.xml");
+  fs::copy_file(dir / "intersection.sumocfg", data.path() / "outside.sumocfg");
+  replace_in(dir / "scenario.ini", "net = intersection.net.xml", "net = ../outside.net.xml");
+  Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("net = ../outside.net.xml lies outside the scenario folder"), std::string::npos) << r;
+  replace_in(dir / "scenario.ini", "net = ../outside.net.xml", "net = intersection.net.xml");
+  replace_in(dir / "scenario.ini", "sumocfg = intersection.sumocfg", "sumocfg = " + (data.path() / "outside.sumocfg").string());
+  r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("sumocfg = " + (data.path() / "outside.sumocfg").string() + " lies outside"), std::string::npos) << r;
+  expect_error(simulate(dir.string()), {"lies outside the scenario folder"});
+}
+
+TEST_F(Cli, CheckNetMustBeASumoNet) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "net = intersection.net.xml", "net = intersection.sumocfg");
+  const Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("net = intersection.sumocfg is not a SUMO net file: its root element is <configuration>"), std::string::npos) << r;
+}
+
+TEST_F(Cli, CheckSumocfgMayNotNameAnotherNet) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  fs::copy_file(dir / "intersection.net.xml", dir / "other.net.xml");
+  replace_in(dir / "intersection.sumocfg", "value=\"intersection.net.xml\"", "value=\"other.net.xml\"");
+  const Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("names the net-file 'other.net.xml' but net = intersection.net.xml"), std::string::npos) << r;
+}
+
+TEST_F(Cli, CheckManifestNetIsLoadedWithoutTheSumocfgNamingIt) {
+  // The bridge hands SUMO the manifest's net itself: a sumocfg with no net-file still runs (SUMO
+  // alone would refuse to start without a net).
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "intersection.sumocfg", "<net-file value=\"intersection.net.xml\"/>", "");
+  const Result r = run_starling({"scenario", "check", dir.string()}, work.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("scenario intersection: OK"), std::string::npos) << r;
+}
+
+TEST_F(Cli, CheckSlotGeometryMustBePhysical) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "slot_spacing_m = 8", "slot_spacing_m = 4.9");
+  Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("[spawn] slot_spacing_m = 4.9 m: neighbouring slots would overlap"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("at least 5 m (a car is 4.51 m long"), std::string::npos) << r;
+  replace_in(dir / "scenario.ini", "slot_spacing_m = 4.9", "slot_spacing_m = 5");
+  r = run_starling({"scenario", "check", dir.string()}, work.path());
+  EXPECT_EQ(r.exit_code, 0) << "5 m is enough\n" << r;
+  replace_in(dir / "scenario.ini", "slot_spacing_m = 5", "slot_spacing_m = 8");
+  replace_in(dir / "scenario.ini", "slots_per_lane = 6", "slots_per_lane = 1001");
+  r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("[spawn] slots_per_lane must be at most 1000, got 1001"), std::string::npos) << r;
+  replace_in(dir / "scenario.ini", "slots_per_lane = 1001", "slots_per_lane = 6");
+  replace_in(dir / "scenario.ini", "agents = 30", "agents = 1001");
+  r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("agents must be at most 1000, got 1001"), std::string::npos) << r;
+}
+
 TEST_F(Cli, CheckSpawnLaneMissing) {
   const fs::path dir = copy_scenario(data, "intersection");
   replace_in(dir / "scenario.ini", "lanes = in_n_0 in_n_1 ", "lanes = in_n_0 in_n_9 ");
@@ -107,8 +176,10 @@ TEST_F(Cli, CheckInternalSpawnLane) {
 TEST_F(Cli, CheckGarbageNet) {
   const fs::path dir = copy_scenario(data, "intersection");
   write_text(dir / "intersection.net.xml", "this is not a net at all <<<\n");
-  const Result r = check_broken(*this, dir, true);
-  EXPECT_NE(r.err.find("SUMO could not start on " + (dir / "intersection.sumocfg").string()), std::string::npos) << r;
+  // Refused by the manifest's own check (no <net> root element) before SUMO sees it; a file with a
+  // <net> root that is not valid XML gets SUMO's message (input_errors_test ErrorGarbageNet).
+  const Result r = check_broken(*this, dir);
+  EXPECT_NE(r.err.find("net = intersection.net.xml is not a SUMO net file: its root element is missing"), std::string::npos) << r;
 }
 
 TEST_F(Cli, CheckWrongArgumentCount) {

@@ -7,6 +7,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <regex>
 #include <thread>
@@ -226,6 +227,19 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
   expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
   expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
   expect_error(train({"--friction-mu", "-1"}), {"--friction-mu must be 0 (off)", "got -1"});
+  // Every numeric training flag is range-checked before anything starts.
+  for (const char* lr : {"inf", "1e300", "nan", "0", "-0.1", "1.5"}) {
+    expect_error(train({"--lr", lr}), {"--lr must be a learning rate in (0, 1]"});
+  }
+  expect_error(train({"--clip", "inf"}), {"--clip must be", "inf"});
+  expect_error(train({"--max-grad-norm", "nan"}), {"--max-grad-norm must be", "nan"});
+  expect_error(with_option(train({}), "--epochs", "0"), {"--epochs must be in 1..1000, got 0"});
+  expect_error(with_option(train({}), "--minibatch", "1"), {"--minibatch must be at least 2, got 1"});
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  expect_error(train({"--torch-threads", std::to_string(cores + 1)}),
+               {"--torch-threads must be in 0..the machine's " + std::to_string(cores), "got " + std::to_string(cores + 1)});
+  expect_error(train({"--torch-threads", "-1"}), {"--torch-threads", "got -1"});
+  expect_error(with_option(train({}), "--seed", "-1"), {"--seed must be a non-negative integer, got -1"});
 
   // A copo checkpoint (made outside the working directory) given as another algorithm's.
   const std::string copo_db = data / "copo.sqlite", copo_ck = data / "ck";
@@ -241,11 +255,11 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
 
   // A corrupt checkpoint: for eval, and under the resume name.
   write_text(data / "junk.ckpt", "this is not a checkpoint");
-  expect_error(eval("ippo", data / "junk.ckpt"), {"is corrupt or unreadable"});
+  expect_error(eval("ippo", data / "junk.ckpt"), {"is not a Starling checkpoint"});
   fs::create_directories(data / "ck2");
   write_text(data / "ck2/latest-copo.ckpt", "this is not a checkpoint");
   const std::string before = read_text(copo_db);
-  expect_error(train_args("copo", 128, copo_db, data / "ck2", {"--resume"}), {"is corrupt or unreadable"});
+  expect_error(train_args("copo", 128, copo_db, data / "ck2", {"--resume"}), {"is not a Starling checkpoint"});
   // A checkpoint resumed against a database without it, or whose run 1 is not that run.
   expect_error(train_args("copo", 128, db, copo_ck, {"--resume"}), {"--resume: database", "does not exist"});
   const std::string sim_db = data / "sim.sqlite";
@@ -258,15 +272,55 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
   EXPECT_EQ(read_text(copo_db), before) << "a refused resume changed the run's database";
 }
 
-// A learning rate that blows the networks up: the run is marked failed with the message.
+// Settings in range that still blow the networks up (the largest learning rate, no gradient clip,
+// many epochs over tiny minibatches): the run is marked failed with the message, and the failed
+// iteration records nothing.
 TEST_F(Cli, TrainWithNonFiniteLossMarksTheRunFailed) {
-  const Result r = run_starling(train_args("ippo", 128, db, work / "ck", {"--lr", "1e30"}), work.path());
+  std::vector<std::string> args = with_option(with_option(train_args("ippo", 128, db, work / "ck", {"--lr", "1", "--max-grad-norm", "0", "--clip", "10"}),
+                                                          "--epochs", "50"), "--minibatch", "8");
+  const Result r = run_starling(args, work.path());
   EXPECT_EQ(r.exit_code, 1) << r;
-  EXPECT_NE(r.err.find("starling train: failed: non-finite loss in training iteration 1"), std::string::npos) << r;
+  const std::regex failed(R"(starling train: failed: non-finite [a-z ]+ in training iteration ([12]))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, failed)) << r;
+  const std::string iteration = m[1];
   Db d(db);
-  EXPECT_EQ(d.one("SELECT status || ': ' || message FROM runs"), "failed: non-finite loss in training iteration 1");
-  EXPECT_EQ(d.one("SELECT count(*) FROM iterations"), "0");
-  EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes"), "0");
+  const std::string status = d.one("SELECT status || ': ' || message FROM runs");
+  EXPECT_EQ(status.rfind("failed: non-finite ", 0), 0u) << status;
+  EXPECT_NE(status.find("in training iteration " + iteration), std::string::npos) << status;
+  EXPECT_EQ(d.one("SELECT count(*) FROM iterations WHERE iteration >= " + iteration), "0");
+}
+
+// A checkpoint with one flipped byte is refused by eval and by --resume (exit 2, the file named,
+// nothing written); the intact copy still evaluates.
+TEST_F(Cli, FlippedCheckpointIsRefusedByEvalAndResume) {
+  const std::string ck = data / "ck", train_db = data / "t.sqlite";
+  ASSERT_EQ(run_starling(train_args("ippo", 64, train_db, ck), data.path()).exit_code, 0);
+  const std::string file = ck + "/latest-ippo.ckpt";
+  const std::string bytes = read_text(file);
+  ASSERT_GT(bytes.size(), 1000u);
+  const std::string bad = data / "bad.ckpt";
+  auto eval = [&](const std::string& checkpoint) {
+    return std::vector<std::string>{"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6",
+                                    "--episodes", "1", "--horizon", "20", "--checkpoint", checkpoint, "--db", db};
+  };
+  for (const double at : {0.0, 0.001, 0.2, 0.5, 0.77, 0.999}) {
+    const std::size_t off = std::min(bytes.size() - 1, static_cast<std::size_t>(at * static_cast<double>(bytes.size())));
+    SCOPED_TRACE("offset " + std::to_string(off));
+    std::string copy = bytes;
+    copy[off] = static_cast<char>(copy[off] ^ 0x04);
+    write_text(bad, copy);
+    expect_error(eval(bad), {"checkpoint " + bad, "corrupt"});
+  }
+  std::string copy = bytes;
+  copy[bytes.size() / 3] = static_cast<char>(copy[bytes.size() / 3] ^ 0x01);
+  write_text(file, copy);
+  const std::string before = read_text(train_db);
+  expect_error(train_args("ippo", 128, train_db, ck, {"--resume"}), {"checkpoint " + file, "corrupt"});
+  EXPECT_EQ(read_text(train_db), before);
+  write_text(file, bytes);
+  const Result r = run_starling(eval(file), work.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
 }
 
 }  // namespace
