@@ -36,7 +36,7 @@ void add_attack_options(po::options_description& desc, AttackFlags& f) {
       ("attack-target", po::value(&f.target_mode)->default_value("index"),
        "index: the car with spawn index --attack-index in each env episode, for its agent-episode only; "
        "persistent: when a target's agent-episode ends the next spawned car becomes a target")
-      ("attack-index", po::value(&f.def.target_index)->default_value(2), "0-based spawn order of the first target (2 = the third car spawned, the study's agent2)")
+      ("attack-index", po::value(&f.def.target_index)->default_value(2), "0-based spawn order of the first target (2 = the third car spawned, the study's agent2); in index mode it must be below agents + min(horizon, hard-stop), the most cars an env episode can spawn")
       ("attackers", po::value(&f.def.attackers)->default_value(1), "simultaneous attackers")
       ("attack-threshold", po::value(&f.def.threshold)->default_value(4), "trigger when the target has more than this many neighbours")
       ("attack-radius", po::value(&f.def.radius_m)->default_value(10.0), "trigger neighbourhood radius in metres (strictly within)")

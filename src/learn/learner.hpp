@@ -125,9 +125,10 @@ class Learner {
   UpdateStats update(const Rollout& rollout, int iteration, double progress);
 
   // Checkpoints: everything the learner owns (networks, optimisers, normaliser, LCF, RNG state)
-  // plus `extra`, an opaque string of the caller's state. Written to path + ".tmp", then renamed.
-  // load() rejects a file of another algorithm or observation size, or a corrupt one, with
-  // InputError, and returns extra.
+  // plus `extra`, an opaque string of the caller's state. Written to path + ".tmp", then renamed,
+  // as the torch archive plus an integrity trailer (checkpoint_file.hpp). load() verifies the
+  // trailer and every zip record's CRC-32 first, rejects a file of another algorithm or
+  // observation size, or a corrupt one, with InputError naming the file, and returns extra.
   void save(const std::string& path, const std::string& extra) const;
   std::string load(const std::string& path);
 

@@ -218,15 +218,11 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
   }
 }
 
-TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
+// Every numeric training flag is range-checked before anything starts (exit 2, the flag named,
+// nothing written).
+TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
   const std::string ck = work / "ck";
   auto train = [&](std::vector<std::string> extra) { return train_args("ippo", 64, db, ck, std::move(extra)); };
-  expect_error(train_args("ppo", 64, db, ck), {"unknown algorithm 'ppo'"});
-  expect_error(with_option(train({}), "--env-steps", "0"), {"--env-steps must be at least 1, got 0"});
-  expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be at least 1, got 0"});
-  expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
-  expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
-  expect_error(train({"--friction-mu", "-1"}), {"--friction-mu must be 0 (off)", "got -1"});
   // Every numeric training flag is range-checked before anything starts.
   for (const char* lr : {"inf", "1e300", "nan", "0", "-0.1", "1.5"}) {
     expect_error(train({"--lr", lr}), {"--lr must be a learning rate in (0, 1]"});
@@ -240,6 +236,17 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
                {"--torch-threads must be in 0..the machine's " + std::to_string(cores), "got " + std::to_string(cores + 1)});
   expect_error(train({"--torch-threads", "-1"}), {"--torch-threads", "got -1"});
   expect_error(with_option(train({}), "--seed", "-1"), {"--seed must be a non-negative integer, got -1"});
+}
+
+TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
+  const std::string ck = work / "ck";
+  auto train = [&](std::vector<std::string> extra) { return train_args("ippo", 64, db, ck, std::move(extra)); };
+  expect_error(train_args("ppo", 64, db, ck), {"unknown algorithm 'ppo'"});
+  expect_error(with_option(train({}), "--env-steps", "0"), {"--env-steps must be at least 1, got 0"});
+  expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be at least 1, got 0"});
+  expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
+  expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
+  expect_error(train({"--friction-mu", "-1"}), {"--friction-mu must be 0 (off)", "got -1"});
 
   // A copo checkpoint (made outside the working directory) given as another algorithm's.
   const std::string copo_db = data / "copo.sqlite", copo_ck = data / "ck";
