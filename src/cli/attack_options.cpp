@@ -36,7 +36,7 @@ void add_attack_options(po::options_description& desc, AttackFlags& f) {
       ("attack-target", po::value(&f.target_mode)->default_value("index"),
        "index: the car with spawn index --attack-index in each env episode, for its agent-episode only; "
        "persistent: when a target's agent-episode ends the next spawned car becomes a target")
-      ("attack-index", po::value(&f.def.target_index)->default_value(2), "0-based spawn order of the first target (2 = the third car spawned, the study's agent2)")
+      ("attack-index", po::value(&f.def.target_index)->default_value(2), "0-based spawn order of the first target (2 = the third car spawned, the study's agent2); in index mode it must be below agents + min(horizon, hard-stop), the most cars an env episode can spawn")
       ("attackers", po::value(&f.def.attackers)->default_value(1), "simultaneous attackers")
       ("attack-threshold", po::value(&f.def.threshold)->default_value(4), "trigger when the target has more than this many neighbours")
       ("attack-radius", po::value(&f.def.radius_m)->default_value(10.0), "trigger neighbourhood radius in metres (strictly within)")
@@ -48,7 +48,7 @@ void add_attack_options(po::options_description& desc, AttackFlags& f) {
        "training records the target's own intended action instead of the executed (poisoned) one");
 }
 
-std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, std::uint64_t seed) {
+std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, int max_spawns, std::uint64_t seed) {
   if (f.action == "none") return nullptr;
   f.def.action = parse_attack_action(f.action);
   f.def.target_mode = parse_target_mode(f.target_mode);
@@ -57,6 +57,7 @@ std::unique_ptr<Attacker> make_attacker(AttackFlags& f, int agents, std::uint64_
   try {
     f.def.validate();
     f.def.validate_against_agents(agents);
+    f.def.validate_against_spawns(max_spawns);
   } catch (const InputError& e) {
     rethrow_with_flag_names(e);
   }
