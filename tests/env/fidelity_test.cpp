@@ -16,15 +16,7 @@ namespace starling {
 namespace {
 
 using testing::TestWorld;
-
-int slot_of(const Scenario& s, const std::string& lane, int k) {
-  const int li = s.lane_index(lane);
-  for (int i = 0; i < s.slot_count(); ++i) {
-    if (s.slots()[i].lane == li && s.slots()[i].slot == k) return i;
-  }
-  ADD_FAILURE() << "no slot " << k << " on " << lane;
-  return -1;
-}
+using testing::slot_of;
 
 // Index of the route from `lane` (a spawn lane) to `exit`.
 int route_to(const Scenario& s, const std::string& lane, const std::string& exit) {

@@ -13,14 +13,7 @@
 namespace starling::learn {
 namespace {
 
-int slot_of(const Scenario& s, const std::string& lane, int k) {
-  const int li = s.lane_index(lane);
-  for (int i = 0; i < s.slot_count(); ++i) {
-    if (s.slots()[i].lane == li && s.slots()[i].slot == k) return i;
-  }
-  ADD_FAILURE() << "no slot " << k << " on " << lane;
-  return -1;
-}
+using starling::testing::slot_of;
 
 TEST(SurvivorRule, CrashersKeepTheirOwnPenaltyAndAreNobodysNeighbour) {
   starling::testing::TestWorld w("intersection");

@@ -4,6 +4,8 @@
 
 #include "env/world.hpp"
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -16,5 +18,15 @@ struct TestWorld : World {
   explicit TestWorld(const std::string& name, const EnvDef& def = {}, const std::vector<std::string>& sumo_options = {})
       : World(open_world(scenario_dir(name), def, sumo_options)) {}
 };
+
+// Index into Scenario::slots() of slot k on a spawn lane (a test failure when there is none).
+inline int slot_of(const Scenario& s, const std::string& lane, int k) {
+  const int li = s.lane_index(lane);
+  for (int i = 0; i < s.slot_count(); ++i) {
+    if (s.slots()[i].lane == li && s.slots()[i].slot == k) return i;
+  }
+  ADD_FAILURE() << "no slot " << k << " on " << lane;
+  return -1;
+}
 
 }  // namespace starling::testing
