@@ -427,13 +427,18 @@ bool Environment::out_of_road(const Agent& a, const Box& box) const {
   if (!def_.centre_line_boundary) return false;
   const int route_lane = a.route->lanes[static_cast<std::size_t>(a.route->lane_of_segment[static_cast<std::size_t>(a.proj.segment)])];
   const int centre_lane = area.junction_at(box.centre) >= 0 ? -1 : area.lane_at(box.centre, false);
-  for (const int own : {route_lane, centre_lane}) {
-    if (own < 0) continue;
-    const auto& opposite = scenario_.opposite_lanes(own);
-    if (opposite.empty()) continue;
-    for (const Vec2& c : corners) {
-      if (area.junction_at(c) >= 0) continue;
-      for (int lane : opposite) {
+  const auto opposite_of = [&](int lane) -> const std::vector<int>* {
+    return lane < 0 || scenario_.opposite_lanes(lane).empty() ? nullptr : &scenario_.opposite_lanes(lane);
+  };
+  const std::vector<int>* by_route = opposite_of(route_lane);
+  const std::vector<int>* by_centre = centre_lane == route_lane ? nullptr : opposite_of(centre_lane);
+  if (!by_route && !by_centre) return false;
+  // Each corner is looked up in the junctions once, and only when a centre line is near.
+  for (const Vec2& c : corners) {
+    if (area.junction_at(c) >= 0) continue;
+    for (const std::vector<int>* opposite : {by_route, by_centre}) {
+      if (!opposite) continue;
+      for (int lane : *opposite) {
         if (scenario_.lane_contains(lane, c)) return true;
       }
     }
