@@ -16,7 +16,9 @@ constexpr const char* kUsage =
     "  scenario check   validate a scenario folder (manifest, net, junction types, spawn lanes, exits) and\n"
     "                   drive a lone lane-keeper along every route\n"
     "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
-    "  eval             evaluate a trained checkpoint\n\n"
+    "  eval             evaluate a trained checkpoint\n"
+    "  sweep            run a grid of train runs (scenarios x algorithms x attacks x seeds) on every core,\n"
+    "                   resumably, or emit it as a Slurm job array\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -36,7 +38,8 @@ int main(int argc, char** argv) {
   if (command == "scenario") return starling::cli::scenario_command(args);
   if (command == "train") return starling::cli::train_command(args);
   if (command == "eval") return starling::cli::eval_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval "
+  if (command == "sweep") return starling::cli::sweep_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep "
             << "(see `starling --help`)\n";
   return 2;
 }

@@ -110,7 +110,9 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
 
 namespace {
 // Options that say what to do with a run rather than how it runs: never stored.
-bool is_action_option(const std::string& name) { return name == "help" || name == "config" || name == "resume"; }
+bool is_action_option(const std::string& name) {
+  return name == "help" || name == "config" || name == "resume" || name == "dry-run";
+}
 
 // Shortest text that reads back as the identical double (std::to_chars round-trip guarantee):
 // plain decimals for everyday magnitudes (0.0003, 7.77777777), exponents outside them (1e+30).

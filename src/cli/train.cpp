@@ -162,9 +162,9 @@ int train_command(const std::vector<std::string>& args) {
   return guarded("train", [&]() -> int {
     EnvDef env_def;
     TrainDef train;
-    std::string scenario_dir, algo = "ippo", db_path, checkpoint_dir;
+    std::string scenario_dir, algo = "ippo", db_path, checkpoint_dir, run_name;
     std::vector<std::string> sumo_options;
-    bool resume = false;
+    bool resume = false, dry_run = false;
     AttackFlags attack;
     po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
     desc.add_options()
@@ -186,7 +186,9 @@ int train_command(const std::vector<std::string>& args) {
         ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
         ("resume", po::bool_switch(&resume),
          "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id; a killed, interrupted, failed or "
-         "completed run); every other setting must equal the run's, --env-steps may grow");
+         "completed run); every other setting must equal the run's, --env-steps may grow")
+        ("run-name", po::value(&run_name)->default_value(""), "a name recorded with the run (runs.run_name); `starling sweep` names its runs")
+        ("dry-run", po::bool_switch(&dry_run), "check the settings and the scenario's manifest, start and write nothing, exit 0 when they hold");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
@@ -203,6 +205,11 @@ int train_command(const std::vector<std::string>& args) {
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
     check_train_flags(train);
+    if (dry_run) {
+      train.validate();
+      read_manifest(scenario_dir);
+      return 0;
+    }
     check_db_path(db_path);
     const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
     train.checkpoint_path = latest;
@@ -231,6 +238,7 @@ int train_command(const std::vector<std::string>& args) {
     }
     RunInfo info = make_run_info("train", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    info.run_name = run_name;
     if (!resume) {
       std::filesystem::create_directories(checkpoint_dir);
       lock = std::make_unique<CheckpointLock>(latest);
@@ -301,7 +309,7 @@ int eval_command(const std::vector<std::string>& args) {
   return guarded("eval", [&]() -> int {
     EnvDef env_def;
     TrainDef train;
-    std::string scenario_dir, algo = "ippo", db_path, checkpoint;
+    std::string scenario_dir, algo = "ippo", db_path, checkpoint, run_name;
     std::vector<std::string> sumo_options;
     int episodes = 5;
     bool sample = false;
@@ -314,7 +322,8 @@ int eval_command(const std::vector<std::string>& args) {
         ("algo", po::value(&algo)->default_value("ippo"), "the checkpoint's algorithm: ippo, ippo-local, mfpo, copo")
         ("episodes", po::value(&episodes)->default_value(5), "env episodes to evaluate (>= 1)")
         ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action")
-        ("db", po::value(&db_path)->default_value("results/eval.sqlite"), "SQLite run store");
+        ("db", po::value(&db_path)->default_value("results/eval.sqlite"), "SQLite run store")
+        ("run-name", po::value(&run_name)->default_value(""), "a name recorded with the run (runs.run_name); `starling sweep` names its evals after their train runs");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
@@ -338,6 +347,7 @@ int eval_command(const std::vector<std::string>& args) {
     RunStore store(db_path);
     RunInfo info = make_run_info("eval", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    info.run_name = run_name;
     install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;

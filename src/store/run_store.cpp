@@ -17,107 +17,19 @@
 #include <string_view>
 #include <thread>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace starling {
 namespace {
 
-// The whole schema, version RunStore::kSchemaVersion. Executed once, inside a transaction, on a
-// database that has no tables yet. Keep docs/results-schema.md in step with every change here
-// (tests/store checks that every column is documented).
-constexpr const char* kSchemaSql = R"sql(
-CREATE TABLE runs (
-  run_id        INTEGER PRIMARY KEY,
-  command       TEXT    NOT NULL,
-  scenario      TEXT    NOT NULL,
-  seed          INTEGER NOT NULL,
-  config_ini    TEXT    NOT NULL,
-  git_commit    TEXT    NOT NULL,
-  sumo_version  TEXT    NOT NULL,
-  torch_version TEXT    NOT NULL,
-  attack        TEXT    NOT NULL DEFAULT 'none',
-  algorithm     TEXT    NOT NULL DEFAULT '',
-  started_at    TEXT    NOT NULL,
-  ended_at      TEXT,
-  status        TEXT    NOT NULL DEFAULT 'running'
-                CHECK (status IN ('running', 'completed', 'failed', 'interrupted')),
-  message       TEXT    NOT NULL DEFAULT '',
-  CHECK ((status = 'running') = (ended_at IS NULL))
-);
-
-CREATE TABLE agent_episodes (
-  run_id              INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
-  iteration           INTEGER NOT NULL CHECK (iteration >= -1),
-  env_episode         INTEGER NOT NULL CHECK (env_episode >= 0),
-  agent_id            INTEGER NOT NULL,
-  spawn_index         INTEGER NOT NULL,
-  is_target           INTEGER NOT NULL CHECK (is_target IN (0, 1)),
-  outcome             TEXT    NOT NULL CHECK (outcome IN ('success', 'crash', 'out', 'timeout')),
-  episode_return      REAL    NOT NULL,
-  length_steps        INTEGER NOT NULL CHECK (length_steps >= 0),
-  distance_m          REAL    NOT NULL,
-  route_progress_m    REAL    NOT NULL,
-  attacked_steps      INTEGER NOT NULL CHECK (attacked_steps >= 0),
-  steps_near_attacker INTEGER NOT NULL CHECK (steps_near_attacker >= 0),
-  spawn_lane          TEXT    NOT NULL,
-  exit_edge           TEXT    NOT NULL,
-  spawn_step          INTEGER NOT NULL CHECK (spawn_step >= 0),
-  spawn_s_m           REAL    NOT NULL,
-  end_x_m             REAL    NOT NULL,
-  end_y_m             REAL    NOT NULL,
-  end_place           TEXT    NOT NULL,
-  crash_with          TEXT    NOT NULL CHECK (crash_with IN ('', 'agent', 'wreck', 'background')),
-  PRIMARY KEY (run_id, env_episode, agent_id),
-  CHECK (attacked_steps = 0 OR is_target = 1),
-  CHECK ((outcome = 'crash') = (crash_with <> ''))
-);
-
-CREATE TABLE attack_steps (
-  run_id               INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
-  env_episode          INTEGER NOT NULL CHECK (env_episode >= 0),
-  step                 INTEGER NOT NULL CHECK (step >= 0),
-  target_agent         INTEGER NOT NULL,
-  neighbour_count      INTEGER NOT NULL CHECK (neighbour_count >= 0),
-  mean_nb_steering     REAL    NOT NULL,
-  mean_nb_acceleration REAL    NOT NULL,
-  clean_steering       REAL    NOT NULL,
-  clean_acceleration   REAL    NOT NULL,
-  applied_steering     REAL    NOT NULL,
-  applied_acceleration REAL    NOT NULL
-);
-
-CREATE TABLE iterations (
-  run_id             INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
-  iteration          INTEGER NOT NULL CHECK (iteration >= 0),
-  env_steps          INTEGER NOT NULL CHECK (env_steps >= 0),
-  agent_steps        INTEGER NOT NULL CHECK (agent_steps >= 0),
-  agent_episodes     INTEGER NOT NULL CHECK (agent_episodes >= 0),
-  success_rate       REAL    NOT NULL CHECK (success_rate BETWEEN 0 AND 1),
-  crash_rate         REAL    NOT NULL CHECK (crash_rate BETWEEN 0 AND 1),
-  out_rate           REAL    NOT NULL CHECK (out_rate BETWEEN 0 AND 1),
-  timeout_rate       REAL    NOT NULL CHECK (timeout_rate BETWEEN 0 AND 1),
-  mean_return        REAL    NOT NULL,
-  policy_loss        REAL    NOT NULL,
-  value_loss         REAL    NOT NULL,
-  entropy            REAL    NOT NULL,
-  approx_kl          REAL    NOT NULL,
-  clip_fraction      REAL    NOT NULL CHECK (clip_fraction BETWEEN 0 AND 1),
-  explained_variance REAL    NOT NULL,
-  lcf_mean           REAL    NOT NULL,
-  lcf_std            REAL    NOT NULL CHECK (lcf_std >= 0),
-  mean_active_agents REAL    NOT NULL CHECK (mean_active_agents >= 0),
-  mean_wrecks        REAL    NOT NULL CHECK (mean_wrecks >= 0),
-  agent_steps_per_s  REAL    NOT NULL CHECK (agent_steps_per_s >= 0),
-  sim_s              REAL    NOT NULL CHECK (sim_s >= 0),
-  inference_s        REAL    NOT NULL CHECK (inference_s >= 0),
-  update_s           REAL    NOT NULL CHECK (update_s >= 0),
-  PRIMARY KEY (run_id, iteration)
-);
-
+// Indexes and views (after the tables, which are built from their column lists below).
+constexpr const char* kSchemaTail = R"sql(
 -- Redundant with the primary key's index (same leading columns) but named, so query plans
 -- and the documentation can refer to it.
 CREATE INDEX agent_episodes_by_episode ON agent_episodes (run_id, env_episode);
 CREATE INDEX attack_steps_by_episode ON attack_steps (run_id, env_episode);
+CREATE INDEX runs_by_name ON runs (run_name);
 
 -- Rates per agent-episode over every agent spawned, the attack target included.
 CREATE VIEW outcome_rates AS
@@ -168,6 +80,210 @@ FROM runs r
 LEFT JOIN victim_outcome_rates v ON v.run_id = r.run_id;
 )sql";
 
+// A value bound to a statement parameter: every column Starling writes is one of these.
+using Value = std::variant<std::int64_t, double, std::string>;
+
+// One column of a table: its name, its SQL type and constraints, and how a row's value is read
+// (nullptr: not written by INSERT; the column's DEFAULT or an UPDATE fills it). Each table's
+// columns are listed once below, and that one list drives its CREATE TABLE, its INSERT and the
+// binding of every row, and the finiteness check of every REAL it writes.
+template <class Row>
+struct Column {
+  const char* name;
+  const char* decl;
+  Value (*get)(const Row&);
+};
+
+template <class Row>
+struct Table {
+  const char* name;
+  std::vector<Column<Row>> columns;
+  std::vector<const char*> constraints;  // table constraints after the columns
+
+  std::string create_sql() const {
+    std::string sql = std::string("CREATE TABLE ") + name + " (";
+    const char* sep = "\n  ";
+    for (const Column<Row>& c : columns) {
+      sql += sep + std::string(c.name) + " " + c.decl;
+      sep = ",\n  ";
+    }
+    for (const char* c : constraints) sql += sep + std::string(c);
+    return sql + "\n);\n";
+  }
+  std::string insert_sql() const {
+    std::string names, marks;
+    for (const Column<Row>& c : columns) {
+      if (!c.get) continue;
+      names += (names.empty() ? "" : ", ") + std::string(c.name);
+      marks += marks.empty() ? "?" : ",?";
+    }
+    return std::string("INSERT INTO ") + name + " (" + names + ") VALUES (" + marks + ")";
+  }
+};
+
+// What each table's rows are made from: the record and the run it belongs to.
+template <class Record>
+struct Keyed {
+  std::int64_t run_id;
+  const Record& r;
+};
+struct RunRow {
+  const RunInfo& info;
+  std::string started_at;
+};
+using EpisodeRow = Keyed<AgentEpisodeRecord>;
+using AttackRow = Keyed<AttackStepRecord>;
+using IterationRow = Keyed<IterationRecord>;
+struct SweepRow {
+  const SweepDef& sweep;
+  std::string created_at;
+};
+struct SweepTaskRow {
+  std::int64_t sweep_id;
+  const SweepTask& t;
+};
+
+Value text(std::string_view v) { return std::string(v); }
+Value integer(std::int64_t v) { return v; }
+
+const Table<RunRow> kRuns{
+    "runs",
+    {
+        {"run_id", "INTEGER PRIMARY KEY", nullptr},
+        {"command", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.command); }},
+        {"scenario", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.scenario); }},
+        {"seed", "INTEGER NOT NULL", [](const RunRow& x) { return integer(static_cast<std::int64_t>(x.info.seed)); }},
+        {"config_ini", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.config_ini); }},
+        {"git_commit", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.git_commit); }},
+        {"sumo_version", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.sumo_version); }},
+        {"torch_version", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.torch_version); }},
+        {"attack", "TEXT    NOT NULL DEFAULT 'none'", [](const RunRow& x) { return text(x.info.attack); }},
+        {"algorithm", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.algorithm); }},
+        {"run_name", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.run_name); }},
+        {"started_at", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.started_at); }},
+        {"ended_at", "TEXT", nullptr},
+        {"status", "TEXT    NOT NULL DEFAULT 'running' CHECK (status IN ('running', 'completed', 'failed', 'interrupted'))",
+         nullptr},
+        {"message", "TEXT    NOT NULL DEFAULT ''", nullptr},
+    },
+    {"CHECK ((status = 'running') = (ended_at IS NULL))"}};
+
+const Table<EpisodeRow> kAgentEpisodes{
+    "agent_episodes",
+    {
+        {"run_id", "INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE", [](const EpisodeRow& x) { return integer(x.run_id); }},
+        {"iteration", "INTEGER NOT NULL CHECK (iteration >= -1)", [](const EpisodeRow& x) { return integer(x.r.iteration); }},
+        {"env_episode", "INTEGER NOT NULL CHECK (env_episode >= 0)", [](const EpisodeRow& x) { return integer(x.r.env_episode); }},
+        {"agent_id", "INTEGER NOT NULL", [](const EpisodeRow& x) { return integer(x.r.agent_id); }},
+        {"spawn_index", "INTEGER NOT NULL", [](const EpisodeRow& x) { return integer(x.r.spawn_index); }},
+        {"is_target", "INTEGER NOT NULL CHECK (is_target IN (0, 1))", [](const EpisodeRow& x) { return integer(x.r.is_target ? 1 : 0); }},
+        {"outcome", "TEXT    NOT NULL CHECK (outcome IN ('success', 'crash', 'out', 'timeout'))",
+         [](const EpisodeRow& x) { return text(to_string(x.r.outcome)); }},
+        {"episode_return", "REAL    NOT NULL", [](const EpisodeRow& x) -> Value { return x.r.episode_return; }},
+        {"length_steps", "INTEGER NOT NULL CHECK (length_steps >= 0)", [](const EpisodeRow& x) { return integer(x.r.length_steps); }},
+        {"distance_m", "REAL    NOT NULL", [](const EpisodeRow& x) -> Value { return x.r.distance_m; }},
+        {"route_progress_m", "REAL    NOT NULL", [](const EpisodeRow& x) -> Value { return x.r.route_progress_m; }},
+        {"attacked_steps", "INTEGER NOT NULL CHECK (attacked_steps >= 0)", [](const EpisodeRow& x) { return integer(x.r.attacked_steps); }},
+        {"steps_near_attacker", "INTEGER NOT NULL CHECK (steps_near_attacker >= 0)",
+         [](const EpisodeRow& x) { return integer(x.r.steps_near_attacker); }},
+        {"spawn_lane", "TEXT    NOT NULL", [](const EpisodeRow& x) { return text(x.r.spawn_lane); }},
+        {"exit_edge", "TEXT    NOT NULL", [](const EpisodeRow& x) { return text(x.r.exit_edge); }},
+        {"spawn_step", "INTEGER NOT NULL CHECK (spawn_step >= 0)", [](const EpisodeRow& x) { return integer(x.r.spawn_step); }},
+        {"spawn_s_m", "REAL    NOT NULL", [](const EpisodeRow& x) -> Value { return x.r.spawn_s_m; }},
+        {"end_x_m", "REAL    NOT NULL", [](const EpisodeRow& x) -> Value { return x.r.end_x_m; }},
+        {"end_y_m", "REAL    NOT NULL", [](const EpisodeRow& x) -> Value { return x.r.end_y_m; }},
+        {"end_place", "TEXT    NOT NULL", [](const EpisodeRow& x) { return text(x.r.end_place); }},
+        {"crash_with", "TEXT    NOT NULL CHECK (crash_with IN ('', 'agent', 'wreck', 'background'))",
+         [](const EpisodeRow& x) { return text(x.r.crash_with); }},
+    },
+    {"PRIMARY KEY (run_id, env_episode, agent_id)", "CHECK (attacked_steps = 0 OR is_target = 1)",
+     "CHECK ((outcome = 'crash') = (crash_with <> ''))"}};
+
+const Table<AttackRow> kAttackSteps{
+    "attack_steps",
+    {
+        {"run_id", "INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE", [](const AttackRow& x) { return integer(x.run_id); }},
+        {"env_episode", "INTEGER NOT NULL CHECK (env_episode >= 0)", [](const AttackRow& x) { return integer(x.r.env_episode); }},
+        {"step", "INTEGER NOT NULL CHECK (step >= 0)", [](const AttackRow& x) { return integer(x.r.step); }},
+        {"target_agent", "INTEGER NOT NULL", [](const AttackRow& x) { return integer(x.r.target_agent); }},
+        {"neighbour_count", "INTEGER NOT NULL CHECK (neighbour_count >= 0)", [](const AttackRow& x) { return integer(x.r.neighbour_count); }},
+        {"mean_nb_steering", "REAL    NOT NULL", [](const AttackRow& x) -> Value { return x.r.mean_neighbour_action.steering; }},
+        {"mean_nb_acceleration", "REAL    NOT NULL", [](const AttackRow& x) -> Value { return x.r.mean_neighbour_action.acceleration; }},
+        {"clean_steering", "REAL    NOT NULL", [](const AttackRow& x) -> Value { return x.r.clean_action.steering; }},
+        {"clean_acceleration", "REAL    NOT NULL", [](const AttackRow& x) -> Value { return x.r.clean_action.acceleration; }},
+        {"applied_steering", "REAL    NOT NULL", [](const AttackRow& x) -> Value { return x.r.applied_action.steering; }},
+        {"applied_acceleration", "REAL    NOT NULL", [](const AttackRow& x) -> Value { return x.r.applied_action.acceleration; }},
+    },
+    {}};
+
+const Table<IterationRow> kIterations{
+    "iterations",
+    {
+        {"run_id", "INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE", [](const IterationRow& x) { return integer(x.run_id); }},
+        {"iteration", "INTEGER NOT NULL CHECK (iteration >= 0)", [](const IterationRow& x) { return integer(x.r.iteration); }},
+        {"env_steps", "INTEGER NOT NULL CHECK (env_steps >= 0)", [](const IterationRow& x) { return integer(x.r.env_steps); }},
+        {"agent_steps", "INTEGER NOT NULL CHECK (agent_steps >= 0)", [](const IterationRow& x) { return integer(x.r.agent_steps); }},
+        {"agent_episodes", "INTEGER NOT NULL CHECK (agent_episodes >= 0)", [](const IterationRow& x) { return integer(x.r.agent_episodes); }},
+        {"success_rate", "REAL    NOT NULL CHECK (success_rate BETWEEN 0 AND 1)", [](const IterationRow& x) -> Value { return x.r.success_rate; }},
+        {"crash_rate", "REAL    NOT NULL CHECK (crash_rate BETWEEN 0 AND 1)", [](const IterationRow& x) -> Value { return x.r.crash_rate; }},
+        {"out_rate", "REAL    NOT NULL CHECK (out_rate BETWEEN 0 AND 1)", [](const IterationRow& x) -> Value { return x.r.out_rate; }},
+        {"timeout_rate", "REAL    NOT NULL CHECK (timeout_rate BETWEEN 0 AND 1)", [](const IterationRow& x) -> Value { return x.r.timeout_rate; }},
+        {"mean_return", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.mean_return; }},
+        {"policy_loss", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.policy_loss; }},
+        {"value_loss", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.value_loss; }},
+        {"entropy", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.entropy; }},
+        {"approx_kl", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.approx_kl; }},
+        {"clip_fraction", "REAL    NOT NULL CHECK (clip_fraction BETWEEN 0 AND 1)", [](const IterationRow& x) -> Value { return x.r.clip_fraction; }},
+        {"explained_variance", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.explained_variance; }},
+        {"lcf_mean", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.lcf_mean; }},
+        {"lcf_std", "REAL    NOT NULL CHECK (lcf_std >= 0)", [](const IterationRow& x) -> Value { return x.r.lcf_std; }},
+        {"mean_active_agents", "REAL    NOT NULL CHECK (mean_active_agents >= 0)", [](const IterationRow& x) -> Value { return x.r.mean_active_agents; }},
+        {"mean_wrecks", "REAL    NOT NULL CHECK (mean_wrecks >= 0)", [](const IterationRow& x) -> Value { return x.r.mean_wrecks; }},
+        {"agent_steps_per_s", "REAL    NOT NULL CHECK (agent_steps_per_s >= 0)", [](const IterationRow& x) -> Value { return x.r.agent_steps_per_s; }},
+        {"sim_s", "REAL    NOT NULL CHECK (sim_s >= 0)", [](const IterationRow& x) -> Value { return x.r.sim_s; }},
+        {"inference_s", "REAL    NOT NULL CHECK (inference_s >= 0)", [](const IterationRow& x) -> Value { return x.r.inference_s; }},
+        {"update_s", "REAL    NOT NULL CHECK (update_s >= 0)", [](const IterationRow& x) -> Value { return x.r.update_s; }},
+    },
+    {"PRIMARY KEY (run_id, iteration)"}};
+
+const Table<SweepRow> kSweeps{
+    "sweeps",
+    {
+        {"sweep_id", "INTEGER PRIMARY KEY", nullptr},
+        {"name", "TEXT    NOT NULL UNIQUE", [](const SweepRow& x) { return text(x.sweep.name); }},
+        {"grid_hash", "TEXT    NOT NULL", [](const SweepRow& x) { return text(x.sweep.grid_hash); }},
+        {"grid_ini", "TEXT    NOT NULL", [](const SweepRow& x) { return text(x.sweep.grid_ini); }},
+        {"created_at", "TEXT    NOT NULL", [](const SweepRow& x) { return text(x.created_at); }},
+    },
+    {}};
+
+const Table<SweepTaskRow> kSweepRuns{
+    "sweep_runs",
+    {
+        {"sweep_id", "INTEGER NOT NULL REFERENCES sweeps (sweep_id) ON DELETE CASCADE",
+         [](const SweepTaskRow& x) { return integer(x.sweep_id); }},
+        {"task", "INTEGER NOT NULL CHECK (task >= 0)", [](const SweepTaskRow& x) { return integer(x.t.task); }},
+        {"run_name", "TEXT    NOT NULL", [](const SweepTaskRow& x) { return text(x.t.run_name); }},
+        {"scenario", "TEXT    NOT NULL", [](const SweepTaskRow& x) { return text(x.t.scenario); }},
+        {"algorithm", "TEXT    NOT NULL", [](const SweepTaskRow& x) { return text(x.t.algorithm); }},
+        {"attack", "TEXT    NOT NULL", [](const SweepTaskRow& x) { return text(x.t.attack); }},
+        {"seed", "INTEGER NOT NULL", [](const SweepTaskRow& x) { return integer(static_cast<std::int64_t>(x.t.seed)); }},
+        {"attempts", "INTEGER NOT NULL DEFAULT 0 CHECK (attempts >= 0)", nullptr},
+        {"failures", "INTEGER NOT NULL DEFAULT 0 CHECK (failures >= 0)", nullptr},
+    },
+    {"PRIMARY KEY (sweep_id, task)", "UNIQUE (sweep_id, run_name)"}};
+
+// The whole schema, version RunStore::kSchemaVersion: the tables above, then indexes and views.
+// Executed once, inside a transaction, on a database that has no tables yet. Keep
+// docs/results-schema.md in step with every change here (tests/store checks that every column
+// is documented).
+std::string schema_sql() {
+  return kRuns.create_sql() + kAgentEpisodes.create_sql() + kAttackSteps.create_sql() + kIterations.create_sql() +
+         kSweeps.create_sql() + kSweepRuns.create_sql() + kSchemaTail;
+}
+
+
+
 std::string now_utc_iso8601() {
   const auto now = std::chrono::system_clock::now();
   const auto ms =
@@ -193,11 +309,16 @@ std::string_view status_text(RunStatus status) {
 }
 
 // Non-finite doubles are never written: NaN would silently poison every AVG in the views.
-void require_finite(double value, const char* table, const char* field, const std::string& where) {
-  if (!std::isfinite(value)) {
-    throw SimulationError("store: refusing to record " + std::string(table) + "." + field + " = " +
-                          std::to_string(value) + " (" + where +
-                          "): non-finite values are never written");
+template <class Row>
+void require_finite(const Table<Row>& table, const Row& row, const std::string& where) {
+  for (const Column<Row>& c : table.columns) {
+    if (!c.get) continue;
+    const Value v = c.get(row);
+    const double* d = std::get_if<double>(&v);
+    if (d && !std::isfinite(*d)) {
+      throw SimulationError("store: refusing to record " + std::string(table.name) + "." + c.name + " = " +
+                            std::to_string(*d) + " (" + where + "): non-finite values are never written");
+    }
   }
 }
 
@@ -233,6 +354,18 @@ class Statement {
   }
   Statement& bind(int i, const std::string& v) { return bind(i, std::string_view(v)); }
   Statement& bind(int i, const char* v) { return bind(i, std::string_view(v)); }
+  Statement& bind(int i, const Value& v) {
+    return std::visit([&](const auto& x) -> Statement& { return bind(i, x); }, v);
+  }
+  // Binds one row's values in its table's column order (parameters 1..n).
+  template <class Row>
+  Statement& bind_row(const Table<Row>& table, const Row& row) {
+    int i = 0;
+    for (const Column<Row>& c : table.columns) {
+      if (c.get) bind(++i, c.get(row));
+    }
+    return *this;
+  }
 
   // Steps a statement that returns no rows, then resets it for reuse. Returns the result code;
   // the caller reads sqlite3_errmsg before anything else touches the connection.
@@ -332,26 +465,11 @@ struct RunStore::Impl {
     begin = Statement(db, "BEGIN IMMEDIATE");
     commit = Statement(db, "COMMIT");
     rollback = Statement(db, "ROLLBACK");
-    insert_run = Statement(db,
-        "INSERT INTO runs (command, scenario, seed, config_ini, git_commit, sumo_version,"
-        " torch_version, started_at, attack, algorithm, status, message) VALUES (?,?,?,?,?,?,?,?,?,?,'running','')");
+    insert_run = Statement(db, kRuns.insert_sql().c_str());
     end_run = Statement(db, "UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE run_id = ?");
-    insert_episode = Statement(db,
-        "INSERT INTO agent_episodes (run_id, iteration, env_episode, agent_id, spawn_index,"
-        " is_target, outcome, episode_return, length_steps, distance_m, route_progress_m,"
-        " attacked_steps, steps_near_attacker, spawn_lane, exit_edge, spawn_step, spawn_s_m,"
-        " end_x_m, end_y_m, end_place, crash_with)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    insert_attack = Statement(db,
-        "INSERT INTO attack_steps (run_id, env_episode, step, target_agent, neighbour_count,"
-        " mean_nb_steering, mean_nb_acceleration, clean_steering, clean_acceleration,"
-        " applied_steering, applied_acceleration) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
-    insert_iteration = Statement(db,
-        "INSERT INTO iterations (run_id, iteration, env_steps, agent_steps, agent_episodes,"
-        " success_rate, crash_rate, out_rate, timeout_rate, mean_return, policy_loss, value_loss,"
-        " entropy, approx_kl, clip_fraction, explained_variance, lcf_mean, lcf_std,"
-        " mean_active_agents, mean_wrecks, agent_steps_per_s, sim_s, inference_s, update_s)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    insert_episode = Statement(db, kAgentEpisodes.insert_sql().c_str());
+    insert_attack = Statement(db, kAttackSteps.insert_sql().c_str());
+    insert_iteration = Statement(db, kIterations.insert_sql().c_str());
   }
 
   // Creates the schema in an empty database, or checks the version of an existing one. Inside
@@ -390,7 +508,7 @@ struct RunStore::Impl {
                   "; write to a new results file (or move this one aside), or read it with the "
                   "Starling build that wrote it");
     }
-    const std::string create = std::string(kSchemaSql) + "PRAGMA user_version = " +
+    const std::string create = schema_sql() + "PRAGMA user_version = " +
                                std::to_string(RunStore::kSchemaVersion) + ";";
     if (exec(create.c_str()) != SQLITE_OK || exec("COMMIT") != SQLITE_OK) {
       const std::string msg = sqlite3_errmsg(db);
@@ -454,40 +572,19 @@ struct RunStore::Impl {
   // Writes every buffered row; throws (with the transaction rolled back) on the first error.
   void write_all() {
     for (const AgentEpisodeRecord& r : episodes) {
-      insert_episode.bind(1, run_id).bind(2, r.iteration).bind(3, r.env_episode)
-          .bind(4, r.agent_id).bind(5, r.spawn_index).bind(6, r.is_target)
-          .bind(7, to_string(r.outcome)).bind(8, r.episode_return).bind(9, r.length_steps)
-          .bind(10, r.distance_m).bind(11, r.route_progress_m).bind(12, r.attacked_steps)
-          .bind(13, r.steps_near_attacker).bind(14, r.spawn_lane).bind(15, r.exit_edge)
-          .bind(16, r.spawn_step).bind(17, r.spawn_s_m).bind(18, r.end_x_m).bind(19, r.end_y_m)
-          .bind(20, r.end_place).bind(21, r.crash_with);
-      if (insert_episode.run() != SQLITE_DONE) {
+      if (insert_episode.bind_row(kAgentEpisodes, EpisodeRow{run_id, r}).run() != SQLITE_DONE) {
         fail("cannot insert agent_episodes row (env_episode " + std::to_string(r.env_episode) +
              ", agent_id " + std::to_string(r.agent_id) + ")");
       }
     }
     for (const AttackStepRecord& r : attacks) {
-      insert_attack.bind(1, run_id).bind(2, r.env_episode).bind(3, r.step).bind(4, r.target_agent)
-          .bind(5, r.neighbour_count).bind(6, r.mean_neighbour_action.steering)
-          .bind(7, r.mean_neighbour_action.acceleration).bind(8, r.clean_action.steering)
-          .bind(9, r.clean_action.acceleration).bind(10, r.applied_action.steering)
-          .bind(11, r.applied_action.acceleration);
-      if (insert_attack.run() != SQLITE_DONE) {
+      if (insert_attack.bind_row(kAttackSteps, AttackRow{run_id, r}).run() != SQLITE_DONE) {
         fail("cannot insert attack_steps row (env_episode " + std::to_string(r.env_episode) +
              ", step " + std::to_string(r.step) + ")");
       }
     }
     for (const IterationRecord& r : iterations) {
-      insert_iteration.bind(1, run_id).bind(2, r.iteration).bind(3, r.env_steps)
-          .bind(4, r.agent_steps).bind(5, r.agent_episodes).bind(6, r.success_rate)
-          .bind(7, r.crash_rate).bind(8, r.out_rate).bind(9, r.timeout_rate)
-          .bind(10, r.mean_return).bind(11, r.policy_loss).bind(12, r.value_loss)
-          .bind(13, r.entropy).bind(14, r.approx_kl).bind(15, r.clip_fraction)
-          .bind(16, r.explained_variance).bind(17, r.lcf_mean).bind(18, r.lcf_std)
-          .bind(19, r.mean_active_agents).bind(20, r.mean_wrecks)
-          .bind(21, r.agent_steps_per_s).bind(22, r.sim_s).bind(23, r.inference_s)
-          .bind(24, r.update_s);
-      if (insert_iteration.run() != SQLITE_DONE) {
+      if (insert_iteration.bind_row(kIterations, IterationRow{run_id, r}).run() != SQLITE_DONE) {
         fail("cannot insert iterations row (iteration " + std::to_string(r.iteration) + ")");
       }
     }
@@ -538,11 +635,7 @@ std::int64_t RunStore::begin_run(const RunInfo& info) {
   const std::string started = now_utc_iso8601();
   std::int64_t id = -1;
   s.transaction([&] {
-    s.insert_run.bind(1, info.command).bind(2, info.scenario)
-        .bind(3, static_cast<std::int64_t>(info.seed)).bind(4, info.config_ini)
-        .bind(5, info.git_commit).bind(6, info.sumo_version).bind(7, info.torch_version)
-        .bind(8, started).bind(9, info.attack).bind(10, info.algorithm);
-    if (s.insert_run.run() != SQLITE_DONE) s.fail("cannot insert the run row");
+    if (s.insert_run.bind_row(kRuns, RunRow{info, started}).run() != SQLITE_DONE) s.fail("cannot insert the run row");
     id = sqlite3_last_insert_rowid(s.db);
   });
   s.run_id = id;
@@ -552,58 +645,24 @@ std::int64_t RunStore::begin_run(const RunInfo& info) {
 
 void RunStore::add(const AgentEpisodeRecord& row) {
   impl_->require_open_run("agent_episodes");
-  const std::string where = "run " + std::to_string(impl_->run_id) + ", env_episode " +
-                            std::to_string(row.env_episode) + ", agent_id " +
-                            std::to_string(row.agent_id);
-  require_finite(row.episode_return, "agent_episodes", "episode_return", where);
-  require_finite(row.distance_m, "agent_episodes", "distance_m", where);
-  require_finite(row.route_progress_m, "agent_episodes", "route_progress_m", where);
-  require_finite(row.spawn_s_m, "agent_episodes", "spawn_s_m", where);
-  require_finite(row.end_x_m, "agent_episodes", "end_x_m", where);
-  require_finite(row.end_y_m, "agent_episodes", "end_y_m", where);
+  require_finite(kAgentEpisodes, EpisodeRow{impl_->run_id, row},
+                 "run " + std::to_string(impl_->run_id) + ", env_episode " + std::to_string(row.env_episode) +
+                     ", agent_id " + std::to_string(row.agent_id));
   impl_->episodes.push_back(row);
 }
 
 void RunStore::add(const AttackStepRecord& row) {
   impl_->require_open_run("attack_steps");
-  const std::string where = "run " + std::to_string(impl_->run_id) + ", env_episode " +
-                            std::to_string(row.env_episode) + ", step " + std::to_string(row.step);
-  require_finite(row.mean_neighbour_action.steering, "attack_steps", "mean_nb_steering", where);
-  require_finite(row.mean_neighbour_action.acceleration, "attack_steps", "mean_nb_acceleration",
-                 where);
-  require_finite(row.clean_action.steering, "attack_steps", "clean_steering", where);
-  require_finite(row.clean_action.acceleration, "attack_steps", "clean_acceleration", where);
-  require_finite(row.applied_action.steering, "attack_steps", "applied_steering", where);
-  require_finite(row.applied_action.acceleration, "attack_steps", "applied_acceleration", where);
+  require_finite(kAttackSteps, AttackRow{impl_->run_id, row},
+                 "run " + std::to_string(impl_->run_id) + ", env_episode " + std::to_string(row.env_episode) +
+                     ", step " + std::to_string(row.step));
   impl_->attacks.push_back(row);
 }
 
 void RunStore::add(const IterationRecord& row) {
   impl_->require_open_run("iterations");
-  const std::string where =
-      "run " + std::to_string(impl_->run_id) + ", iteration " + std::to_string(row.iteration);
-  const std::pair<const char*, double> fields[] = {
-      {"success_rate", row.success_rate},
-      {"crash_rate", row.crash_rate},
-      {"out_rate", row.out_rate},
-      {"timeout_rate", row.timeout_rate},
-      {"mean_return", row.mean_return},
-      {"policy_loss", row.policy_loss},
-      {"value_loss", row.value_loss},
-      {"entropy", row.entropy},
-      {"approx_kl", row.approx_kl},
-      {"clip_fraction", row.clip_fraction},
-      {"mean_active_agents", row.mean_active_agents},
-      {"mean_wrecks", row.mean_wrecks},
-      {"explained_variance", row.explained_variance},
-      {"lcf_mean", row.lcf_mean},
-      {"lcf_std", row.lcf_std},
-      {"agent_steps_per_s", row.agent_steps_per_s},
-      {"sim_s", row.sim_s},
-      {"inference_s", row.inference_s},
-      {"update_s", row.update_s},
-  };
-  for (const auto& [name, value] : fields) require_finite(value, "iterations", name, where);
+  require_finite(kIterations, IterationRow{impl_->run_id, row},
+                 "run " + std::to_string(impl_->run_id) + ", iteration " + std::to_string(row.iteration));
   impl_->iterations.push_back(row);
 }
 
@@ -702,6 +761,131 @@ std::optional<StoredRun> RunStore::find_run(std::int64_t run_id) {
   sqlite3_finalize(st);
   if (rc != SQLITE_ROW && rc != SQLITE_DONE) s.fail("cannot look up run " + std::to_string(run_id));
   return out;
+}
+
+namespace {
+// Reads the rows of a SELECT: calls on_row(stmt) for each; SimulationError on failure.
+template <class Bind, class OnRow>
+void select_rows(sqlite3* db, const std::string& path, const char* sql, Bind&& bind, OnRow&& on_row) {
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) != SQLITE_OK) {
+    throw SimulationError(std::string("store: cannot query '") + path + "': " + sqlite3_errmsg(db));
+  }
+  bind(st);
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) on_row(st);
+  const std::string msg = sqlite3_errmsg(db);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) throw SimulationError("store: cannot query '" + path + "': " + msg);
+}
+
+std::string column_text(sqlite3_stmt* st, int c) {
+  const unsigned char* t = sqlite3_column_text(st, c);
+  return t ? std::string(reinterpret_cast<const char*>(t)) : std::string();
+}
+}  // namespace
+
+void RunStore::register_sweep(const SweepDef& sweep) {
+  Impl& s = *impl_;
+  s.flush();
+  std::string refusal;  // thrown once the transaction has ended (it writes nothing then)
+  s.transaction([&] {
+    refusal.clear();
+    std::int64_t sweeps = 0, foreign = 0;
+    std::string name, hash;
+    select_rows(s.db, s.path, "SELECT COUNT(*), MIN(name), MIN(grid_hash) FROM sweeps", [](sqlite3_stmt*) {},
+                [&](sqlite3_stmt* st) {
+                  sweeps = sqlite3_column_int64(st, 0);
+                  name = column_text(st, 1);
+                  hash = column_text(st, 2);
+                });
+    if (sweeps > 0) {
+      if (name != sweep.name) {
+        refusal = "results database '" + s.path + "' holds sweep '" + name + "', not '" + sweep.name +
+                  "'; a database holds one sweep: pass another --db (or the grid's own out folder)";
+      } else if (hash != sweep.grid_hash) {
+        refusal = "results database '" + s.path + "' holds sweep '" + name + "' of another grid (hash " + hash +
+                  ", this grid's is " + sweep.grid_hash +
+                  "); the grid changed since the sweep began: restore it, or give the changed grid another name or --db";
+      }
+      return;
+    }
+    select_rows(s.db, s.path, "SELECT COUNT(*) FROM runs", [](sqlite3_stmt*) {},
+                [&](sqlite3_stmt* st) { foreign = sqlite3_column_int64(st, 0); });
+    if (foreign > 0) {
+      refusal = "results database '" + s.path + "' holds " + std::to_string(foreign) +
+                " runs that no sweep made; a sweep writes to a database of its own: pass another --db";
+      return;
+    }
+    Statement insert_sweep(s.db, kSweeps.insert_sql().c_str());
+    if (insert_sweep.bind_row(kSweeps, SweepRow{sweep, now_utc_iso8601()}).run() != SQLITE_DONE) {
+      s.fail("cannot record sweep '" + sweep.name + "'");
+    }
+    const std::int64_t id = sqlite3_last_insert_rowid(s.db);
+    Statement insert_task(s.db, kSweepRuns.insert_sql().c_str());
+    for (const SweepTask& t : sweep.tasks) {
+      if (insert_task.bind_row(kSweepRuns, SweepTaskRow{id, t}).run() != SQLITE_DONE) {
+        s.fail("cannot record task " + std::to_string(t.task) + " of sweep '" + sweep.name + "'");
+      }
+    }
+  });
+  if (!refusal.empty()) throw InputError(refusal);
+}
+
+std::vector<SweepTaskState> RunStore::sweep_state(const std::string& name) {
+  Impl& s = *impl_;
+  std::vector<SweepTaskState> out;
+  // The latest run of each command per name: the highest run_id (a task's retry without a
+  // checkpoint starts a new run of the same name).
+  static constexpr const char* kSql = R"sql(
+SELECT t.task, t.run_name, t.scenario, t.algorithm, t.attack, t.seed, t.attempts, t.failures,
+       tr.run_id, tr.status, tr.message, tr.config_ini,
+       (SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = tr.run_id),
+       (SELECT i.success_rate FROM iterations i WHERE i.run_id = tr.run_id ORDER BY i.iteration DESC LIMIT 1),
+       ev.run_id, ev.status
+FROM sweep_runs t JOIN sweeps w ON w.sweep_id = t.sweep_id
+LEFT JOIN runs tr ON tr.run_id = (SELECT MAX(run_id) FROM runs WHERE run_name = t.run_name AND command = 'train')
+LEFT JOIN runs ev ON ev.run_id = (SELECT MAX(run_id) FROM runs WHERE run_name = t.run_name AND command = 'eval')
+WHERE w.name = ?
+ORDER BY t.task)sql";
+  select_rows(
+      s.db, s.path, kSql, [&](sqlite3_stmt* st) { sqlite3_bind_text(st, 1, name.c_str(), -1, SQLITE_TRANSIENT); },
+      [&](sqlite3_stmt* st) {
+        SweepTaskState x;
+        x.task.task = sqlite3_column_int(st, 0);
+        x.task.run_name = column_text(st, 1);
+        x.task.scenario = column_text(st, 2);
+        x.task.algorithm = column_text(st, 3);
+        x.task.attack = column_text(st, 4);
+        x.task.seed = static_cast<std::uint64_t>(sqlite3_column_int64(st, 5));
+        x.attempts = sqlite3_column_int(st, 6);
+        x.failures = sqlite3_column_int(st, 7);
+        if (sqlite3_column_type(st, 8) != SQLITE_NULL) {
+          x.train_run = sqlite3_column_int64(st, 8);
+          x.train_status = column_text(st, 9);
+          x.train_message = column_text(st, 10);
+          x.train_config = column_text(st, 11);
+          if (sqlite3_column_type(st, 12) != SQLITE_NULL) x.last_iteration = sqlite3_column_int(st, 12);
+          x.last_success = sqlite3_column_double(st, 13);
+        }
+        if (sqlite3_column_type(st, 14) != SQLITE_NULL) {
+          x.eval_run = sqlite3_column_int64(st, 14);
+          x.eval_status = column_text(st, 15);
+        }
+        out.push_back(std::move(x));
+      });
+  return out;
+}
+
+void RunStore::count_attempt(const std::string& name, int task, bool failed) {
+  Impl& s = *impl_;
+  s.transaction([&] {
+    Statement update(s.db,
+                     "UPDATE sweep_runs SET attempts = attempts + ?, failures = failures + ? "
+                     "WHERE task = ? AND sweep_id = (SELECT sweep_id FROM sweeps WHERE name = ?)");
+    update.bind(1, failed ? 0 : 1).bind(2, failed ? 1 : 0).bind(3, task).bind(4, name);
+    if (update.run() != SQLITE_DONE) s.fail("cannot count an attempt of task " + std::to_string(task));
+  });
 }
 
 void RunStore::set_busy_retry_ms(int ms) { impl_->busy_retry_ms = ms; }

@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace starling {
 
@@ -32,6 +33,34 @@ struct RunInfo {
   std::string torch_version;   // empty when built without LibTorch
   std::string attack = "none"; // target action of the attacker: none, benign, random, anti-correlated, human-like
   std::string algorithm;       // victim algorithm of train/eval runs; empty for simulate
+  std::string run_name;        // the sweep's name for the run (--run-name); empty outside sweeps
+};
+
+// One run of a sweep's expanded grid (`starling sweep`): task index (SLURM_ARRAY_TASK_ID),
+// stable name, and its axis values (scenario as the grid names the folder).
+struct SweepTask {
+  int task = 0;
+  std::string run_name, scenario, algorithm, attack;
+  std::uint64_t seed = 0;
+};
+
+// A sweep as recorded: its name, the hash of its normalised grid and that grid's text.
+struct SweepDef {
+  std::string name, grid_hash, grid_ini;
+  std::vector<SweepTask> tasks;
+};
+
+// What the store holds about one task of a sweep (RunStore::sweep_state): how often the sweep
+// started it and saw it fail, and the latest train and eval runs of its name (-1 = none).
+struct SweepTaskState {
+  SweepTask task;
+  int attempts = 0, failures = 0;
+  std::int64_t train_run = -1;
+  std::string train_status, train_message, train_config;
+  int last_iteration = -1;       // of the train run's recorded iterations; -1 = none
+  double last_success = 0.0;     // that iteration's success rate
+  std::int64_t eval_run = -1;
+  std::string eval_status;
 };
 
 // Interrupted: stopped by SIGTERM, SIGINT or SIGHUP after flushing what it had computed.
@@ -46,7 +75,7 @@ struct StoredRun {
 class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
   // How long a write transaction that finds the database busy is retried (rolled back, then
   // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.
   static constexpr int kBusyRetryMs = 60'000;
@@ -89,6 +118,16 @@ class RunStore {
   // appended to the message; that error is rethrown for Completed and swallowed for Failed and
   // Interrupted (the caller is already handling a failure or a signal).
   void end_run(RunStatus status, const std::string& message = "");
+
+  // Sweeps. A database holds at most one sweep, and then only its runs: register_sweep records
+  // the sweep and its tasks in an empty database, does nothing when it holds this very sweep
+  // (same name and grid hash), and throws InputError (changing nothing) when it holds another
+  // sweep, the same sweep of another grid, or runs no sweep made.
+  void register_sweep(const SweepDef& sweep);
+  // Every task of sweep `name` in task order, with its latest runs. Reads only.
+  std::vector<SweepTaskState> sweep_state(const std::string& name);
+  // Counts a start (failed = false) or a failure (failed = true) of task `task` of sweep `name`.
+  void count_attempt(const std::string& name, int task, bool failed);
 
   std::int64_t run_id() const;        // of the run begun last; -1 before begin_run
   std::size_t pending_rows() const;   // rows buffered and not yet flushed

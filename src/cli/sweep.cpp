@@ -1,0 +1,451 @@
+// cli: `starling sweep GRID.ini`: the expanded grid run as a local pool of `starling train` (and
+// `starling eval`) processes writing to one run store, resumable; `--status` lists every run's
+// state; `--task I` runs one run (a Slurm array task); `--emit-slurm DIR` writes the job-array
+// script. Grid files and the decisions are src/sweep; the semantics are docs/sweeps.md.
+#include "cli/attack_options.hpp"
+#include "cli/commands.hpp"
+#include "cli/world.hpp"
+#include "core/errors.hpp"
+#include "core/interrupt.hpp"
+#include "store/run_store.hpp"
+#include "sweep/grid.hpp"
+#include "sweep/pool.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace starling::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using sweep::Action;
+using sweep::Grid;
+using sweep::GridRun;
+
+std::string clock_text() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%H:%M:%S", &local);
+  return buf;
+}
+
+std::string duration_text(double secs) {
+  const long s = static_cast<long>(secs + 0.5);
+  char buf[32];
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  } else if (s >= 60) {
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lds", s);
+  }
+  return buf;
+}
+
+std::string checkpoint_of(const GridRun& r) { return (fs::path(r.checkpoint_dir) / ("latest-" + r.algorithm + ".ckpt")).string(); }
+
+sweep::RunFacts facts_of(const GridRun& r, const SweepTaskState& s) {
+  sweep::RunFacts f;
+  f.train_status = s.train_run >= 0 ? s.train_status : "";
+  f.eval_status = s.eval_run >= 0 ? s.eval_status : "";
+  f.checkpoint_exists = fs::exists(checkpoint_of(r));
+  f.lock_held = sweep::lock_held(checkpoint_of(r) + ".lock");
+  f.failures = s.failures;
+  return f;
+}
+
+// The integer value of `key = ` in a stored config_ini; -1 when absent.
+long long config_int(const std::string& ini, const std::string& key) {
+  const std::string text = "\n" + ini, k = "\n" + key + " = ";
+  const auto p = text.find(k);
+  if (p == std::string::npos) return -1;
+  try {
+    return std::stoll(text.substr(p + k.size()));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+// The eval arguments of a run: its axis values and the grid's settings eval takes too (the
+// environment and attacker flags), its final checkpoint, the grid's eval-episodes.
+std::vector<std::string> eval_args(const Grid& g, const GridRun& r) {
+  po::options_description shared;
+  EnvDef env;
+  std::string scenario;
+  std::vector<std::string> sumo;
+  AttackFlags attack;
+  add_environment_options(shared, env, scenario, sumo);
+  add_attack_options(shared, attack);
+  std::vector<std::string> args = {"--checkpoint", checkpoint_of(r), "--algo", r.algorithm, "--scenario", r.scenario,
+                                   "--attack", r.attack, "--seed", std::to_string(r.seed), "--episodes",
+                                   std::to_string(g.eval_episodes), "--db", g.db, "--run-name", r.name};
+  for (const auto& [k, v] : r.settings) {
+    if (shared.find_nothrow(k, false)) args.push_back("--" + k + "=" + v);
+  }
+  return args;
+}
+
+// Every run's train settings as `starling train` parses them, before anything is started: one
+// message naming the run, after train's own (which names the setting).
+void check_runs(const Grid& g, const std::vector<GridRun>& runs) {
+  std::set<std::vector<std::string>> seen;  // runs differing only in their seed parse alike
+  for (const GridRun& r : runs) {
+    std::vector<std::string> args = sweep::train_args(g, r);
+    std::vector<std::string> key = args;
+    key.erase(std::remove(key.begin(), key.end(), std::to_string(r.seed)), key.end());
+    key.erase(std::remove(key.begin(), key.end(), r.name), key.end());
+    key.erase(std::remove(key.begin(), key.end(), r.checkpoint_dir), key.end());
+    if (!seen.insert(key).second) continue;
+    args.push_back("--dry-run");
+    if (train_command(args) != 0) {
+      throw InputError("grid file '" + g.file + "': run " + r.name + " (task " + std::to_string(r.task) +
+                       ") is refused by `starling train` (the message above); fix the grid's [axes] or [train] section");
+    }
+  }
+}
+
+// The sweep's own lock (one local sweep per out folder): an exclusive flock held for the life
+// of the process.
+int take_sweep_lock(const Grid& g) {
+  const std::string path = (fs::path(g.out) / "sweep.lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError("cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw InputError("another `starling sweep` runs this grid now (lock " + path +
+                     "); wait for it, or watch it with `starling sweep " + g.file + " --status`");
+  }
+  return fd;
+}
+
+void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::vector<SweepTaskState>& states) {
+  std::map<std::string, int> counts;
+  std::cout << "sweep " << g.name << " (grid " << g.file << ", hash " << sweep::grid_hash(g) << "): " << runs.size()
+            << " runs, records in " << g.db << "\n";
+  std::cout << std::left << std::setw(5) << "task" << std::setw(44) << "run" << std::setw(13) << "state" << std::setw(7)
+            << "run_id" << std::setw(12) << "iterations" << std::setw(9) << "success" << std::setw(9) << "attempts"
+            << "failures\n";
+  for (const GridRun& r : runs) {
+    const SweepTaskState& s = states.at(static_cast<std::size_t>(r.task));
+    const std::string state = sweep::state_label(g, facts_of(r, s));
+    ++counts[state];
+    std::string its = "-", success = "-";
+    if (s.train_run >= 0) {
+      const long long steps = config_int(s.train_config, "env-steps"), per = config_int(s.train_config, "steps-per-iteration");
+      const long long total = steps > 0 && per > 0 ? (steps + per - 1) / per : -1;
+      its = std::to_string(std::max(s.last_iteration, 0)) + "/" + (total > 0 ? std::to_string(total) : "?");
+      if (s.last_iteration >= 1) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%.3f", s.last_success);
+        success = buf;
+      }
+    }
+    std::cout << std::setw(5) << r.task << std::setw(44) << r.name << std::setw(13) << state << std::setw(7)
+              << (s.train_run >= 0 ? std::to_string(s.train_run) : "-") << std::setw(12) << its << std::setw(9) << success
+              << std::setw(9) << s.attempts << s.failures << "\n";
+  }
+  std::cout << "states:";
+  for (const auto& [state, n] : counts) std::cout << " " << state << " " << n;
+  std::cout << "\n";
+}
+
+void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::string& dir, int parallel,
+                const std::vector<std::string>& slurm_options) {
+  fs::create_directories(fs::path(dir) / "logs");
+  const fs::path abs_dir = fs::absolute(dir);
+  const std::string script = (abs_dir / "sweep.sbatch").string();
+  const std::string tmp = script + ".tmp";
+  {
+    std::ofstream out(tmp);
+    const char* sumo_home = std::getenv("SUMO_HOME");
+    out << "#!/bin/bash\n"
+        << "# Written by `starling sweep " << g.file << " --emit-slurm " << dir << "`: one array task per run of sweep "
+        << g.name << " (" << runs.size() << " runs, grid hash " << sweep::grid_hash(g) << ").\n"
+        << "# Submit with `sbatch " << script << "`. Re-submitting is safe: completed runs are skipped, interrupted\n"
+        << "# or killed ones resume from their checkpoints, failed ones are retried ([sweep] retries). tasks.tsv\n"
+        << "# maps task ids to run names.\n"
+        << "#SBATCH --job-name=starling-" << g.name << "\n"
+        << "#SBATCH --array=0-" << runs.size() - 1 << "%" << parallel << "\n"
+        << "#SBATCH --output=" << (abs_dir / "logs" / "%A_%a.out").string() << "\n"
+        << "#SBATCH --chdir=" << fs::current_path().string() << "\n"
+        << "#SBATCH --ntasks=1\n"
+        << "#SBATCH --cpus-per-task=1\n";
+    for (const std::string& o : slurm_options) out << "#SBATCH " << o << "\n";
+    out << "export SUMO_HOME=${SUMO_HOME:-" << (sumo_home ? sumo_home : "/usr/share/sumo") << "}\n"
+        << "exec " << sweep::self_executable() << " sweep " << fs::absolute(g.file).string()
+        << " --task \"$SLURM_ARRAY_TASK_ID\"\n";
+    if (!out) throw InputError("cannot write " + tmp);
+  }
+  fs::permissions(tmp, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
+  fs::rename(tmp, script);
+  std::ofstream tasks(abs_dir / "tasks.tsv");
+  tasks << "task\trun_name\tscenario\talgo\tattack\tseed\n";
+  for (const GridRun& r : runs) {
+    tasks << r.task << "\t" << r.name << "\t" << r.scenario << "\t" << r.algorithm << "\t" << r.attack << "\t" << r.seed << "\n";
+  }
+  std::cout << "wrote " << script << " (" << runs.size() << " array tasks, at most " << parallel
+            << " at once) and tasks.tsv; submit with: sbatch " << script << "\n";
+}
+
+// The seconds a running train still needs, from the last progress line in its log ("... N s left").
+double seconds_left(const std::string& log) {
+  std::ifstream in(log, std::ios::binary);
+  if (!in) return -1;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 600);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  const auto p = tail.rfind(" s left");
+  if (p == std::string::npos) return -1;
+  const auto start = tail.find_last_of(' ', p - 1);
+  try {
+    return std::stod(tail.substr(start + 1, p - start - 1));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+struct Running {
+  int task;
+  Action action;
+  std::chrono::steady_clock::time_point started;
+};
+
+// Runs the tasks in `wanted` (all, or the one of --task) until each is done, gave up or is busy
+// elsewhere. Returns the exit status.
+int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<int>& wanted, int jobs, RunStore& store,
+             bool forward_signals) {
+  const std::string self = sweep::self_executable();
+  std::map<pid_t, Running> running;
+  std::vector<double> durations;  // of the train runs finished by this process
+  auto last_report = std::chrono::steady_clock::now();
+  const auto t0 = last_report;
+  int finished = 0, failed_now = 0;
+  std::set<int> gave_up, busy;
+  for (;;) {
+    if (const int sig = interrupt_signal()) {
+      std::cerr << "[" << clock_text() << "] " << signal_name(sig) << ": stopping " << running.size()
+                << " runs (they end 'interrupted' and resume when the sweep runs again)\n";
+      for (const auto& [pid, r] : running) {
+        if (forward_signals) ::kill(pid, SIGTERM);
+      }
+      while (!running.empty()) {
+        const sweep::Exit e = sweep::wait_any(1000);
+        if (e.pid > 0) running.erase(e.pid);
+      }
+      return 128 + sig;
+    }
+    const std::vector<SweepTaskState> states = store.sweep_state(g.name);
+    gave_up.clear();
+    busy.clear();
+    int done = 0, pending = 0;
+    for (int task : wanted) {
+      const GridRun& r = runs.at(static_cast<std::size_t>(task));
+      const bool mine = std::any_of(running.begin(), running.end(), [&](const auto& p) { return p.second.task == task; });
+      if (mine) continue;
+      const Action a = sweep::next_action(g, facts_of(r, states.at(static_cast<std::size_t>(task))));
+      if (a == Action::Done) {
+        ++done;
+        continue;
+      }
+      if (a == Action::GaveUp) {
+        gave_up.insert(task);
+        continue;
+      }
+      if (a == Action::Busy) {
+        busy.insert(task);
+        continue;
+      }
+      if (static_cast<int>(running.size()) >= jobs) {
+        ++pending;
+        continue;
+      }
+      std::vector<std::string> args;
+      if (a == Action::Eval) {
+        args = eval_args(g, r);
+        args.insert(args.begin(), "eval");
+      } else {
+        args = sweep::train_args(g, r);
+        args.insert(args.begin(), "train");
+        if (a == Action::Resume) args.push_back("--resume");
+      }
+      fs::create_directories(fs::path(r.log).parent_path());
+      {
+        std::ofstream log(r.log, std::ios::app);
+        log << "== " << clock_text() << " sweep " << g.name << " task " << task << ": starling";
+        for (const std::string& a2 : args) log << " " << a2;
+        log << "\n";
+      }
+      const pid_t pid = sweep::start_process(self, args, r.log);
+      // A terminal's Ctrl-C then reaches the sweep only, which forwards SIGTERM once (a second
+      // signal would end a run at once, unflushed). Under Slurm the scheduler signals every
+      // process of the task itself, and the sweep forwards nothing.
+      if (forward_signals) ::setpgid(pid, pid);
+      store.count_attempt(g.name, task, false);
+      running[pid] = Running{task, a, std::chrono::steady_clock::now()};
+      const char* what = a == Action::Eval ? "eval" : a == Action::Resume ? "resume" : "train";
+      std::cerr << "[" << clock_text() << "] start  " << r.name << " (task " << task << ", " << what << "), log " << r.log << "\n";
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (running.empty()) {
+      std::cerr << "[" << clock_text() << "] sweep " << g.name << ": " << done << " done";
+      if (!gave_up.empty()) std::cerr << ", " << gave_up.size() << " gave up after " << g.retries + 1 << " failed attempts";
+      if (!busy.empty()) std::cerr << ", " << busy.size() << " running in another process";
+      std::cerr << " (" << duration_text(std::chrono::duration<double>(now - t0).count()) << "); `starling sweep " << g.file
+                << " --status` lists them\n";
+      for (int task : gave_up) {
+        std::cerr << "  gave up: " << runs[static_cast<std::size_t>(task)].name << " (log " << runs[static_cast<std::size_t>(task)].log
+                  << ")\n";
+      }
+      return gave_up.empty() && busy.empty() ? 0 : 1;
+    }
+    if (now - last_report > std::chrono::seconds(60)) {
+      // Time left: the running trains' own estimates, plus the pending runs at the mean duration
+      // of the runs this process finished (or of the running ones' estimates), over the jobs.
+      double left_running = 0, estimate = 0;
+      int estimates = 0;
+      for (const auto& [pid, r] : running) {
+        const double left = seconds_left(runs[static_cast<std::size_t>(r.task)].log);
+        const double elapsed = std::chrono::duration<double>(now - r.started).count();
+        if (left >= 0) {
+          left_running += left;
+          estimate += elapsed + left;
+          ++estimates;
+        }
+      }
+      double mean = 0;
+      for (double d : durations) mean += d;
+      mean = !durations.empty() ? mean / static_cast<double>(durations.size()) : estimates ? estimate / estimates : 0;
+      const double left = (left_running + mean * pending) / std::max(1, std::min<int>(jobs, static_cast<int>(running.size()) + pending));
+      std::cerr << "[" << clock_text() << "] sweep " << g.name << ": " << done << "/" << wanted.size() << " done, "
+                << running.size() << " running, " << pending << " pending, " << failed_now << " failed so far"
+                << (mean > 0 ? ", about " + duration_text(left) + " left" : std::string()) << "\n";
+      last_report = now;
+    }
+    const sweep::Exit e = sweep::wait_any(1000);
+    if (e.pid <= 0) continue;
+    const auto it = running.find(e.pid);
+    if (it == running.end()) continue;
+    const Running r = it->second;
+    running.erase(it);
+    const GridRun& run = runs[static_cast<std::size_t>(r.task)];
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
+    if (e.code == 0) {
+      ++finished;
+      if (r.action != Action::Eval) durations.push_back(secs);
+      std::cerr << "[" << clock_text() << "] done   " << run.name << " (" << duration_text(secs) << ")\n";
+    } else if (interrupt_signal() == 0) {
+      ++failed_now;
+      store.count_attempt(g.name, r.task, true);
+      std::cerr << "[" << clock_text() << "] FAILED " << run.name << " (exit " << e.code << " after " << duration_text(secs)
+                << "; log " << run.log << ")\n";
+    }
+  }
+}
+
+}  // namespace
+
+int sweep_command(const std::vector<std::string>& args) {
+  return guarded("sweep", [&]() -> int {
+    std::string grid_file, emit_dir;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int jobs = cores, task = -1, parallel = 32;
+    bool status = false;
+    std::vector<std::string> slurm_options;
+    po::options_description desc("Options");
+    desc.add_options()
+        ("help,h", "show this help")
+        ("grid", po::value(&grid_file)->required(), "the grid file (the first argument), e.g. configs/smoke.ini")
+        ("jobs,j", po::value(&jobs)->default_value(cores), "runs at once, each a process of its own (default: the machine's hardware threads)")
+        ("status", po::bool_switch(&status), "list every run's state (done, pending, running, killed, interrupted, failed, gave-up, eval-pending) and exit")
+        ("task", po::value(&task), "run only task I of the expanded grid (a Slurm array task: --task \"$SLURM_ARRAY_TASK_ID\")")
+        ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run) and DIR/tasks.tsv, and exit")
+        ("slurm-parallel", po::value(&parallel)->default_value(32), "with --emit-slurm: array tasks running at once (--array=0-N%K)")
+        ("slurm-option", po::value(&slurm_options)->composing(), "with --emit-slurm: an #SBATCH line, repeatable, e.g. --slurm-option=--partition=cpu --slurm-option=--time=24:00:00");
+    po::positional_options_description positional;
+    positional.add("grid", 1);
+    po::variables_map vm;
+    const std::string usage =
+        "usage: starling sweep GRID.ini [--jobs N] [--status] [--task I] [--emit-slurm DIR]\n\n"
+        "Runs every run of a grid (scenarios x algorithms x attacks x seeds; docs/sweeps.md) as `starling train`\n"
+        "processes, --jobs at a time, all writing to the grid's run store ([sweep] db, default\n"
+        "results/sweeps/<name>/sweep.sqlite), each with checkpoints in <out>/runs/<run> and a log in <out>/logs/<run>.log.\n"
+        "Resumable: run it again and completed runs are skipped, interrupted or killed ones continue from their\n"
+        "checkpoints, failed ones are retried ([sweep] retries, default 1) and then reported. SIGTERM, SIGINT or SIGHUP\n"
+        "stop every run 'interrupted' (exit 128 + signal). With [sweep] eval-episodes N, each final checkpoint is then\n"
+        "evaluated for N env episodes under the run's attack. Exit status: 0 when every run is done, 1 when some gave up\n"
+        "or run in another process, 2 for bad input (nothing started).";
+    if (!parse_with_config("sweep", usage, args, desc, &positional, vm)) return 0;
+    if (jobs < 1 || jobs > 4096) throw InputError("--jobs must be in 1..4096, got " + std::to_string(jobs));
+    if (parallel < 1) throw InputError("--slurm-parallel must be at least 1, got " + std::to_string(parallel));
+    const Grid g = sweep::read_grid(grid_file);
+    const std::vector<GridRun> runs = sweep::expand(g);
+    if (task >= 0 && task >= static_cast<int>(runs.size())) {
+      throw InputError("--task " + std::to_string(task) + " is beyond the grid's " + std::to_string(runs.size()) +
+                       " runs (tasks 0.." + std::to_string(runs.size() - 1) + ")");
+    }
+    if (vm.count("task") && task < 0) throw InputError("--task must be a task index >= 0, got " + std::to_string(task));
+    if (!emit_dir.empty() && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
+    check_runs(g, runs);
+    if (!emit_dir.empty()) {
+      emit_slurm(g, runs, emit_dir, std::min<int>(parallel, static_cast<int>(runs.size())), slurm_options);
+      return 0;
+    }
+    SweepDef def;
+    def.name = g.name;
+    def.grid_hash = sweep::grid_hash(g);
+    def.grid_ini = sweep::normalised(g);
+    for (const GridRun& r : runs) def.tasks.push_back({r.task, r.name, r.scenario, r.algorithm, r.attack, r.seed});
+    if (status) {
+      if (!fs::exists(g.db)) {
+        std::cout << "sweep " << g.name << ": not started (no " << g.db << "); " << runs.size() << " runs to do\n";
+        return 0;
+      }
+      RunStore store(g.db);
+      store.register_sweep(def);  // refuses a database of another grid; writes only into an empty one
+      print_status(g, runs, store.sweep_state(g.name));
+      return 0;
+    }
+    fs::create_directories(g.out);
+    if (!fs::path(g.db).parent_path().empty()) fs::create_directories(fs::path(g.db).parent_path());
+    RunStore store(g.db);
+    store.register_sweep(def);
+    install_interrupt_handlers();
+    std::vector<int> wanted;
+    int lock = -1;
+    if (task >= 0) {
+      wanted = {task};
+    } else {
+      lock = take_sweep_lock(g);
+      for (const GridRun& r : runs) wanted.push_back(r.task);
+      std::cerr << "sweep " << g.name << ": " << runs.size() << " runs, " << jobs << " at a time; records in " << g.db << "\n";
+    }
+    const bool forward = std::getenv("SLURM_JOB_ID") == nullptr;
+    const int rc = run_pool(g, runs, wanted, task >= 0 ? 1 : jobs, store, forward);
+    if (lock >= 0) ::close(lock);
+    return rc;
+  });
+}
+
+}  // namespace starling::cli

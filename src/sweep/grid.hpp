@@ -1,0 +1,75 @@
+// sweep: grid files and what a sweep decides. A grid file (configs/*.ini, docs/sweeps.md) names
+// the axes (scenarios, algorithms, attacks, seeds) and the settings every run shares; it expands
+// into runs with stable names and task indexes. Pure logic: no processes, no storage.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace starling::sweep {
+
+// One `key = value` of a [train] section, in file order (a key may repeat, e.g. sumo-option).
+using Setting = std::pair<std::string, std::string>;
+
+struct Grid {
+  std::string file;            // as given
+  std::string name;            // [sweep] name; default: the file's stem
+  std::string out;             // [sweep] out; default results/sweeps/<name>
+  std::string db;              // [sweep] db; default <out>/sweep.sqlite
+  int retries = 1;             // [sweep] retries: a failed run is started again this many times
+  int eval_episodes = 0;       // [sweep] eval-episodes: eval of each final checkpoint (0 = none)
+  std::vector<std::string> scenarios, algorithms, attacks;
+  std::vector<std::uint64_t> seeds;
+  std::vector<Setting> train;  // [train]
+  std::vector<std::pair<std::string, std::vector<Setting>>> train_by_algo;  // [train.<algo>]
+};
+
+// One run of the expanded grid.
+struct GridRun {
+  int task = 0;                // index in the expansion (SLURM_ARRAY_TASK_ID)
+  std::string name;            // <scenario folder name>-<algo>-<attack>-s<seed>
+  std::string scenario, algorithm, attack;
+  std::uint64_t seed = 0;
+  std::vector<Setting> settings;  // [train] with [train.<algo>] applied (its keys replace [train]'s)
+  std::string checkpoint_dir;     // <out>/runs/<name>
+  std::string log;                // <out>/logs/<name>.log
+};
+
+// Reads and checks a grid file. InputError naming the file, line and what is wrong: unknown
+// section or key, an empty or missing axis, a repeated axis value, a seed that is not a
+// non-negative integer (ranges "1-8" allowed), a [train] key the sweep owns (scenario, algo,
+// attack, seed, db, checkpoint-dir, run-name, resume, config, dry-run, help), a [train.<algo>]
+// of an algorithm not on the algo axis.
+Grid read_grid(const std::string& path);
+
+// The runs in task order: scenarios x algorithms x attacks x seeds, seeds innermost.
+std::vector<GridRun> expand(const Grid& grid);
+
+// The grid as normalised text: what makes its results (axes in order, settings sorted by key,
+// eval-episodes), not where they go (out, db) or how failures are retried. Two grid files with
+// the same normalised text are the same sweep.
+std::string normalised(const Grid& grid);
+// FNV-1a 64 of normalised(grid), 16 hex digits.
+std::string grid_hash(const Grid& grid);
+
+// The `starling train` arguments of a run (after the subcommand): its axis values, --db,
+// --checkpoint-dir, --run-name, then every setting as --key=value.
+std::vector<std::string> train_args(const Grid& grid, const GridRun& run);
+
+// What the sweep does next with a run, from what the store and the disk say about it.
+struct RunFacts {
+  std::string train_status;    // latest train run's status; "" = none
+  std::string eval_status;     // latest eval run's status; "" = none
+  bool checkpoint_exists = false;
+  bool lock_held = false;      // another process trains it now (its checkpoint lock is held)
+  int failures = 0;            // failures the sweep has seen
+};
+enum class Action { Done, Train, Resume, Eval, Busy, GaveUp };
+Action next_action(const Grid& grid, const RunFacts& facts);
+// The state as `--status` shows it: done, pending, running, killed, interrupted, failed,
+// gave-up, eval-pending.
+std::string state_label(const Grid& grid, const RunFacts& facts);
+
+}  // namespace starling::sweep
