@@ -29,6 +29,7 @@ starling_test_layer(drivers starling_drivers)
 starling_test_layer(attack starling_attack)
 starling_test_layer(seam starling_seam starling_drivers)
 starling_test_layer(store starling_store)
+starling_test_layer(sweep starling_sweep)
 # The store tests read the database back with raw SQL.
 if(TARGET test_store)
   target_link_libraries(test_store PRIVATE SQLite::SQLite3)

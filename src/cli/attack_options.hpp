@@ -16,6 +16,9 @@ struct AttackFlags {
 };
 
 void add_attack_options(po::options_description& desc, AttackFlags& flags);
+// Parses and checks the flags that need no scenario (InputError naming the flag); a no-op for
+// --attack none.
+void check_attack_flags(AttackFlags& flags);
 // nullptr for --attack none; otherwise a validated attacker (InputError on bad settings, and on an
 // index-mode --attack-index >= max_spawns, the most cars an env episode can spawn).
 std::unique_ptr<Attacker> make_attacker(AttackFlags& flags, int agents, int max_spawns, std::uint64_t seed);

@@ -114,8 +114,9 @@ bool is_action_option(const std::string& name) {
   return name == "help" || name == "config" || name == "resume" || name == "dry-run";
 }
 
-// Shortest text that reads back as the identical double (std::to_chars round-trip guarantee):
-// plain decimals for everyday magnitudes (0.0003, 7.77777777), exponents outside them (1e+30).
+}  // namespace
+
+// std::to_chars guarantees the round trip.
 std::string double_text(double d) {
   char buf[400];
   const double a = std::fabs(d);
@@ -126,6 +127,7 @@ std::string double_text(double d) {
   return std::string(buf, res.ptr);
 }
 
+namespace {
 // One option's value(s) as INI values: one entry per occurrence (repeated options repeated).
 // Every option type Starling declares is rendered exactly; any other is a programming error.
 std::vector<std::string> value_texts(const std::string& name, const boost::any& v) {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace starling::cli {
@@ -31,6 +32,23 @@ std::string resolved_config_ini(const po::options_description& desc, const po::v
 // ("(not set)" for a key missing on one side), sorted by key.
 std::vector<std::string> config_differences(const std::string& stored_ini, const std::string& given_ini,
                                             const std::set<std::string>& ignore);
+
+// Shortest text that reads back as the identical double (plain decimals for everyday
+// magnitudes: 0.0003, 7.77777777; exponents outside them: 1e+30).
+std::string double_text(double d);
+
+// An option whose default is the value its Def field holds when declared (the struct's own
+// default), so that a default lives in one place; --help shows it as it reads back.
+template <class T>
+po::typed_value<T>* from_def(T* field) {
+  if constexpr (std::is_same_v<T, double>) {
+    return po::value(field)->default_value(*field, double_text(*field));
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return po::value(field)->default_value(*field);
+  } else {
+    return po::value(field)->default_value(*field, std::to_string(*field));
+  }
+}
 
 // Runs body, turning InputError into "starling <command>: error: ..." + exit 2 and other
 // failures into exit 1.

@@ -18,7 +18,7 @@ namespace starling::cli {
 int simulate_command(const std::vector<std::string>& args) {
   return guarded("simulate", [&]() -> int {
     EnvDef env_def;
-    std::string scenario_dir, driver_name, db_path;
+    std::string scenario_dir, driver_name = "lane-keeper", db_path = "results/simulate.sqlite";
     std::vector<std::string> sumo_options;
     int episodes = 1;
     bool quiet = false;
@@ -27,9 +27,9 @@ int simulate_command(const std::vector<std::string>& args) {
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
-        ("driver", po::value(&driver_name)->default_value("lane-keeper"), "scripted driver of every agent: random, idle, lane-keeper (follows its lane, keeps its gap, yields at junction and ring entries)")
-        ("episodes", po::value(&episodes)->default_value(1), "env episodes to run (>= 1)")
-        ("db", po::value(&db_path)->default_value("results/simulate.sqlite"), "SQLite run store the run is recorded in (created if missing)")
+        ("driver", from_def(&driver_name), "scripted driver of every agent: random, idle, lane-keeper (follows its lane, keeps its gap, yields at junction and ring entries)")
+        ("episodes", from_def(&episodes), "env episodes to run (>= 1)")
+        ("db", from_def(&db_path), "SQLite run store the run is recorded in (created if missing)")
         ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);

@@ -104,21 +104,37 @@ std::vector<std::string> eval_args(const Grid& g, const GridRun& r) {
   return args;
 }
 
-// Every run's train settings as `starling train` parses them, before anything is started: one
-// message naming the run, after train's own (which names the setting).
+// Every run's train settings as `starling train` parses them, before anything is started. A
+// refusal becomes one message naming the grid and the run, with train's own reason (which names
+// the setting).
 void check_runs(const Grid& g, const std::vector<GridRun>& runs) {
-  std::set<std::vector<std::string>> seen;  // runs differing only in their seed parse alike
+  std::set<std::vector<std::string>> seen;  // runs differing only in seed and name parse alike
   for (const GridRun& r : runs) {
     std::vector<std::string> args = sweep::train_args(g, r);
-    std::vector<std::string> key = args;
-    key.erase(std::remove(key.begin(), key.end(), std::to_string(r.seed)), key.end());
-    key.erase(std::remove(key.begin(), key.end(), r.name), key.end());
-    key.erase(std::remove(key.begin(), key.end(), r.checkpoint_dir), key.end());
+    std::vector<std::string> key;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      if (i > 0 && (args[i - 1] == "--seed" || args[i - 1] == "--run-name" || args[i - 1] == "--checkpoint-dir")) continue;
+      key.push_back(args[i]);
+    }
     if (!seen.insert(key).second) continue;
     args.push_back("--dry-run");
-    if (train_command(args) != 0) {
+    std::ostringstream captured;
+    std::streambuf* const old = std::cerr.rdbuf(captured.rdbuf());
+    int rc = 0;
+    try {
+      rc = train_command(args);
+    } catch (...) {
+      std::cerr.rdbuf(old);
+      throw;
+    }
+    std::cerr.rdbuf(old);
+    if (rc != 0) {
+      std::string why = captured.str();
+      const std::string head = "starling train: error: ";
+      if (why.rfind(head, 0) == 0) why = why.substr(head.size());
+      while (!why.empty() && why.back() == '\n') why.pop_back();
       throw InputError("grid file '" + g.file + "': run " + r.name + " (task " + std::to_string(r.task) +
-                       ") is refused by `starling train` (the message above); fix the grid's [axes] or [train] section");
+                       "): `starling train` refuses its settings: " + why + "; fix the grid's [axes] or [train] section");
     }
   }
 }
@@ -169,7 +185,7 @@ void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::ve
 }
 
 void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::string& dir, int parallel,
-                const std::vector<std::string>& slurm_options) {
+                const std::vector<std::string>& slurm_options, const std::string& out_override) {
   fs::create_directories(fs::path(dir) / "logs");
   const fs::path abs_dir = fs::absolute(dir);
   const std::string script = (abs_dir / "sweep.sbatch").string();
@@ -192,6 +208,7 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
     for (const std::string& o : slurm_options) out << "#SBATCH " << o << "\n";
     out << "export SUMO_HOME=${SUMO_HOME:-" << (sumo_home ? sumo_home : "/usr/share/sumo") << "}\n"
         << "exec " << sweep::self_executable() << " sweep " << fs::absolute(g.file).string()
+        << (out_override.empty() ? std::string() : " --out " + fs::absolute(out_override).string())
         << " --task \"$SLURM_ARRAY_TASK_ID\"\n";
     if (!out) throw InputError("cannot write " + tmp);
   }
@@ -368,7 +385,7 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
 
 int sweep_command(const std::vector<std::string>& args) {
   return guarded("sweep", [&]() -> int {
-    std::string grid_file, emit_dir;
+    std::string grid_file, emit_dir, out_dir;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int jobs = cores, task = -1, parallel = 32;
     bool status = false;
@@ -378,6 +395,7 @@ int sweep_command(const std::vector<std::string>& args) {
         ("help,h", "show this help")
         ("grid", po::value(&grid_file)->required(), "the grid file (the first argument), e.g. configs/smoke.ini")
         ("jobs,j", po::value(&jobs)->default_value(cores), "runs at once, each a process of its own (default: the machine's hardware threads)")
+        ("out", po::value(&out_dir), "the sweep's folder, instead of the grid's [sweep] out (and its db, unless [sweep] db names one)")
         ("status", po::bool_switch(&status), "list every run's state (done, pending, running, killed, interrupted, failed, gave-up, eval-pending) and exit")
         ("task", po::value(&task), "run only task I of the expanded grid (a Slurm array task: --task \"$SLURM_ARRAY_TASK_ID\")")
         ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run) and DIR/tasks.tsv, and exit")
@@ -399,7 +417,12 @@ int sweep_command(const std::vector<std::string>& args) {
     if (!parse_with_config("sweep", usage, args, desc, &positional, vm)) return 0;
     if (jobs < 1 || jobs > 4096) throw InputError("--jobs must be in 1..4096, got " + std::to_string(jobs));
     if (parallel < 1) throw InputError("--slurm-parallel must be at least 1, got " + std::to_string(parallel));
-    const Grid g = sweep::read_grid(grid_file);
+    Grid g = sweep::read_grid(grid_file);
+    if (vm.count("out")) {
+      if (out_dir.empty()) throw InputError("--out must name a folder");
+      if (g.db == (fs::path(g.out) / "sweep.sqlite").string()) g.db = (fs::path(out_dir) / "sweep.sqlite").string();
+      g.out = out_dir;
+    }
     const std::vector<GridRun> runs = sweep::expand(g);
     if (task >= 0 && task >= static_cast<int>(runs.size())) {
       throw InputError("--task " + std::to_string(task) + " is beyond the grid's " + std::to_string(runs.size()) +
@@ -409,7 +432,7 @@ int sweep_command(const std::vector<std::string>& args) {
     if (!emit_dir.empty() && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
     check_runs(g, runs);
     if (!emit_dir.empty()) {
-      emit_slurm(g, runs, emit_dir, std::min<int>(parallel, static_cast<int>(runs.size())), slurm_options);
+      emit_slurm(g, runs, emit_dir, std::min<int>(parallel, static_cast<int>(runs.size())), slurm_options, out_dir);
       return 0;
     }
     SweepDef def;

@@ -205,8 +205,9 @@ int train_command(const std::vector<std::string>& args) {
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
     check_train_flags(train);
-    if (dry_run) {
+    if (dry_run) {  // what can be checked without starting SUMO
       train.validate();
+      check_attack_flags(attack);
       read_manifest(scenario_dir);
       return 0;
     }

@@ -15,21 +15,21 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
                              std::vector<std::string>& sumo_options) {
   desc.add_options()
       ("scenario", po::value(&scenario_dir)->required(), "scenario folder holding scenario.ini and its SUMO files, e.g. sumo_scenarios/intersection")
-      ("seed", po::value(&def.seed)->default_value(0), "run seed; env episode e is seeded with seed + e")
-      ("agents", po::value(&def.agents)->default_value(0), "agents at reset and the population kept until the horizon (0 = the manifest's)")
-      ("horizon", po::value(&def.horizon_steps)->default_value(0), "env steps during which agents respawn (0 = the manifest's, 1000)")
-      ("max-agent-steps", po::value(&def.max_agent_steps)->default_value(1000), "an agent-episode times out after this many steps")
-      ("hard-stop", po::value(&def.hard_stop_steps)->default_value(5000), "an env episode is cut after this many steps")
-      ("wreck-steps", po::value(&def.wreck_steps)->default_value(25), "steps a crashed, out or timed-out car stays as an obstacle")
-      ("neighbour-radius", po::value(&def.neighbour_radius_m)->default_value(10.0), "neighbourhood radius in metres (strictly within, centre to centre)")
-      ("friction-mu", po::value(&def.vehicle.friction_mu)->default_value(0.0)->notifier([](double mu) {
+      ("seed", from_def(&def.seed), "run seed; env episode e is seeded with seed + e")
+      ("agents", from_def(&def.agents), "agents at reset and the population kept until the horizon (0 = the manifest's)")
+      ("horizon", from_def(&def.horizon_steps), "env steps during which agents respawn (0 = the manifest's, 1000)")
+      ("max-agent-steps", from_def(&def.max_agent_steps), "an agent-episode times out after this many steps")
+      ("hard-stop", from_def(&def.hard_stop_steps), "an env episode is cut after this many steps")
+      ("wreck-steps", from_def(&def.wreck_steps), "steps a crashed, out or timed-out car stays as an obstacle")
+      ("neighbour-radius", from_def(&def.neighbour_radius_m), "neighbourhood radius in metres (strictly within, centre to centre)")
+      ("friction-mu", from_def(&def.vehicle.friction_mu)->notifier([](double mu) {
          if (!(mu >= 0 && mu <= 2)) {  // also refuses nan; inf is > 2
            std::ostringstream got;
            got << mu;
            throw InputError("--friction-mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " + got.str());
          }
        }), "tyre friction coefficient: caps braking, throttle and cornering at mu x 9.81 m/s^2, so a car steering harder than its tyres hold follows a wider arc (0 = off, the pure kinematic model; 0.9 = MetaDrive's wheel_friction)")
-      ("background-vph", po::value(&def.background_vph)->default_value(0.0), "SUMO-driven background traffic in vehicles per hour per spawn lane (0 = off)")
+      ("background-vph", from_def(&def.background_vph), "SUMO-driven background traffic in vehicles per hour per spawn lane (0 = off)")
       ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml; options the testbed owns are refused: "
        "--remote-port, --num-clients, --step-length, --begin, --end, --seed, --random, --save-configuration, --save-template, "
        "--save-schema, --configuration-file, --net-file");

@@ -204,6 +204,7 @@ TEST(store, RoundTripEveryColumn) {
   in.git_commit = "0123456789abcdef";
   in.sumo_version = "1.15.0";
   in.torch_version = "2.1.0";
+  in.run_name = "merge-2lane-copo-random-s7";
 
   AgentEpisodeRecord e;
   e.iteration = 3;
@@ -290,6 +291,7 @@ TEST(store, RoundTripEveryColumn) {
   EXPECT_EQ(r[6].s, "2.1.0");
   EXPECT_EQ(r[7].s, "completed");
   EXPECT_EQ(r[8].s, "done");
+  EXPECT_EQ(db.text("SELECT run_name FROM runs" + run), "merge-2lane-copo-random-s7");
 
   // Timestamps: ISO-8601 UTC, parseable by SQLite, ended not before started, near now.
   const std::regex iso(R"(\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}\.\d{3}Z)");
@@ -1061,6 +1063,13 @@ std::vector<std::string> sql_blocks(const std::string& doc) {
 // run and an interrupted one: enough that every documented query has rows to return.
 void populate(const std::string& path) {
   RunStore store(path);
+  SweepDef sweep;
+  sweep.name = "doc";
+  sweep.grid_hash = "0123456789abcdef";
+  sweep.grid_ini = "[sweep]\nname = doc\n";
+  sweep.tasks.push_back({0, "x-ippo-benign-s12", "sumo_scenarios/x", "ippo", "benign", 12});
+  sweep.tasks.push_back({1, "x-ippo-benign-s13", "sumo_scenarios/x", "ippo", "benign", 13});
+  store.register_sweep(sweep);
   const EpisodeOutcome cycle[] = {EpisodeOutcome::Success, EpisodeOutcome::Success,
                                   EpisodeOutcome::Crash, EpisodeOutcome::Out,
                                   EpisodeOutcome::Timeout};
@@ -1081,7 +1090,9 @@ void populate(const std::string& path) {
     }
     store.end_run(RunStatus::Completed);
   }
-  store.begin_run(info("train", 12));
+  RunInfo train = info("train", 12);
+  train.run_name = "x-ippo-benign-s12";
+  store.begin_run(train);
   for (int it = 0; it < 5; ++it) {
     for (int k = 0; k < 4; ++k) {
       AgentEpisodeRecord e = episode(it, k, cycle[(it + k) % 5]);
@@ -1091,7 +1102,9 @@ void populate(const std::string& path) {
     store.add(iteration_row(it, 0.2 * it));
   }
   store.end_run(RunStatus::Completed);
-  store.begin_run(info("train", 13));
+  train = info("train", 13);
+  train.run_name = "x-ippo-benign-s13";
+  store.begin_run(train);
   store.add(iteration_row(0, 0.0));
   store.end_run(RunStatus::Failed, "SUMO exited");
   store.begin_run(info("simulate", 14));  // left running: interrupted
@@ -1158,7 +1171,7 @@ TEST(store, DocEveryTableViewAndColumnIsDocumented) {
   const auto objects =
       db.rows("SELECT name FROM sqlite_master WHERE type IN ('table', 'view', 'index')"
               " AND name NOT LIKE 'sqlite_%'");
-  ASSERT_EQ(objects.size(), 9u);  // 4 tables, 3 views, 2 indexes
+  ASSERT_EQ(objects.size(), 12u);  // 6 tables, 3 views, 3 indexes
   for (const auto& object : objects) {
     const std::string& name = object.at(0).s;
     EXPECT_NE(doc.find("`" + name + "`"), std::string::npos) << name << " undocumented";
@@ -1169,5 +1182,147 @@ TEST(store, DocEveryTableViewAndColumnIsDocumented) {
   }
 }
 
+
+// Several processes write to one file at once, as a sweep's runs do: each of kWriters children
+// records its own run in many small flushes while the others do the same. Every row of every
+// writer arrives, each run ends completed, and the file is intact.
+TEST(store, SeveralWritersAtOnceLoseNothing) {
+  TempDir tmp;
+  const std::string path = tmp.file("shared.sqlite");
+  { RunStore create(path); }  // the schema exists before the writers race
+  constexpr int kWriters = 4, kFlushes = 40, kRows = 25;
+  std::vector<pid_t> pids;
+  for (int w = 0; w < kWriters; ++w) {
+    const pid_t pid = fork();
+    ASSERT_NE(pid, -1);
+    if (pid == 0) {
+      int code = 0;
+      try {
+        RunStore store(path);
+        store.begin_run(info("train", static_cast<std::uint64_t>(100 + w)));
+        for (int f = 0; f < kFlushes; ++f) {
+          for (int k = 0; k < kRows; ++k) store.add(episode(f, k, EpisodeOutcome::Success));
+          store.add(iteration_row(f, 0.5));
+          store.flush();
+        }
+        store.end_run(RunStatus::Completed);
+      } catch (...) {
+        code = 3;
+      }
+      _exit(code);
+    }
+    pids.push_back(pid);
+  }
+  for (pid_t pid : pids) {
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+  }
+  Db db(path);
+  EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM runs WHERE status = 'completed'"), kWriters);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes"), kWriters * kFlushes * kRows);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations"), kWriters * kFlushes);
+  // Each run holds exactly its own rows.
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM (SELECT run_id, COUNT(*) AS n FROM agent_episodes GROUP BY run_id"
+                       " HAVING n = " + std::to_string(kFlushes * kRows) + ")"),
+            kWriters);
+}
+
+SweepDef two_task_sweep(const std::string& hash = "00000000000000aa") {
+  SweepDef d;
+  d.name = "g";
+  d.grid_hash = hash;
+  d.grid_ini = "[sweep]\nname = g\n";
+  d.tasks.push_back({0, "x-ippo-benign-s1", "sumo_scenarios/x", "ippo", "benign", 1});
+  d.tasks.push_back({1, "x-ippo-benign-s2", "sumo_scenarios/x", "ippo", "benign", 2});
+  return d;
+}
+
+TEST(store, SweepIsRegisteredOnceAndItsStateFollowsTheLatestRunOfEachName) {
+  TempDir tmp;
+  const std::string path = tmp.file("sweep.sqlite");
+  RunStore store(path);
+  store.register_sweep(two_task_sweep());
+  store.register_sweep(two_task_sweep());  // the same sweep again: nothing changes
+  auto state = store.sweep_state("g");
+  ASSERT_EQ(state.size(), 2u);
+  EXPECT_EQ(state[0].task.run_name, "x-ippo-benign-s1");
+  EXPECT_EQ(state[1].task.seed, 2u);
+  EXPECT_EQ(state[0].train_run, -1);
+  EXPECT_EQ(state[0].eval_run, -1);
+
+  // Task 0: a train run that failed, then a second one (new row, same name) still running with
+  // two iterations; an eval of it completed. Task 1: nothing.
+  RunInfo train = info("train");
+  train.run_name = "x-ippo-benign-s1";
+  store.begin_run(train);
+  store.end_run(RunStatus::Failed, "boom");
+  const std::int64_t second = store.begin_run(train);
+  store.add(iteration_row(1, 0.25));
+  store.add(iteration_row(2, 0.75));
+  store.flush();
+  RunStore other(path);
+  RunInfo eval = info("eval");
+  eval.run_name = "x-ippo-benign-s1";
+  const std::int64_t ev = other.begin_run(eval);
+  other.end_run(RunStatus::Completed);
+  store.count_attempt("g", 0, false);
+  store.count_attempt("g", 0, true);
+  store.count_attempt("g", 0, false);
+
+  state = store.sweep_state("g");
+  EXPECT_EQ(state[0].train_run, second);
+  EXPECT_EQ(state[0].train_status, "running");
+  EXPECT_EQ(state[0].last_iteration, 2);
+  EXPECT_EQ(state[0].last_success, 0.75);
+  EXPECT_EQ(state[0].eval_run, ev);
+  EXPECT_EQ(state[0].eval_status, "completed");
+  EXPECT_EQ(state[0].attempts, 2);
+  EXPECT_EQ(state[0].failures, 1);
+  EXPECT_EQ(state[1].train_run, -1);
+  EXPECT_EQ(state[1].attempts, 0);
+}
+
+TEST(store, SweepRefusesAnotherGridAnotherSweepAndForeignRunsChangingNothing) {
+  TempDir tmp;
+  const std::string path = tmp.file("sweep.sqlite");
+  {
+    RunStore store(path);
+    store.register_sweep(two_task_sweep());
+    try {
+      store.register_sweep(two_task_sweep("00000000000000bb"));
+      ADD_FAILURE() << "another grid's hash was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("another grid"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("00000000000000bb"), std::string::npos) << e.what();
+    }
+    SweepDef renamed = two_task_sweep();
+    renamed.name = "h";
+    EXPECT_THROW(store.register_sweep(renamed), InputError);
+    // The store is still usable: the refusals left no transaction open.
+    store.begin_run(info());
+    store.end_run(RunStatus::Completed);
+  }
+  Db db(path);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM sweeps"), 1);
+  EXPECT_EQ(db.text("SELECT grid_hash FROM sweeps"), "00000000000000aa");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM sweep_runs"), 2);
+
+  // A database with runs that no sweep made is refused too.
+  const std::string loose = tmp.file("loose.sqlite");
+  RunStore store(loose);
+  store.begin_run(info());
+  store.end_run(RunStatus::Completed);
+  try {
+    store.register_sweep(two_task_sweep());
+    ADD_FAILURE() << "a database of loose runs was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no sweep made"), std::string::npos) << e.what();
+  }
+  Db db2(loose);
+  EXPECT_EQ(db2.integer("SELECT COUNT(*) FROM sweeps"), 0);
+}
 }  // namespace
 }  // namespace starling

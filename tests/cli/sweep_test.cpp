@@ -1,0 +1,209 @@
+// `starling sweep`: the smoke grid end to end, resume after SIGTERM with the records of an
+// uninterrupted sweep, retries then giving up, one message for every bad grid with nothing
+// started, the database of another grid refused, and the Slurm script with a task run by hand.
+#include "cli_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <chrono>
+#include <thread>
+
+#ifdef STARLING_CLI_TRAIN
+namespace starling::cli_test {
+namespace {
+
+// A small grid of ippo-local runs on the intersection, its out folder in `out`.
+std::string tiny_grid(const std::string& out, const std::string& seeds, const std::string& extra = "",
+                      int env_steps = 64) {
+  return "[sweep]\nname = tiny\nout = " + out + "\nretries = 1\n\n[axes]\nscenario = " + scenario("intersection") +
+         "\nalgo = ippo-local\nattack = benign\nseed = " + seeds + "\n\n[train]\nenv-steps = " + std::to_string(env_steps) +
+         "\nsteps-per-iteration = 32\nminibatch = 32\nepochs = 1\nhorizon = 40\nhard-stop = 60\ncheckpoint-every = 1\n" + extra;
+}
+
+// Every recorded row of the train runs, timing columns left out, by run name (run_ids differ
+// between two sweeps).
+std::uint64_t records_hash(const std::string& db_path) {
+  Db db(db_path);
+  return fnv1a(db.rows(
+      "SELECT r.run_name, i.iteration, i.env_steps, i.agent_steps, i.agent_episodes, i.success_rate, i.crash_rate,"
+      " i.mean_return, i.policy_loss, i.value_loss, i.entropy FROM iterations i JOIN runs r USING (run_id)"
+      " WHERE r.command = 'train' ORDER BY r.run_name, i.iteration")) ^
+         fnv1a(db.rows("SELECT r.run_name, a.env_episode, a.agent_id, a.outcome, a.episode_return, a.distance_m"
+                       " FROM agent_episodes a JOIN runs r USING (run_id) WHERE r.command = 'train'"
+                       " ORDER BY r.run_name, a.env_episode, a.agent_id"));
+}
+
+TEST(Sweep, SmokeGridRunsEveryRunOnceAndASecondSweepSkipsThem) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  const Result r = run_starling({"sweep", grid, "--jobs", "2", "--out", tmp / "out"}, source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::string db_path = tmp / "out/sweep.sqlite";
+  {
+    Db db(db_path);
+    // 1 scenario x 2 algorithms x 2 attacks x 2 seeds, each trained and then evaluated.
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM sweep_runs"), "8");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE command = 'train' AND status = 'completed'"), "8");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE command = 'eval' AND status = 'completed'"), "8");
+    EXPECT_EQ(db.one("SELECT COUNT(DISTINCT run_name) FROM runs"), "8");
+    // Each run carries its axis values and its name, and its stored configuration says so.
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs r JOIN sweep_runs t USING (run_name)"
+                     " WHERE r.algorithm = t.algorithm AND r.attack = t.attack AND r.seed = t.seed"),
+              "16");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE command = 'train' AND instr(config_ini, 'run-name = ' || run_name) > 0"
+                     " AND instr(config_ini, 'env-steps = 64') > 0"),
+              "8");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM iterations"), "16");  // 2 iterations each
+    EXPECT_EQ(db.one("SELECT SUM(attempts) FROM sweep_runs"), "16");
+    EXPECT_EQ(db.one("SELECT SUM(failures) FROM sweep_runs"), "0");
+    EXPECT_EQ(db.one("SELECT name FROM sweeps"), "smoke");
+  }
+  EXPECT_NE(r.err.find("sweep smoke: 8 done"), std::string::npos) << r.err;
+  for (const char* name : {"intersection-copo-anti-correlated-s2", "intersection-ippo-local-benign-s1"}) {
+    EXPECT_TRUE(fs::exists(tmp / ("out/logs/" + std::string(name) + ".log"))) << name;
+  }
+  EXPECT_TRUE(fs::exists(tmp / "out/runs/intersection-copo-benign-s1/latest-copo.ckpt"));
+
+  const Result again = run_starling({"sweep", grid, "--out", tmp / "out"}, source_dir());
+  ASSERT_EQ(again.exit_code, 0) << again;
+  EXPECT_EQ(count_of(again.err, "start "), 0u) << again.err;
+  EXPECT_EQ(Db(db_path).one("SELECT COUNT(*) FROM runs"), "16");
+
+  const Result status = run_starling({"sweep", grid, "--out", tmp / "out", "--status"}, source_dir());
+  ASSERT_EQ(status.exit_code, 0) << status;
+  EXPECT_EQ(count_of(status.out, " done "), 8u + 1u) << status.out;  // each run's line and the summary
+  EXPECT_NE(status.out.find("states: done 8\n"), std::string::npos) << status.out;
+}
+
+TEST(Sweep, InterruptedSweepResumesToTheRecordsOfAnUninterruptedOne) {
+  TempDir tmp;
+  // Two runs of 6 iterations, checkpointed every iteration.
+  write_text(tmp / "a.ini", tiny_grid(tmp / "a", "1-2", "", 192));
+  write_text(tmp / "b.ini", tiny_grid(tmp / "b", "1-2", "", 192));
+  const Result whole = run_starling({"sweep", tmp / "b.ini", "--jobs", "2"}, tmp.path());
+  ASSERT_EQ(whole.exit_code, 0) << whole;
+
+  const Child c = start_starling({"sweep", tmp / "a.ini", "--jobs", "2"}, tmp.path(), tmp / "out", tmp / "err");
+  // Stop it once both runs have recorded an iteration (and so have checkpoints beyond 0).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  for (;;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (std::chrono::steady_clock::now() > until) break;
+    if (!fs::exists(tmp / "a/sweep.sqlite")) continue;
+    try {
+      if (Db(tmp / "a/sweep.sqlite").one("SELECT COUNT(DISTINCT run_id) FROM iterations") == "2") break;
+    } catch (const std::exception&) {
+    }
+  }
+  ::kill(c.pid, SIGTERM);
+  const Result stopped = wait_starling(c);
+  ASSERT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped;
+  {
+    Db db(tmp / "a/sweep.sqlite");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE status = 'interrupted'"), "2");
+    EXPECT_EQ(db.one("SELECT SUM(failures) FROM sweep_runs"), "0");  // being stopped is no failure
+  }
+  const Result status = run_starling({"sweep", tmp / "a.ini", "--status"}, tmp.path());
+  EXPECT_NE(status.out.find("states: interrupted 2\n"), std::string::npos) << status.out;
+
+  const Result resumed = run_starling({"sweep", tmp / "a.ini", "--jobs", "2"}, tmp.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed;
+  EXPECT_EQ(count_of(resumed.err, "(task 0, resume)"), 1u) << resumed.err;
+  Db db(tmp / "a/sweep.sqlite");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs"), "2");  // the same runs continued, none new
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE status = 'completed'"), "2");
+  EXPECT_EQ(records_hash(tmp / "a/sweep.sqlite"), records_hash(tmp / "b/sweep.sqlite"));
+}
+
+TEST(Sweep, FailingRunIsRetriedThenGivenUpAndAnotherGridsDatabaseIsRefused) {
+  TempDir tmp;
+  // SUMO refuses the option when the run starts (the dry run does not start SUMO).
+  write_text(tmp / "g.ini", tiny_grid(tmp / "o", "1", "sumo-option = --no-such-sumo-option\n"));
+  const Result r = run_starling({"sweep", tmp / "g.ini"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_EQ(count_of(r.err, "FAILED tiny-"), 0u);
+  EXPECT_EQ(count_of(r.err, "FAILED intersection-ippo-local-benign-s1"), 2u) << r.err;  // retries = 1
+  EXPECT_NE(r.err.find("1 gave up after 2 failed attempts"), std::string::npos) << r.err;
+  EXPECT_EQ(Db(tmp / "o/sweep.sqlite").one("SELECT failures || '/' || attempts FROM sweep_runs"), "2/2");
+  const Result status = run_starling({"sweep", tmp / "g.ini", "--status"}, tmp.path());
+  EXPECT_NE(status.out.find("gave-up"), std::string::npos) << status.out;
+  // Running it again starts nothing: it stays given up.
+  const Result again = run_starling({"sweep", tmp / "g.ini"}, tmp.path());
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_EQ(count_of(again.err, "start "), 0u) << again.err;
+
+  // The grid changed (another seed): its database belongs to the old grid.
+  write_text(tmp / "g.ini", tiny_grid(tmp / "o", "1-2", "sumo-option = --no-such-sumo-option\n"));
+  const Result other = run_starling({"sweep", tmp / "g.ini"}, tmp.path());
+  EXPECT_EQ(other.exit_code, 2) << other;
+  EXPECT_TRUE(single_error_message(other.err)) << other.err;
+  EXPECT_NE(other.err.find("another grid"), std::string::npos) << other.err;
+  EXPECT_EQ(Db(tmp / "o/sweep.sqlite").one("SELECT COUNT(*) FROM sweep_runs"), "1");
+}
+
+TEST(Sweep, BadGridsGetOneMessageAndStartNothing) {
+  TempDir tmp;
+  const std::string good = tiny_grid(tmp / "o", "1");
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string g = good;
+    const auto p = g.find(from);
+    if (p == std::string::npos) throw std::runtime_error("no '" + from + "' in the grid");
+    return g.replace(p, from.size(), to);
+  };
+  struct Case {
+    std::string grid, expect;
+  } cases[] = {
+      {with("attack = benign", "attack = benign, nasty"), "nasty"},
+      {with("algo = ippo-local", "algo = ippo-local, dqn"), "dqn"},
+      {with("epochs = 1", "epochs = 1\nlearning-rate = 0.1"), "learning-rate"},
+      {with("epochs = 1", "epochs = 0"), "--epochs"},
+      {with("seed = 1", "seed ="), "axis 'seed' has an empty value"},
+      {with(scenario("intersection"), "sumo_scenarios/nowhere"), "nowhere"},
+  };
+  for (const Case& c : cases) {
+    write_text(tmp / "g.ini", c.grid);
+    const Result r = run_starling({"sweep", tmp / "g.ini"}, tmp.path());
+    EXPECT_EQ(r.exit_code, 2) << c.grid << r;
+    EXPECT_TRUE(single_error_message(r.err)) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("g.ini"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(tmp / "o")) << "a refused grid created its out folder:\n" << c.grid;
+  }
+  const Result flag = run_starling({"sweep", tmp / "g.ini", "--jobs", "0"}, tmp.path());
+  EXPECT_EQ(flag.exit_code, 2);
+  EXPECT_TRUE(single_error_message(flag.err)) << flag.err;
+  const Result missing = run_starling({"sweep", tmp / "none.ini"}, tmp.path());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot be read"), std::string::npos) << missing.err;
+}
+
+TEST(Sweep, EmitsASlurmArrayAndATaskRunsAloneAsAnArrayTaskWould) {
+  TempDir tmp;
+  write_text(tmp / "g.ini", tiny_grid(tmp / "o", "1-3"));
+  const Result r = run_starling({"sweep", tmp / "g.ini", "--emit-slurm", tmp / "slurm", "--slurm-parallel", "2",
+                                 "--slurm-option=--partition=cpu"},
+                                tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::string script = read_text(tmp / "slurm/sweep.sbatch");
+  EXPECT_NE(script.find("#SBATCH --array=0-2%2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --partition=cpu\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --output=" + (tmp / "slurm/logs/%A_%a.out") + "\n"), std::string::npos) << script;
+  EXPECT_NE(script.find(" sweep " + (tmp / "g.ini") + " --task \"$SLURM_ARRAY_TASK_ID\"\n"), std::string::npos) << script;
+  EXPECT_EQ(lines_of(read_text(tmp / "slurm/tasks.tsv")).size(), 4u);
+  EXPECT_EQ(lines_of(read_text(tmp / "slurm/tasks.tsv"))[2], "1\tintersection-ippo-local-benign-s2\t" +
+                                                                 scenario("intersection") + "\tippo-local\tbenign\t2");
+  EXPECT_FALSE(fs::exists(tmp / "o/sweep.sqlite"));  // emitting starts nothing
+
+  const Result task = run_starling({"sweep", tmp / "g.ini", "--task", "1"}, tmp.path());
+  ASSERT_EQ(task.exit_code, 0) << task;
+  Db db(tmp / "o/sweep.sqlite");
+  EXPECT_EQ(db.one("SELECT group_concat(run_name) FROM runs WHERE status = 'completed'"), "intersection-ippo-local-benign-s2");
+  const Result beyond = run_starling({"sweep", tmp / "g.ini", "--task", "3"}, tmp.path());
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.err.find("tasks 0..2"), std::string::npos) << beyond.err;
+}
+
+}  // namespace
+}  // namespace starling::cli_test
+#endif

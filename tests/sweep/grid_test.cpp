@@ -1,0 +1,223 @@
+// Grid files: parsing, refusals, expansion order and names, the normalised text and its hash,
+// and the decision table of what a sweep does next with a run.
+#include "sweep/grid.hpp"
+
+#include "core/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+using namespace starling;
+using namespace starling::sweep;
+
+class GridFile {
+ public:
+  explicit GridFile(const std::string& text, const std::string& name = "g.ini") {
+    dir_ = std::filesystem::temp_directory_path() / ("starling-grid-" + std::to_string(::getpid()) + "-" + std::to_string(++n_));
+    std::filesystem::create_directories(dir_);
+    path_ = (dir_ / name).string();
+    std::ofstream(path_) << text;
+  }
+  ~GridFile() { std::filesystem::remove_all(dir_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  static inline int n_ = 0;
+  std::filesystem::path dir_;
+  std::string path_;
+};
+
+const char* kGrid = R"(# a comment
+[sweep]
+name = demo
+retries = 2
+
+[axes]
+scenario = sumo_scenarios/intersection, sumo_scenarios/roundabout
+algo = ippo-local, copo   # trailing comment
+attack = benign, random
+seed = 1-2, 7
+
+[train]
+env-steps = 1000
+lr = 0.0003
+sumo-option = --a=1
+sumo-option = --b=2
+
+[train.copo]
+env-steps = 800
+)";
+
+// The message of the InputError read_grid throws for `text`, or "" when it accepts it.
+std::string refusal(const std::string& text) {
+  GridFile f(text);
+  try {
+    read_grid(f.path());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Grid, ReadsAxesSettingsAndDefaults) {
+  GridFile f(kGrid);
+  const Grid g = read_grid(f.path());
+  EXPECT_EQ(g.name, "demo");
+  EXPECT_EQ(g.retries, 2);
+  EXPECT_EQ(g.eval_episodes, 0);
+  EXPECT_EQ(g.out, "results/sweeps/demo");
+  EXPECT_EQ(g.db, "results/sweeps/demo/sweep.sqlite");
+  EXPECT_EQ(g.scenarios, (std::vector<std::string>{"sumo_scenarios/intersection", "sumo_scenarios/roundabout"}));
+  EXPECT_EQ(g.algorithms, (std::vector<std::string>{"ippo-local", "copo"}));
+  EXPECT_EQ(g.seeds, (std::vector<std::uint64_t>{1, 2, 7}));
+  ASSERT_EQ(g.train.size(), 4u);
+  EXPECT_EQ(g.train[3], (Setting{"sumo-option", "--b=2"}));
+  ASSERT_EQ(g.train_by_algo.size(), 1u);
+  EXPECT_EQ(g.train_by_algo[0].first, "copo");
+}
+
+TEST(Grid, ExpandsInTaskOrderWithStableNamesAndPerAlgorithmSettings) {
+  GridFile f(kGrid);
+  const Grid g = read_grid(f.path());
+  const std::vector<GridRun> runs = expand(g);
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u * 3u);
+  for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].task, static_cast<int>(i));
+  // Seeds innermost, then attacks, algorithms, scenarios.
+  EXPECT_EQ(runs[0].name, "intersection-ippo-local-benign-s1");
+  EXPECT_EQ(runs[2].name, "intersection-ippo-local-benign-s7");
+  EXPECT_EQ(runs[3].name, "intersection-ippo-local-random-s1");
+  EXPECT_EQ(runs[6].name, "intersection-copo-benign-s1");
+  EXPECT_EQ(runs[12].name, "roundabout-ippo-local-benign-s1");
+  EXPECT_EQ(runs[23].name, "roundabout-copo-random-s7");
+  EXPECT_EQ(runs[23].checkpoint_dir, "results/sweeps/demo/runs/roundabout-copo-random-s7");
+  EXPECT_EQ(runs[23].log, "results/sweeps/demo/logs/roundabout-copo-random-s7.log");
+  // [train.copo] replaces env-steps for copo runs only; repeated keys stay repeated.
+  auto value = [](const GridRun& r, const std::string& key) {
+    std::string out;
+    for (const auto& [k, v] : r.settings) {
+      if (k == key) out += (out.empty() ? "" : "|") + v;
+    }
+    return out;
+  };
+  EXPECT_EQ(value(runs[0], "env-steps"), "1000");
+  EXPECT_EQ(value(runs[6], "env-steps"), "800");
+  EXPECT_EQ(value(runs[6], "lr"), "0.0003");
+  EXPECT_EQ(value(runs[6], "sumo-option"), "--a=1|--b=2");
+  const std::vector<std::string> args = train_args(g, runs[6]);
+  const std::vector<std::string> head = {"--scenario", "sumo_scenarios/intersection", "--algo", "copo", "--attack", "benign",
+                                         "--seed", "1", "--db", "results/sweeps/demo/sweep.sqlite", "--checkpoint-dir",
+                                         "results/sweeps/demo/runs/intersection-copo-benign-s1", "--run-name",
+                                         "intersection-copo-benign-s1"};
+  ASSERT_GE(args.size(), head.size());
+  EXPECT_EQ(std::vector<std::string>(args.begin(), args.begin() + static_cast<long>(head.size())), head);
+  EXPECT_NE(std::find(args.begin(), args.end(), "--env-steps=800"), args.end());
+}
+
+TEST(Grid, HashIgnoresWhereResultsGoAndKeyOrderButNotWhatMakesThem) {
+  GridFile a(kGrid);
+  std::string moved = kGrid;
+  moved.replace(moved.find("retries = 2"), 11, "retries = 0\nout = elsewhere\ndb = x.sqlite");
+  // Settings in another order: the same sweep.
+  std::string reordered = moved;
+  reordered.replace(reordered.find("env-steps = 1000\nlr = 0.0003"), 28, "lr = 0.0003\nenv-steps = 1000");
+  GridFile b(reordered);
+  EXPECT_EQ(grid_hash(read_grid(a.path())), grid_hash(read_grid(b.path())));
+  EXPECT_EQ(grid_hash(read_grid(a.path())).size(), 16u);
+  // Another seed, another axis order or another setting: another grid.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"seed = 1-2, 7", "seed = 1-3, 7"}, {"attack = benign, random", "attack = random, benign"},
+           {"lr = 0.0003", "lr = 0.0004"}, {"env-steps = 800", "env-steps = 801"}}) {
+    std::string changed = kGrid;
+    changed.replace(changed.find(from), from.size(), to);
+    GridFile c(changed);
+    EXPECT_NE(grid_hash(read_grid(a.path())), grid_hash(read_grid(c.path()))) << from << " -> " << to;
+  }
+  // The hash is FNV-1a 64 of the normalised text, computed here independently.
+  const std::string text = normalised(read_grid(a.path()));
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(grid_hash(read_grid(a.path())), hex);
+  EXPECT_NE(text.find("seed = 1, 2, 7"), std::string::npos) << text;
+}
+
+TEST(Grid, BadGridsAreRefusedNamingLineAndFix) {
+  const std::string axes = "[axes]\nscenario = s\nalgo = ippo\nattack = benign\nseed = 1\n";
+  struct Case {
+    std::string text, expect;
+  } cases[] = {
+      {"[axes]\nalgo = ippo\nattack = benign\nseed = 1\n", "axis 'scenario' is missing"},
+      {"[axes]\nscenario = s\nalgo =\nattack = benign\nseed = 1\n", "axis 'algo' has an empty value"},
+      {"[axes]\nscenario = s\nalgo = ippo,,copo\nattack = benign\nseed = 1\n", "line 3: axis 'algo' has an empty value"},
+      {"[axes]\nscenario = s\nalgo = ippo, ippo\nattack = benign\nseed = 1\n", "lists 'ippo' twice"},
+      {"[axes]\nscenario = s\nalgo = ippo\nattack = benign\nseed = -1\n", "seed '-1' is not a non-negative integer"},
+      {"[axes]\nscenario = s\nalgo = ippo\nattack = benign\nseed = 3-1\n", "seed '3-1'"},
+      {"[axes]\nscenario = s\nalgo = ippo\nattack = benign\nseed = 1, 1\n", "lists '1' twice"},
+      {"[axes]\nscenario = s\nalgo = ippo\nattack = benign\nseed = 1-2, 2\n", "seed 2 is listed twice"},
+      {axes + "colour = red\n", "unknown axis 'colour'"},
+      {axes + "[trian]\nlr = 1\n", "unknown section [trian]"},
+      {axes + "[sweep]\njobs = 4\n", "unknown [sweep] key 'jobs'"},
+      {axes + "[sweep]\nretries = many\n", "retries must be an integer"},
+      {axes + "[train]\nseed = 3\n", "[train] seed is set by the sweep"},
+      {axes + "[train]\ndb = x.sqlite\n", "[train] db is set by the sweep"},
+      {axes + "[train.copo]\nlr = 1\n", "[train.copo] is for an algorithm the algo axis does not list"},
+      {axes + "[train]\njust words\n", "line 7: expected `key = value`"},
+      {"lr = 1\n" + axes, "line 1: 'lr' stands before any section"},
+      {"[axes]\nscenario = a/x, b/x\nalgo = ippo\nattack = benign\nseed = 1\n", "both named 'x'"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg = refusal(c.text);
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << "grid:\n" << c.text << "message: " << msg;
+    EXPECT_NE(msg.find("grid file '"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(refusal(axes), "");
+  EXPECT_NE(refusal("").find("missing"), std::string::npos);
+  try {
+    read_grid("/nonexistent/grid.ini");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos);
+  }
+}
+
+TEST(Grid, NextActionCoversEveryStateOfARun) {
+  Grid g;
+  g.retries = 1;
+  g.eval_episodes = 2;
+  struct Case {
+    RunFacts f;
+    Action want;
+    std::string label;
+  } cases[] = {
+      {{"", "", false, false, 0}, Action::Train, "pending"},
+      {{"", "", false, false, 1}, Action::Train, "failed"},         // failed before it recorded a run
+      {{"", "", false, false, 2}, Action::GaveUp, "gave-up"},       // failures > retries
+      {{"running", "", true, true, 0}, Action::Busy, "running"},    // another process holds its lock
+      {{"running", "", true, false, 0}, Action::Resume, "killed"},  // nobody holds it: it was killed
+      {{"running", "", false, false, 0}, Action::Train, "killed"},  // killed before its first checkpoint
+      {{"interrupted", "", true, false, 0}, Action::Resume, "interrupted"},
+      {{"failed", "", true, false, 1}, Action::Resume, "failed"},
+      {{"failed", "", true, false, 2}, Action::GaveUp, "gave-up"},
+      {{"completed", "", true, false, 0}, Action::Eval, "eval-pending"},
+      {{"completed", "running", true, false, 0}, Action::Eval, "eval-running"},  // an eval that was killed
+      {{"completed", "failed", true, false, 2}, Action::GaveUp, "gave-up"},
+      {{"completed", "completed", true, false, 0}, Action::Done, "done"},
+      {{"completed", "completed", true, false, 5}, Action::Done, "done"},  // done is done, whatever came before
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(next_action(g, c.f), c.want) << c.label;
+    EXPECT_EQ(state_label(g, c.f), c.label);
+  }
+  g.eval_episodes = 0;
+  EXPECT_EQ(next_action(g, {"completed", "", true, false, 0}), Action::Done);
+}
+
+}  // namespace
