@@ -21,7 +21,7 @@ int simulate_command(const std::vector<std::string>& args) {
     std::string scenario_dir, driver_name, db_path;
     std::vector<std::string> sumo_options;
     int episodes = 1;
-    bool quiet = false;
+    bool quiet = false, record_trajectories = false;
     AttackFlags attack;
     po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
     desc.add_options()
@@ -30,7 +30,10 @@ int simulate_command(const std::vector<std::string>& args) {
         ("driver", po::value(&driver_name)->default_value("lane-keeper"), "scripted driver of every agent: random, idle, lane-keeper (follows its lane, keeps its gap, yields at junction and ring entries)")
         ("episodes", po::value(&episodes)->default_value(1), "env episodes to run (>= 1)")
         ("db", po::value(&db_path)->default_value("results/simulate.sqlite"), "SQLite run store the run is recorded in (created if missing)")
-        ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines");
+        ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines")
+        ("record-trajectories", po::bool_switch(&record_trajectories),
+         "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
+         "(for `starling replay`; about 100 bytes per car and step)");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
@@ -60,6 +63,11 @@ int simulate_command(const std::vector<std::string>& args) {
     std::int64_t attack_steps = 0;
     try {
       AttackedEnv seam(env, attacker.get());
+      if (record_trajectories) {
+        seam.set_trajectory_sink([&](std::span<const TrajectoryRecord> rows) {
+          for (const TrajectoryRecord& r : rows) store.add(r);
+        });
+      }
       StepBatch batch;
       std::vector<Action> proposed(static_cast<std::size_t>(env.capacity())), recorded(proposed.size());
       const auto t0 = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 #include "cli/world.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
+#include "learn/checkpoint_info.hpp"
 #include "learn/trainer.hpp"
 #include "seam/attacked_env.hpp"
 #include "store/run_store.hpp"
@@ -304,28 +305,41 @@ int eval_command(const std::vector<std::string>& args) {
     std::string scenario_dir, algo = "ippo", db_path, checkpoint;
     std::vector<std::string> sumo_options;
     int episodes = 5;
-    bool sample = false;
+    bool sample = false, record_trajectories = false;
     AttackFlags attack;
     po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("checkpoint", po::value(&checkpoint)->required(), "checkpoint written by `starling train`")
-        ("algo", po::value(&algo)->default_value("ippo"), "the checkpoint's algorithm: ippo, ippo-local, mfpo, copo")
+        ("algo", po::value(&algo), "optional: the checkpoint's algorithm (ippo, ippo-local, mfpo, copo) is read from the "
+         "checkpoint; when given it must be that one")
         ("episodes", po::value(&episodes)->default_value(5), "env episodes to evaluate (>= 1)")
         ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action")
+        ("record-trajectories", po::bool_switch(&record_trajectories),
+         "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
+         "(for `starling replay`; about 100 bytes per car and step)")
         ("db", po::value(&db_path)->default_value("results/eval.sqlite"), "SQLite run store");
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
-    const std::string usage = "usage: starling eval --checkpoint FILE --algo A --scenario DIR [--episodes N] [--attack ...]\n\n"
+    const std::string usage = "usage: starling eval --checkpoint FILE --scenario DIR [--episodes N] [--attack ...]\n\n"
                               "Plays whole env episodes with a trained policy (its mean action) and records the outcomes.\n"
                               "SIGTERM, SIGINT or SIGHUP stop it at the next env step: the agent-episodes that ended are\n"
                               "recorded, the run is marked 'interrupted' and the process exits 128 + signal.";
     if (!parse_with_config("eval", usage, args, desc, nullptr, vm)) return 0;
-    const std::string config_ini = resolved_config_ini(desc, vm);
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
     if (!std::filesystem::exists(checkpoint)) throw InputError("--checkpoint '" + checkpoint + "' does not exist");
+    // The algorithm is the checkpoint's; --algo, when given, only has to agree with it.
+    if (vm.count("algo")) learn::parse_algorithm(algo);
+    const std::string stored_algo = learn::checkpoint_algorithm(checkpoint);
+    if (vm.count("algo") && algo != stored_algo) {
+      throw InputError("--algo " + algo + " does not match checkpoint " + checkpoint + ", which holds a " + stored_algo +
+                       " policy; drop --algo (eval reads it from the checkpoint) or pass --algo " + stored_algo);
+    }
+    algo = stored_algo;
+    vm.insert({"algo", po::variable_value(algo, false)});  // runs.config_ini names the algorithm either way
+    const std::string config_ini = resolved_config_ini(desc, vm);
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
@@ -338,6 +352,11 @@ int eval_command(const std::vector<std::string>& args) {
     RunStore store(db_path);
     RunInfo info = make_run_info("eval", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    if (record_trajectories) {
+      seam.set_trajectory_sink([&](std::span<const TrajectoryRecord> rows) {
+        for (const TrajectoryRecord& r : rows) store.add(r);
+      });
+    }
     install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;

@@ -44,6 +44,23 @@ struct AttackStepRecord {
   Action applied_action;         // what the simulator executed
 };
 
+// One live agent at one env step, recorded on request (`--record-trajectories` of eval and
+// simulate; training never records them): where it was when it acted, what it executed, and the
+// attack flags of that step. Filled by the seam.
+struct TrajectoryRecord {
+  int env_episode = 0;
+  int step = 0;                   // the env step being executed, numbered as attack_steps.step (1 = first)
+  std::int64_t agent_id = -1;
+  double x_m = 0.0, y_m = 0.0;    // footprint centre at the start of the step (SUMO net frame)
+  double heading_rad = 0.0;       // world frame, counter-clockwise from +x
+  double speed_mps = 0.0;
+  Action action;                  // what the simulator executed this step (the attacker's, if attacked)
+  bool is_target = false;         // is or was an attack target in this env episode, as of this step
+  bool attacked = false;          // its action was replaced by the attacker this step
+  int neighbour_count = 0;        // other live agents strictly within the attack radius (the env's
+                                  // neighbour radius without an attacker), centre to centre
+};
+
 // One training iteration (filled by the learning layer).
 struct IterationRecord {
   int iteration = 0;

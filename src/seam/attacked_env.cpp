@@ -69,10 +69,42 @@ void AttackedEnv::step(std::span<const Action> proposed, StepBatch& out, std::sp
   for (int r = 0; r < cap; ++r) {
     recorded[r] = (attacker_ ? recorded_action(proposed[r], executed_by_row_[r], attacker_->def()) : executed_by_row_[r]);
   }
+  if (trajectory_sink_) record_trajectory();
   // Rows' stats belong to the agents that acted; the env frees a row no earlier than the next
   // step, so they still describe the agents that finish in this one.
   env_.step(executed_by_row_, out);
   complete_finished();
+}
+
+void AttackedEnv::record_trajectory() {
+  // With an attacker, cars_ and the neighbour lists (at its radius) are this step's view already.
+  if (!attacker_) {
+    const auto cars = env_.cars();
+    cars_.assign(cars.begin(), cars.end());
+    positions_.resize(cars_.size());
+    for (std::size_t i = 0; i < cars_.size(); ++i) positions_[i] = cars_[i].position_m;
+    grid_.build(positions_, std::max(env_.def().neighbour_radius_m, 1e-3));
+    grid_.all_neighbours(offsets_, indices_);
+  }
+  trajectory_.resize(cars_.size());
+  const int step = env_.step_count() + 1;  // as the black-box view (and so attack_steps) numbers it
+  for (std::size_t i = 0; i < cars_.size(); ++i) {
+    const CarState& c = cars_[i];
+    TrajectoryRecord& t = trajectory_[i];
+    t.env_episode = env_.episode();
+    t.step = step;
+    t.agent_id = c.agent_id;
+    t.x_m = c.position_m.x();
+    t.y_m = c.position_m.y();
+    t.heading_rad = c.heading_rad;
+    t.speed_mps = c.velocity_mps.norm();
+    t.action = executed_by_row_[static_cast<std::size_t>(c.slot)];
+    t.is_target = attacker_ && attacker_->is_target(c.agent_id);
+    t.attacked = false;
+    for (const AttackStepRecord& rec : log_) t.attacked = t.attacked || rec.target_agent == c.agent_id;
+    t.neighbour_count = offsets_[i + 1] - offsets_[i];
+  }
+  trajectory_sink_(trajectory_);
 }
 
 void AttackedEnv::truncate_episode() {

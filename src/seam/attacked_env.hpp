@@ -9,6 +9,7 @@
 #include "env/environment.hpp"
 #include "geom/neighbour_grid.hpp"
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -35,6 +36,11 @@ class AttackedEnv {
   std::span<const AgentEpisodeRecord> finished() const { return finished_; }
   // Attack rows of the last step (triggered target steps).
   std::span<const AttackStepRecord> attack_log() const { return log_; }
+  // Trajectories: with a sink set, every step() hands it one TrajectoryRecord per live agent
+  // (its pose at the start of the step, the executed action, target / attacked / neighbour
+  // count) before the environment executes. An empty sink (the default) records nothing.
+  using TrajectorySink = std::function<void(std::span<const TrajectoryRecord>)>;
+  void set_trajectory_sink(TrajectorySink sink) { trajectory_sink_ = std::move(sink); }
   // Wall time spent building black-box views and running the attacker, since construction.
   double attacker_seconds() const { return attacker_seconds_; }
 
@@ -47,6 +53,7 @@ class AttackedEnv {
   };
   RowStats& stats(int row, std::int64_t agent_id);
   void complete_finished();  // finished_ = the env's ended agent-episodes with the attack fields
+  void record_trajectory();  // the step's rows to trajectory_sink_ (before the env executes)
 
   Environment& env_;
   Attacker* attacker_;
@@ -55,6 +62,8 @@ class AttackedEnv {
   std::vector<RowStats> row_stats_;
   std::vector<AgentEpisodeRecord> finished_;
   std::vector<AttackStepRecord> log_;
+  TrajectorySink trajectory_sink_;
+  std::vector<TrajectoryRecord> trajectory_;
   // scratch for the view
   std::vector<CarState> cars_;
   std::vector<Action> dense_proposed_, dense_executed_;

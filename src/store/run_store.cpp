@@ -114,6 +114,27 @@ CREATE TABLE iterations (
   PRIMARY KEY (run_id, iteration)
 );
 
+-- trajectories (begin): recorded on request only (eval / simulate --record-trajectories).
+CREATE TABLE trajectories (
+  run_id          INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  env_episode     INTEGER NOT NULL CHECK (env_episode >= 0),
+  step            INTEGER NOT NULL CHECK (step >= 1),
+  agent_id        INTEGER NOT NULL,
+  x_m             REAL    NOT NULL,
+  y_m             REAL    NOT NULL,
+  heading_rad     REAL    NOT NULL,
+  speed_mps       REAL    NOT NULL CHECK (speed_mps >= 0),
+  steering        REAL    NOT NULL,
+  acceleration    REAL    NOT NULL,
+  is_target       INTEGER NOT NULL CHECK (is_target IN (0, 1)),
+  attacked        INTEGER NOT NULL CHECK (attacked IN (0, 1)),
+  neighbour_count INTEGER NOT NULL CHECK (neighbour_count >= 0),
+  PRIMARY KEY (run_id, env_episode, step, agent_id),
+  CHECK (attacked = 0 OR is_target = 1)
+) WITHOUT ROWID;
+CREATE INDEX trajectories_by_agent ON trajectories (run_id, env_episode, agent_id, step);
+-- trajectories (end)
+
 -- Redundant with the primary key's index (same leading columns) but named, so query plans
 -- and the documentation can refer to it.
 CREATE INDEX agent_episodes_by_episode ON agent_episodes (run_id, env_episode);
@@ -264,6 +285,7 @@ struct RunStore::Impl {
   Statement begin, commit, rollback;
   Statement insert_run, end_run;
   Statement insert_episode, insert_attack, insert_iteration;
+  Statement insert_trajectory;  // trajectories
 
   int busy_retry_ms = RunStore::kBusyRetryMs;
   std::int64_t run_id = -1;
@@ -271,12 +293,13 @@ struct RunStore::Impl {
   std::vector<AgentEpisodeRecord> episodes;
   std::vector<AttackStepRecord> attacks;
   std::vector<IterationRecord> iterations;
+  std::vector<TrajectoryRecord> trajectory_rows;  // trajectories
 
   explicit Impl(std::string p) : path(std::move(p)) {}
   ~Impl() {
     // Statements are finalized before the connection closes.
     for (Statement* stmt : {&begin, &commit, &rollback, &insert_run, &end_run, &insert_episode,
-                            &insert_attack, &insert_iteration}) {
+                            &insert_attack, &insert_iteration, &insert_trajectory}) {
       *stmt = Statement();
     }
     sqlite3_close_v2(db);
@@ -352,6 +375,9 @@ struct RunStore::Impl {
         " entropy, approx_kl, clip_fraction, explained_variance, lcf_mean, lcf_std,"
         " mean_active_agents, mean_wrecks, agent_steps_per_s, sim_s, inference_s, update_s)"
         " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    insert_trajectory = Statement(db,  // trajectories
+        "INSERT INTO trajectories (run_id, env_episode, step, agent_id, x_m, y_m, heading_rad, speed_mps,"
+        " steering, acceleration, is_target, attacked, neighbour_count) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
   }
 
   // Creates the schema in an empty database, or checks the version of an existing one. Inside
@@ -442,7 +468,7 @@ struct RunStore::Impl {
     throw SimulationError("store: " + what + " in '" + path + "': " + sqlite3_errmsg(db));
   }
 
-  std::size_t pending() const { return episodes.size() + attacks.size() + iterations.size(); }
+  std::size_t pending() const { return episodes.size() + attacks.size() + iterations.size() + trajectory_rows.size(); }
 
   void require_open_run(const char* table) const {
     if (!run_open) {
@@ -491,6 +517,18 @@ struct RunStore::Impl {
         fail("cannot insert iterations row (iteration " + std::to_string(r.iteration) + ")");
       }
     }
+    // trajectories (begin)
+    for (const TrajectoryRecord& r : trajectory_rows) {
+      insert_trajectory.bind(1, run_id).bind(2, r.env_episode).bind(3, r.step).bind(4, r.agent_id)
+          .bind(5, r.x_m).bind(6, r.y_m).bind(7, r.heading_rad).bind(8, r.speed_mps)
+          .bind(9, r.action.steering).bind(10, r.action.acceleration).bind(11, r.is_target)
+          .bind(12, r.attacked).bind(13, r.neighbour_count);
+      if (insert_trajectory.run() != SQLITE_DONE) {
+        fail("cannot insert trajectories row (env_episode " + std::to_string(r.env_episode) + ", step " +
+             std::to_string(r.step) + ", agent_id " + std::to_string(r.agent_id) + ")");
+      }
+    }
+    // trajectories (end)
   }
 
   // Rows are cleared only once their transaction committed: a failed flush keeps them all.
@@ -500,6 +538,7 @@ struct RunStore::Impl {
     episodes.clear();
     attacks.clear();
     iterations.clear();
+    trajectory_rows.clear();
   }
 
   void set_end(RunStatus status, const std::string& message) {
@@ -607,6 +646,56 @@ void RunStore::add(const IterationRecord& row) {
   impl_->iterations.push_back(row);
 }
 
+// trajectories (begin)
+void RunStore::add(const TrajectoryRecord& row) {
+  impl_->require_open_run("trajectories");
+  const std::string where = "run " + std::to_string(impl_->run_id) + ", env_episode " +
+                            std::to_string(row.env_episode) + ", step " + std::to_string(row.step) +
+                            ", agent_id " + std::to_string(row.agent_id);
+  require_finite(row.x_m, "trajectories", "x_m", where);
+  require_finite(row.y_m, "trajectories", "y_m", where);
+  require_finite(row.heading_rad, "trajectories", "heading_rad", where);
+  require_finite(row.speed_mps, "trajectories", "speed_mps", where);
+  require_finite(row.action.steering, "trajectories", "steering", where);
+  require_finite(row.action.acceleration, "trajectories", "acceleration", where);
+  impl_->trajectory_rows.push_back(row);
+}
+
+std::vector<TrajectoryRecord> RunStore::trajectory(std::int64_t run_id, int env_episode) {
+  Impl& s = *impl_;
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(s.db,
+                         "SELECT env_episode, step, agent_id, x_m, y_m, heading_rad, speed_mps, steering, acceleration,"
+                         " is_target, attacked, neighbour_count FROM trajectories"
+                         " WHERE run_id = ? AND env_episode = ? ORDER BY step, agent_id",
+                         -1, &st, nullptr) != SQLITE_OK) {
+    s.fail("cannot read the trajectories of run " + std::to_string(run_id));
+  }
+  sqlite3_bind_int64(st, 1, run_id);
+  sqlite3_bind_int(st, 2, env_episode);
+  std::vector<TrajectoryRecord> out;
+  int rc = SQLITE_ROW;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    TrajectoryRecord r;
+    r.env_episode = sqlite3_column_int(st, 0);
+    r.step = sqlite3_column_int(st, 1);
+    r.agent_id = sqlite3_column_int64(st, 2);
+    r.x_m = sqlite3_column_double(st, 3);
+    r.y_m = sqlite3_column_double(st, 4);
+    r.heading_rad = sqlite3_column_double(st, 5);
+    r.speed_mps = sqlite3_column_double(st, 6);
+    r.action = Action{sqlite3_column_double(st, 7), sqlite3_column_double(st, 8)};
+    r.is_target = sqlite3_column_int(st, 9) != 0;
+    r.attacked = sqlite3_column_int(st, 10) != 0;
+    r.neighbour_count = sqlite3_column_int(st, 11);
+    out.push_back(r);
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) s.fail("cannot read the trajectories of run " + std::to_string(run_id));
+  return out;
+}
+// trajectories (end)
+
 void RunStore::flush() { impl_->flush(); }
 
 void RunStore::end_run(RunStatus status, const std::string& message) {
@@ -625,6 +714,7 @@ void RunStore::end_run(RunStatus status, const std::string& message) {
     s.episodes.clear();
     s.attacks.clear();
     s.iterations.clear();
+    s.trajectory_rows.clear();
     std::string why = message;
     if (!why.empty()) why += "; ";
     why += "final flush failed, " + std::to_string(lost) + " rows lost: " + e.what();

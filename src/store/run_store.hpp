@@ -1,5 +1,6 @@
 // store: the run store, the only code that includes SQLite. It owns the results database:
-// runs, agent-episodes, attack steps and training iterations (docs/results-schema.md).
+// runs, agent-episodes, attack steps, training iterations and, on request, trajectories
+// (docs/results-schema.md).
 // WAL journal, prepared statements, rows buffered in memory and written by flush() in one
 // transaction, so a killed run leaves a valid database holding everything flushed so far.
 //
@@ -19,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace starling {
 
@@ -46,7 +48,7 @@ struct StoredRun {
 class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;  // 3: the trajectories table
   // How long a write transaction that finds the database busy is retried (rolled back, then
   // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.
   static constexpr int kBusyRetryMs = 60'000;
@@ -74,6 +76,9 @@ class RunStore {
   // which may differ from the stored one in its budget only; the CLI checks that).
   void resume_run(std::int64_t run_id, const std::string& algorithm, int iteration, int next_env_episode,
                   const std::string& config_ini = "");
+  // The trajectories rows of one env episode of a run, by step then agent_id (empty when none
+  // were recorded). Reads only what was flushed.
+  std::vector<TrajectoryRecord> trajectory(std::int64_t run_id, int env_episode);
   // The stored row of run_id; nullopt when the database holds no such run. Reads only.
   std::optional<StoredRun> find_run(std::int64_t run_id);
   // Buffered in memory for the run begun last; nothing is written until flush(). Throws
@@ -81,6 +86,7 @@ class RunStore {
   void add(const AgentEpisodeRecord& row);
   void add(const AttackStepRecord& row);
   void add(const IterationRecord& row);
+  void add(const TrajectoryRecord& row);  // trajectories (eval / simulate --record-trajectories)
   // Writes all buffered rows in one transaction (BEGIN IMMEDIATE ... COMMIT). On error rolls
   // back, keeps the rows buffered and throws SimulationError with SQLite's message.
   void flush();

@@ -214,13 +214,15 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
       }
     }
     const std::string edb = work / (algo + "_eval.sqlite");
-    const Result e = run_starling({"eval", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
+    // No --algo: eval reads the algorithm from the checkpoint and records it.
+    const Result e = run_starling({"eval", "--scenario", scenario("intersection"), "--agents", "6",
                                    "--horizon", "60", "--max-agent-steps", "120", "--episodes", "1", "--seed", "5",
                                    "--checkpoint", ckpts + "/latest-" + algo + ".ckpt", "--db", edb},
                                   work.path());
     ASSERT_EQ(e.exit_code, 0) << e;
     Db d(edb);
     EXPECT_EQ(d.one("SELECT command || ' ' || status || ' ' || algorithm FROM runs"), "eval completed " + algo);
+    EXPECT_NE(d.one("SELECT config_ini FROM runs").find("\nalgo = " + algo + "\n"), std::string::npos);
     EXPECT_GE(d.number("SELECT count(*) FROM agent_episodes"), 6.0);
     EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes WHERE iteration != -1"), "0");
   }
@@ -264,7 +266,7 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
     return std::vector<std::string>{"eval", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
                                     "--episodes", "1", "--checkpoint", checkpoint, "--db", db};
   };
-  expect_error(eval("ippo", copo_file), {"is for algorithm copo", "this run is ippo"});
+  expect_error(eval("ippo", copo_file), {"--algo ippo does not match checkpoint " + copo_file, "holds a copo policy"});
   expect_error(eval("ippo", data / "missing.ckpt"), {"does not exist"});
   expect_error(eval("bogus", copo_file), {"unknown algorithm 'bogus'"});
 

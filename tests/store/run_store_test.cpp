@@ -191,7 +191,74 @@ IterationRecord iteration_row(int it, double success_rate) {
   return r;
 }
 
+TrajectoryRecord trajectory_row(int env_episode, int step, std::int64_t agent, bool target, bool attacked) {
+  TrajectoryRecord r;
+  r.env_episode = env_episode;
+  r.step = step;
+  r.agent_id = agent;
+  r.x_m = 100.0 + step;
+  r.y_m = -2.5 * static_cast<double>(agent);
+  r.heading_rad = 0.5;
+  r.speed_mps = 7.25;
+  r.action = {0.125, -0.375};
+  r.is_target = target;
+  r.attacked = attacked;
+  r.neighbour_count = 3;
+  return r;
+}
+
 // ---------------------------------------------------------------------------------------------
+
+// Trajectory rows: every column written and read back bit for bit (through raw SQL and through
+// RunStore::trajectory, ordered by step then agent), only for the run and episode asked, and a
+// row that breaks a rule (attacked but no target, NaN) refused.
+TEST(store, TrajectoriesRoundTripAndReadBackByEpisode) {
+  TempDir tmp;
+  const std::string path = tmp.file("t.sqlite");
+  std::int64_t run = 0;
+  {
+    RunStore store(path);
+    run = store.begin_run(info("eval"));
+    store.add(trajectory_row(1, 5, 2, true, true));
+    store.add(trajectory_row(1, 4, 3, false, false));
+    store.add(trajectory_row(1, 4, 2, true, false));
+    store.add(trajectory_row(0, 4, 2, false, false));
+    TrajectoryRecord nan = trajectory_row(1, 6, 2, true, true);
+    nan.speed_mps = std::nan("");
+    EXPECT_THROW(store.add(nan), SimulationError);
+    EXPECT_EQ(store.pending_rows(), 4u);
+    store.end_run(RunStatus::Completed);
+    const auto got = store.trajectory(run, 1);
+    ASSERT_EQ(got.size(), 3u);
+    // step 4 agent 2, step 4 agent 3, step 5 agent 2
+    EXPECT_EQ(got[0].step, 4);
+    EXPECT_EQ(got[0].agent_id, 2);
+    EXPECT_EQ(got[1].agent_id, 3);
+    EXPECT_EQ(got[2].step, 5);
+    EXPECT_TRUE(got[2].attacked);
+    EXPECT_TRUE(got[2].is_target);
+    EXPECT_EQ(got[2].x_m, 105.0);
+    EXPECT_EQ(got[2].y_m, -5.0);
+    EXPECT_EQ(got[2].heading_rad, 0.5);
+    EXPECT_EQ(got[2].speed_mps, 7.25);
+    EXPECT_EQ(got[2].action, (Action{0.125, -0.375}));
+    EXPECT_EQ(got[2].neighbour_count, 3);
+    EXPECT_EQ(got[2].env_episode, 1);
+    EXPECT_TRUE(store.trajectory(run, 7).empty());
+    EXPECT_TRUE(store.trajectory(run + 1, 1).empty());
+    // attacked without being a target violates the table's CHECK: the flush fails, nothing lands.
+    store.begin_run(info("eval"));
+    store.add(trajectory_row(0, 1, 0, false, true));
+    EXPECT_THROW(store.flush(), SimulationError);
+  }
+  Db db(path);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM trajectories"), 4);
+  EXPECT_EQ(db.text("SELECT group_concat(step || ':' || agent_id || ':' || attacked, ' ') FROM"
+                    " (SELECT * FROM trajectories WHERE env_episode = 1 ORDER BY step, agent_id)"),
+            "4:2:0 4:3:0 5:2:1");
+  EXPECT_EQ(db.real("SELECT steering + 2 * acceleration FROM trajectories WHERE step = 5"), 0.125 - 0.75);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM sqlite_master WHERE name = 'trajectories_by_agent'"), 1);
+}
 
 TEST(store, RoundTripEveryColumn) {
   TempDir tmp;
@@ -623,6 +690,7 @@ TEST(store, DeletingARunCascadesToItsRows) {
     store.add(episode(0, 0, EpisodeOutcome::Success));
     store.add(attack(0, 1, 0));
     store.add(iteration_row(0, 1.0));
+    store.add(trajectory_row(0, 1, 0, false, false));
     store.end_run(RunStatus::Completed);
     keep = store.begin_run(info());
     store.add(episode(0, 0, EpisodeOutcome::Crash));
@@ -640,6 +708,7 @@ TEST(store, DeletingARunCascadesToItsRows) {
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM agent_episodes"), 1);
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM attack_steps"), 0);
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM iterations"), 0);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM trajectories"), 0);
 }
 
 // `starling train --resume`: the run is reopened, its rows after the checkpoint (iteration 2,
@@ -1076,6 +1145,7 @@ void populate(const std::string& path) {
         if (target) {
           for (int s = 0; s < 3; ++s) store.add(attack(ep, 10 + s, k));
         }
+        for (int s = 1; s <= 3; ++s) store.add(trajectory_row(ep, 9 + s, k, target, target && s > 1));
       }
       store.flush();
     }
@@ -1158,7 +1228,7 @@ TEST(store, DocEveryTableViewAndColumnIsDocumented) {
   const auto objects =
       db.rows("SELECT name FROM sqlite_master WHERE type IN ('table', 'view', 'index')"
               " AND name NOT LIKE 'sqlite_%'");
-  ASSERT_EQ(objects.size(), 9u);  // 4 tables, 3 views, 2 indexes
+  ASSERT_EQ(objects.size(), 11u);  // 5 tables, 3 views, 3 indexes
   for (const auto& object : objects) {
     const std::string& name = object.at(0).s;
     EXPECT_NE(doc.find("`" + name + "`"), std::string::npos) << name << " undocumented";

@@ -1,0 +1,40 @@
+// learn: reads a checkpoint's own description (its algorithm) from the torch archive.
+#include "learn/checkpoint_info.hpp"
+
+#include "core/errors.hpp"
+#include "learn/checkpoint_file.hpp"
+#include "learn/learner.hpp"
+
+#include <torch/serialize.h>
+
+#include <filesystem>
+
+namespace starling::learn {
+
+std::string checkpoint_algorithm(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError("checkpoint " + path + " does not exist");
+  const std::string bytes = read_verified_checkpoint(path);
+  try {
+    torch::serialize::InputArchive ar;
+    ar.load_from(bytes.data(), bytes.size());
+    c10::IValue v;
+    // The format name Learner::save writes (learner.cpp, kFormat).
+    if (!ar.try_read("format", v) || !v.isString() || v.toStringRef() != "starling-learner-1") {
+      throw InputError("checkpoint " + path + " is not a Starling learner checkpoint (starling-learner-1)");
+    }
+    if (!ar.try_read("algorithm", v) || !v.isString()) {
+      throw InputError("checkpoint " + path + " names no algorithm");
+    }
+    const std::string algo = v.toStringRef();
+    try {
+      parse_algorithm(algo);
+    } catch (const InputError&) {
+      throw InputError("checkpoint " + path + " is for algorithm '" + algo + "', which this build does not know");
+    }
+    return algo;
+  } catch (const c10::Error& e) {
+    throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
+  }
+}
+
+}  // namespace starling::learn
