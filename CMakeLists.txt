@@ -13,6 +13,7 @@ endif()
 option(STARLING_WITH_TORCH "Build the LibTorch learning layer and `starling train`" ON)
 option(STARLING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STARLING_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(STARLING_BUILD_PYTHON "Build the Python package `starling` (python/, pybind11)" ON)
 
 if(NOT DEFINED ENV{SUMO_HOME})
   set(ENV{SUMO_HOME} /usr/share/sumo)
@@ -36,6 +37,9 @@ add_custom_target(git_commit ALL
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp)
 
 add_subdirectory(src)
+if(STARLING_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(STARLING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

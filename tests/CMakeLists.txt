@@ -51,3 +51,19 @@ foreach(s intersection roundabout bottleneck grid)
   add_test(NAME scenario_net_rebuild_${s}
     COMMAND ${STARLING_SOURCE_DIR}/tools/check_net_rebuild.sh ${STARLING_SOURCE_DIR}/sumo_scenarios/${s})
 endforeach()
+
+# The Python API (python/): pytest under Debian's /usr/bin/python3, one ctest test per file (libsumo
+# holds one simulation per process), against the package built into <build>/python.
+if(STARLING_BUILD_PYTHON)
+  add_executable(starling_obs_dump python/obs_dump.cpp)
+  target_compile_options(starling_obs_dump PRIVATE ${STARLING_WARNINGS})
+  target_link_libraries(starling_obs_dump PRIVATE starling_seam)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME python_${name}
+             COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "SUMO_HOME=/usr/share/sumo;PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;STARLING_SOURCE_DIR=${STARLING_SOURCE_DIR};STARLING_OBS_DUMP=$<TARGET_FILE:starling_obs_dump>;STARLING_BINARY=$<TARGET_FILE:starling>")
+  endforeach()
+endif()

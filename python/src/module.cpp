@@ -1,0 +1,448 @@
+// python: the `starling._core` extension (pybind11). It binds the env, seam, attack and store
+// layers for Python callers: a batched environment whose numpy arrays are views of the C++
+// StepBatch (observations [rows, obs_dim], alive mask, actions written in place), and the run
+// store. No simulation logic lives here, and no LibTorch: the module links the layers below learn.
+// The PettingZoo-style ParallelEnv is pure Python on top (python/starling/parallel_env.py).
+#include "attack/attacker.hpp"
+#include "core/errors.hpp"
+#include "core/records.hpp"
+#include "env/world.hpp"
+#include "seam/attacked_env.hpp"
+#include "store/run_store.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace starling::python {
+namespace {
+
+// Attack settings from keyword arguments; unknown keys are refused by name.
+AttackDef attack_def(const std::string& action, const py::dict& options, std::uint64_t seed) {
+  AttackDef def;
+  def.action = parse_attack_action(action);
+  def.seed = seed;
+  for (const auto& [k, v] : options) {
+    const std::string key = py::str(k);
+    if (key == "target") def.target_mode = parse_target_mode(py::cast<std::string>(v));
+    else if (key == "index") def.target_index = py::cast<int>(v);
+    else if (key == "attackers") def.attackers = py::cast<int>(v);
+    else if (key == "threshold") def.threshold = py::cast<int>(v);
+    else if (key == "radius") def.radius_m = py::cast<double>(v);
+    else if (key == "alpha") def.alpha = py::cast<double>(v);
+    else if (key == "beta") def.beta = py::cast<double>(v);
+    else if (key == "weight") def.weight = py::cast<double>(v);
+    else if (key == "focus") def.focus = parse_human_like_focus(py::cast<std::string>(v));
+    else if (key == "record_intended") def.record_intended = py::cast<bool>(v);
+    else {
+      throw InputError("unknown attack option '" + key +
+                       "' (target, index, attackers, threshold, radius, alpha, beta, weight, focus, record_intended)");
+    }
+  }
+  return def;
+}
+
+py::dict episode_dict(const AgentEpisodeRecord& r) {
+  py::dict d;
+  d["env_episode"] = r.env_episode;
+  d["agent_id"] = r.agent_id;
+  d["spawn_index"] = r.spawn_index;
+  d["is_target"] = r.is_target;
+  d["outcome"] = std::string(to_string(r.outcome));
+  d["episode_return"] = r.episode_return;
+  d["length_steps"] = r.length_steps;
+  d["distance_m"] = r.distance_m;
+  d["route_progress_m"] = r.route_progress_m;
+  d["spawn_s_m"] = r.spawn_s_m;
+  d["attacked_steps"] = r.attacked_steps;
+  d["steps_near_attacker"] = r.steps_near_attacker;
+  d["spawn_lane"] = r.spawn_lane;
+  d["exit_edge"] = r.exit_edge;
+  d["spawn_step"] = r.spawn_step;
+  d["end_x_m"] = r.end_x_m;
+  d["end_y_m"] = r.end_y_m;
+  d["end_place"] = r.end_place;
+  d["crash_with"] = r.crash_with;
+  return d;
+}
+
+// One environment (SUMO in this process: one per process, as libsumo allows), the attacker and
+// the seam, with the caller-visible buffers.
+class Env {
+ public:
+  Env(const std::string& scenario, int agents, int horizon, int max_agent_steps, int hard_stop, int wreck_steps,
+      double neighbour_radius, double friction_mu, double background_vph, std::uint64_t seed,
+      const std::string& attack, const py::dict& attack_options, const std::vector<std::string>& sumo_options) {
+    EnvDef def;
+    def.agents = agents;
+    def.horizon_steps = horizon;
+    def.max_agent_steps = max_agent_steps;
+    def.hard_stop_steps = hard_stop;
+    def.wreck_steps = wreck_steps;
+    def.neighbour_radius_m = neighbour_radius;
+    def.vehicle.friction_mu = friction_mu;
+    def.background_vph = background_vph;
+    def.seed = seed;
+    if (!(friction_mu >= 0 && friction_mu <= 2)) {
+      throw InputError("friction_mu must be 0 (off) or in (0, 2], got " + std::to_string(friction_mu));
+    }
+    if (attack != "none") def_attack_ = attack_def(attack, attack_options, seed);
+    else if (!attack_options.empty()) throw InputError("attack_options given with attack='none'; pick an attack");
+    world_ = open_world(scenario, def, sumo_options);
+    Environment& env = *world_.env;
+    if (def_attack_) {
+      def_attack_->validate();
+      def_attack_->validate_against_agents(env.agents());
+      def_attack_->validate_against_spawns(env.max_spawns());
+      attacker_ = std::make_unique<Attacker>(*def_attack_, env.agents());
+    }
+    seam_ = std::make_unique<AttackedEnv>(env, attacker_.get());
+    batch_.resize(env.capacity(), env.obs_dim());
+    proposed_.assign(static_cast<std::size_t>(env.capacity()), Action{});
+    recorded_.assign(proposed_.size(), Action{});
+    attack_name_ = attack;
+    agents_ = env.agents();
+    max_spawns_ = env.max_spawns();
+    scenario_name_ = world_.scenario->manifest().name;
+    sumo_version_ = world_.bridge->sumo_version();
+  }
+  ~Env() {
+    try {
+      close();
+    } catch (...) {
+    }
+  }
+
+  // Fixed at construction, so they stay readable after close().
+  int capacity() const { return batch_.capacity; }
+  int obs_dim() const { return batch_.obs_dim; }
+  int agents() const { return agents_; }
+  int max_spawns() const { return max_spawns_; }
+  std::string scenario_name() const { return scenario_name_; }
+  std::string sumo_version() const { return sumo_version_; }
+  std::string attack() const { return attack_name_; }
+  int episode() const { check_open(); return world_.env->episode(); }
+  int step_count() const { check_open(); return world_.env->step_count(); }
+  bool episode_done() const { check_open(); return world_.env->episode_done(); }
+
+  // Ends the simulation (SUMO closes), so another Env can be opened in this process.
+  void close() {
+    if (!world_.env) return;
+    if (store_) store_->flush();
+    record_into(py::none(), false);
+    seam_.reset();
+    attacker_.reset();
+    world_.env.reset();  // in reverse order of construction
+    world_.scenario.reset();
+    world_.bridge.reset();
+  }
+  bool closed() const { return !world_.env; }
+
+  void reset(int episode) {
+    check_open();
+    if (episode < 0) throw py::value_error("episode must be >= 0, got " + std::to_string(episode));
+    flush_episode_records();
+    seam_->reset(episode, batch_);
+    std::fill(proposed_.begin(), proposed_.end(), Action{});
+    started_ = true;
+  }
+
+  // Executes the actions buffer (rows that are alive) and advances one env step.
+  void step() {
+    check_open();
+    if (!started_ || world_.env->episode_done()) {
+      throw py::value_error("the env episode is over (or never started): call reset() first");
+    }
+    for (int r = 0; r < capacity(); ++r) {
+      if (!batch_.alive[r]) continue;
+      const Action& a = proposed_[static_cast<std::size_t>(r)];
+      if (!std::isfinite(a.steering) || !std::isfinite(a.acceleration)) {
+        throw py::value_error("action of agent" + std::to_string(batch_.agent_id[r]) + " (row " + std::to_string(r) +
+                              ") is not finite: [" + std::to_string(a.steering) + ", " +
+                              std::to_string(a.acceleration) + "]; actions must be finite (the env clips to [-1, 1])");
+      }
+    }
+    seam_->step(proposed_, batch_, recorded_);
+    if (store_) {
+      for (const AgentEpisodeRecord& rec : seam_->finished()) store_->add(rec);
+      for (const AttackStepRecord& rec : seam_->attack_log()) store_->add(rec);
+      if (world_.env->episode_done()) store_->flush();
+    }
+  }
+
+  // The pure C++ loop the benchmark compares with: n steps of one constant action for every
+  // live row (resetting to the next episode when one ends), timed in C++. Returns seconds.
+  double native_steps(int n, double steering, double acceleration) {
+    check_open();
+    if (!started_) reset(0);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      if (world_.env->episode_done()) reset(world_.env->episode() + 1);
+      for (Action& a : proposed_) a = Action{steering, acceleration};
+      seam_->step(proposed_, batch_, recorded_);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  // Array views of the batch, valid as long as the Env (numpy keeps it alive through `base`).
+  py::array obs(py::object self) {
+    return py::array_t<float>({capacity(), obs_dim()}, {sizeof(float) * static_cast<std::size_t>(obs_dim()), sizeof(float)},
+                              batch_.obs.data(), self);
+  }
+  template <class T>
+  py::array column(std::vector<T>& v, py::object self) {
+    return py::array_t<T>({capacity()}, {sizeof(T)}, v.data(), self);
+  }
+  py::array actions(py::object self) {
+    static_assert(sizeof(Action) == 2 * sizeof(double));
+    return py::array_t<double>({capacity(), 2}, {sizeof(Action), sizeof(double)},
+                               reinterpret_cast<double*>(proposed_.data()), self);
+  }
+  py::array executed(py::object self) {
+    check_open();
+    return py::array_t<double>({capacity(), 2}, {sizeof(Action), sizeof(double)},
+                               reinterpret_cast<const double*>(seam_->executed().data()), self);
+  }
+  StepBatch& batch() { return batch_; }
+
+  std::vector<py::dict> finished() const {
+    check_open();
+    std::vector<py::dict> out;
+    for (const AgentEpisodeRecord& r : seam_->finished()) out.push_back(episode_dict(r));
+    return out;
+  }
+  std::vector<py::dict> attack_log() const {
+    check_open();
+    std::vector<py::dict> out;
+    for (const AttackStepRecord& r : seam_->attack_log()) {
+      py::dict d;
+      d["env_episode"] = r.env_episode;
+      d["step"] = r.step;
+      d["target_agent"] = r.target_agent;
+      d["neighbour_count"] = r.neighbour_count;
+      d["mean_neighbour_action"] = std::vector<double>{r.mean_neighbour_action.steering, r.mean_neighbour_action.acceleration};
+      d["clean_action"] = std::vector<double>{r.clean_action.steering, r.clean_action.acceleration};
+      d["applied_action"] = std::vector<double>{r.applied_action.steering, r.applied_action.acceleration};
+      out.push_back(d);
+    }
+    return out;
+  }
+  bool is_target(std::int64_t agent_id) const { return attacker_ && attacker_->is_target(agent_id); }
+
+  // Records into store (a run must be open there): agent-episodes and attack steps as they end,
+  // and with trajectories=True every car's pose and action per step. None stops recording.
+  void record_into(py::object store, bool trajectories);
+
+ private:
+  void check_open() const {
+    if (!world_.env) throw py::value_error("this Env is closed");
+  }
+  void flush_episode_records() {
+    if (store_) store_->flush();
+  }
+
+  World world_;
+  std::optional<AttackDef> def_attack_;
+  std::unique_ptr<Attacker> attacker_;
+  std::unique_ptr<AttackedEnv> seam_;
+  StepBatch batch_;
+  std::vector<Action> proposed_, recorded_;
+  std::string attack_name_, scenario_name_, sumo_version_;
+  int agents_ = 0, max_spawns_ = 0;
+  bool started_ = false;
+  py::object store_ref_;  // keeps the Python RunStore alive while recording
+  RunStore* store_ = nullptr;
+};
+
+void Env::record_into(py::object store, bool trajectories) {
+  if (store.is_none()) {
+    if (store_) store_->flush();
+    store_ = nullptr;
+    store_ref_ = py::none();
+    if (seam_) seam_->set_trajectory_sink({});
+    return;
+  }
+  check_open();
+  RunStore* s = store.cast<RunStore*>();
+  if (s->run_id() < 0) throw py::value_error("record_into: the store has no open run; call begin_run() first");
+  store_ = s;
+  store_ref_ = store;
+  if (trajectories) {
+    seam_->set_trajectory_sink([s](std::span<const TrajectoryRecord> rows) {
+      for (const TrajectoryRecord& r : rows) s->add(r);
+    });
+  } else {
+    seam_->set_trajectory_sink({});
+  }
+}
+
+RunStatus parse_status(const std::string& s) {
+  if (s == "completed") return RunStatus::Completed;
+  if (s == "failed") return RunStatus::Failed;
+  if (s == "interrupted") return RunStatus::Interrupted;
+  throw py::value_error("status must be 'completed', 'failed' or 'interrupted', got '" + s + "'");
+}
+
+}  // namespace
+}  // namespace starling::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace starling;
+  using namespace starling::python;
+  m.doc() = "Starling's C++ core: the batched multi-agent driving env (SUMO via libsumo) and the run store";
+
+  // InputError (bad input, the user's to fix) is a ValueError; SimulationError a RuntimeError.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<SimulationError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      input_error(e.what());
+    } catch (const SimulationError& e) {
+      simulation_error(e.what());
+    }
+  });
+
+  m.attr("OBS_DIM") = ObservationLayout::kDim;
+
+  py::class_<RunStore>(m, "RunStore", "The SQLite run store (docs/results-schema.md); one per thread.")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def(
+          "begin_run",
+          [](RunStore& s, const std::string& scenario, const std::string& config_ini, std::uint64_t seed,
+             const std::string& attack, const std::string& command, const std::string& algorithm,
+             const std::string& sumo_version) {
+            RunInfo info;
+            info.command = command;
+            info.scenario = scenario;
+            info.config_ini = config_ini;
+            info.seed = seed;
+            info.git_commit = "";
+            info.sumo_version = sumo_version;
+            info.attack = attack;
+            info.algorithm = algorithm;
+            return s.begin_run(info);
+          },
+          py::arg("scenario"), py::arg("config_ini"), py::arg("seed"), py::arg("attack") = "none",
+          py::arg("command") = "python", py::arg("algorithm") = "", py::arg("sumo_version") = "")
+      .def("flush", &RunStore::flush)
+      .def(
+          "end_run", [](RunStore& s, const std::string& status, const std::string& message) { s.end_run(parse_status(status), message); },
+          py::arg("status") = "completed", py::arg("message") = "")
+      .def_property_readonly("run_id", &RunStore::run_id)
+      .def_property_readonly("pending_rows", &RunStore::pending_rows)
+      .def(
+          "find_run",
+          [](RunStore& s, std::int64_t run_id) -> py::object {
+            const auto r = s.find_run(run_id);
+            if (!r) return py::none();
+            py::dict d;
+            d["command"] = r->command;
+            d["scenario"] = r->scenario;
+            d["config_ini"] = r->config_ini;
+            d["attack"] = r->attack;
+            d["algorithm"] = r->algorithm;
+            d["status"] = r->status;
+            d["seed"] = r->seed;
+            return d;
+          },
+          py::arg("run_id"))
+      .def(
+          "trajectory",
+          [](RunStore& s, std::int64_t run_id, int env_episode) {
+            const auto rows = s.trajectory(run_id, env_episode);
+            const auto n = static_cast<py::ssize_t>(rows.size());
+            py::array_t<std::int32_t> step(n);
+            py::array_t<std::int64_t> agent(n);
+            py::array_t<double> pose({n, py::ssize_t{4}}), action({n, py::ssize_t{2}});
+            py::array_t<bool> target(n), attacked(n);
+            py::array_t<std::int32_t> nb(n);
+            auto st = step.mutable_unchecked<1>();
+            auto ag = agent.mutable_unchecked<1>();
+            auto po = pose.mutable_unchecked<2>();
+            auto ac = action.mutable_unchecked<2>();
+            auto ta = target.mutable_unchecked<1>();
+            auto at = attacked.mutable_unchecked<1>();
+            auto nc = nb.mutable_unchecked<1>();
+            for (py::ssize_t i = 0; i < n; ++i) {
+              const TrajectoryRecord& r = rows[static_cast<std::size_t>(i)];
+              st(i) = r.step;
+              ag(i) = r.agent_id;
+              po(i, 0) = r.x_m;
+              po(i, 1) = r.y_m;
+              po(i, 2) = r.heading_rad;
+              po(i, 3) = r.speed_mps;
+              ac(i, 0) = r.action.steering;
+              ac(i, 1) = r.action.acceleration;
+              ta(i) = r.is_target;
+              at(i) = r.attacked;
+              nc(i) = r.neighbour_count;
+            }
+            py::dict d;
+            d["step"] = step;
+            d["agent_id"] = agent;
+            d["pose"] = pose;  // x_m, y_m, heading_rad, speed_mps
+            d["action"] = action;
+            d["is_target"] = target;
+            d["attacked"] = attacked;
+            d["neighbour_count"] = nb;
+            return d;
+          },
+          py::arg("run_id"), py::arg("env_episode"),
+          "One env episode's trajectories rows (by step, then agent) as numpy arrays.");
+
+  py::class_<Env>(m, "Env",
+                  "The batched environment: numpy views of the C++ step buffers. One per process (libsumo holds one "
+                  "simulation per process).")
+      .def(py::init<const std::string&, int, int, int, int, int, double, double, double, std::uint64_t,
+                    const std::string&, const py::dict&, const std::vector<std::string>&>(),
+           py::arg("scenario"), py::kw_only(), py::arg("agents") = 0, py::arg("horizon") = 0,
+           py::arg("max_agent_steps") = 1000, py::arg("hard_stop") = 5000, py::arg("wreck_steps") = 25,
+           py::arg("neighbour_radius") = 10.0, py::arg("friction_mu") = 0.0, py::arg("background_vph") = 0.0,
+           py::arg("seed") = 0, py::arg("attack") = "none", py::arg("attack_options") = py::dict(),
+           py::arg("sumo_options") = std::vector<std::string>{})
+      .def_property_readonly("capacity", &Env::capacity, "batch rows (agents + spawn lanes)")
+      .def_property_readonly("obs_dim", &Env::obs_dim)
+      .def_property_readonly("agents", &Env::agents, "agents at reset (the population kept until the horizon)")
+      .def_property_readonly("max_spawns", &Env::max_spawns, "the most cars an env episode can spawn")
+      .def_property_readonly("scenario", &Env::scenario_name)
+      .def_property_readonly("sumo_version", &Env::sumo_version)
+      .def_property_readonly("attack", &Env::attack)
+      .def_property_readonly("episode", &Env::episode)
+      .def_property_readonly("step_count", &Env::step_count)
+      .def_property_readonly("episode_done", &Env::episode_done)
+      .def("close", &Env::close, "ends the simulation so another Env can open in this process")
+      .def_property_readonly("closed", &Env::closed)
+      .def("reset", &Env::reset, py::arg("episode"), "starts env episode `episode`, seeded with seed + episode")
+      .def("step", &Env::step, "executes `actions` (alive rows) and advances one env step")
+      .def("native_steps", &Env::native_steps, py::arg("n"), py::arg("steering") = 0.0, py::arg("acceleration") = 0.0,
+           "benchmark baseline: n env steps of one constant action in a C++ loop; returns seconds")
+      .def_property_readonly("obs", [](py::object self) { return self.cast<Env&>().obs(self); })
+      .def_property_readonly("actions", [](py::object self) { return self.cast<Env&>().actions(self); },
+                             "[capacity, 2] float64 (steering, acceleration), written in place by the caller")
+      .def_property_readonly("executed", [](py::object self) { return self.cast<Env&>().executed(self); },
+                             "[capacity, 2] what the simulator executed in the last step (the attacker's for attacked rows)")
+      .def_property_readonly("agent_id", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().agent_id, self); })
+      .def_property_readonly("alive", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().alive, self); })
+      .def_property_readonly("spawned", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().spawned, self); })
+      .def_property_readonly("reward", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().reward, self); })
+      .def_property_readonly("terminated", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().terminated, self); })
+      .def_property_readonly("truncated", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().truncated, self); })
+      .def_property_readonly("outcome", [](py::object self) { auto& e = self.cast<Env&>(); return e.column(e.batch().outcome, self); })
+      .def("finished", &Env::finished, "agent-episodes that ended in the last step (dicts of agent_episodes columns)")
+      .def("attack_log", &Env::attack_log, "triggered attack steps of the last step")
+      .def("is_target", &Env::is_target, py::arg("agent_id"))
+      .def("record_into", &Env::record_into, py::arg("store"), py::arg("trajectories") = false,
+           "record agent-episodes, attack steps (and trajectories) into a RunStore with an open run; None stops");
+}
