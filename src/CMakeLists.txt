@@ -1,6 +1,7 @@
 # One static library per layer; the dependency arrows below are the architecture.
 #   core <- geom <- sim (libsumo) <- scenario <- env <- drivers
 #   core <- attack;  env + attack <- seam;  core <- store (SQLite);  seam + store <- learn (LibTorch) <- cli
+#   sim <- gui (libtraci: replays in a separate sumo-gui process) <- cli
 function(starling_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(srcs)
@@ -54,6 +55,10 @@ starling_link(attack PUBLIC starling_core)
 starling_layer(seam)
 starling_link(seam PUBLIC starling_env starling_attack)
 
+# The replay client is the only code that includes libtraci (sumo-gui runs in its own process).
+starling_layer(gui)
+starling_link(gui PUBLIC starling_core PRIVATE starling_sim SUMO::libtracicpp)
+
 # The run store is the only code that includes SQLite.
 starling_layer(store)
 starling_link(store PUBLIC starling_core PRIVATE SQLite::SQLite3)
@@ -73,7 +78,7 @@ add_executable(starling ${cli_srcs})
 target_compile_options(starling PRIVATE ${STARLING_WARNINGS})
 add_dependencies(starling git_commit)
 target_include_directories(starling PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store Boost::program_options)
+target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store starling_gui Boost::program_options)
 if(STARLING_WITH_TORCH)
   target_link_libraries(starling PRIVATE starling_learn)
   target_compile_definitions(starling PRIVATE STARLING_WITH_TORCH=1)

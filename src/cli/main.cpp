@@ -16,7 +16,8 @@ constexpr const char* kUsage =
     "  scenario check   validate a scenario folder (manifest, net, junction types, spawn lanes, exits) and\n"
     "                   drive a lone lane-keeper along every route\n"
     "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
-    "  eval             evaluate a trained checkpoint\n\n"
+    "  eval             evaluate a trained checkpoint\n"
+    "  replay           play a recorded episode in sumo-gui (on the display, or PNG frames / MP4 headless)\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
   if (command == "scenario") return starling::cli::scenario_command(args);
   if (command == "train") return starling::cli::train_command(args);
   if (command == "eval") return starling::cli::eval_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval "
+  if (command == "replay") return starling::cli::replay_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, replay "
             << "(see `starling --help`)\n";
   return 2;
 }

@@ -1,0 +1,114 @@
+// `starling replay`: a short recorded episode replayed headless in sumo-gui under Xvfb; the frames
+// exist, differ from one another, show the target's colour, and the attacked steps' red disc.
+#include "cli/cli_support.hpp"
+
+#include <array>
+#include <cstdlib>
+
+namespace starling::cli_test {
+namespace {
+
+// The frame's pixels as RGB triples, decoded by ffmpeg (Debian's; the replay's own dependency).
+std::vector<std::array<unsigned char, 3>> pixels(const fs::path& png, const fs::path& scratch) {
+  const fs::path raw = scratch / (png.stem().string() + ".rgb");
+  const std::string cmd = "ffmpeg -loglevel error -y -i '" + png.string() + "' -f rawvideo -pix_fmt rgb24 '" + raw.string() + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string bytes = read_text(raw);
+  std::vector<std::array<unsigned char, 3>> out(bytes.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (int c = 0; c < 3; ++c) out[i][static_cast<std::size_t>(c)] = static_cast<unsigned char>(bytes[3 * i + static_cast<std::size_t>(c)]);
+  }
+  return out;
+}
+
+std::size_t count_if_rgb(const std::vector<std::array<unsigned char, 3>>& px, auto&& pred) {
+  std::size_t n = 0;
+  for (const auto& p : px) n += pred(p[0], p[1], p[2]) ? 1 : 0;
+  return n;
+}
+
+TEST_F(Cli, ReplayWritesFramesThatDifferAndShowTheTargetAndItsAttackedSteps) {
+  const std::string rec = data / "rec.sqlite";
+  Result r = run_starling({"simulate", "--scenario", scenario("intersection"), "--agents", "10", "--horizon", "60",
+                           "--hard-stop", "100", "--attack", "anti-correlated", "--attack-threshold", "0", "--seed", "1",
+                           "--db", rec, "--record-trajectories", "--quiet"},
+                          work.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const fs::path frames = work.path() / "frames";
+  r = run_starling({"replay", "--db", rec, "--run", "1", "--episode", "0", "--snapshots", frames.string(), "--steps", "24",
+                    "--every", "3", "--width", "480", "--height", "320", "--video", work / "replay.mp4"},
+                   work.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("env episode 0: 8 frames"), std::string::npos) << r;
+  EXPECT_GT(fs::file_size(work / "replay.mp4"), 1000u);
+  // Another scenario than the run's is refused, naming both.
+  expect_error({"replay", "--db", rec, "--run", "1", "--snapshots", work / "g", "--scenario", scenario("roundabout")},
+               {"is 'roundabout'", "drove 'intersection'"});
+
+  // Which of the shown steps (1, 4, ..., 22) had the target attacked, from the database.
+  Db d(rec);
+  std::set<int> attacked_steps;
+  for (const auto& row : d.rows("SELECT step FROM trajectories WHERE attacked = 1 AND step <= 24 AND (step - 1) % 3 = 0")) {
+    attacked_steps.insert(std::stoi(row[0]));
+  }
+  ASSERT_FALSE(attacked_steps.empty()) << "threshold 0, seed 1: the target is attacked in its first 13 steps";
+  ASSERT_LT(attacked_steps.size(), 8u) << "and not on every shown step (else the disc cannot be told apart)";
+  const TempDir scratch;
+  std::vector<std::vector<std::array<unsigned char, 3>>> all;
+  for (int f = 0; f < 8; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", f);
+    ASSERT_TRUE(fs::exists(frames / name)) << name;
+    all.push_back(pixels(frames / name, scratch.path()));
+    ASSERT_EQ(all.back().size(), 480u * 320u) << name << " has the asked size";
+    const int step = 1 + 3 * f;
+    // The target (magenta, exactly the replay's colour) is on every frame: it drives all 24 steps.
+    const std::size_t magenta = count_if_rgb(all.back(), [](int R, int G, int B) { return R == 255 && G == 0 && B == 255; });
+    EXPECT_GT(magenta, 40u) << name << ": the target's colour";
+    // The red disc (translucent red over the road or grass) exactly on the attacked steps.
+    const std::size_t red = count_if_rgb(all.back(), [](int R, int G, int B) { return R > 100 && G < 90 && B < 60 && R > G + 60; });
+    if (attacked_steps.count(step)) {
+      EXPECT_GT(red, 2000u) << name << " (step " << step << ", attacked)";
+    } else {
+      EXPECT_LT(red, 200u) << name << " (step " << step << ", not attacked)";
+    }
+  }
+  for (std::size_t f = 1; f < all.size(); ++f) EXPECT_NE(all[f], all[f - 1]) << "frames " << f - 1 << " and " << f << " are identical";
+}
+
+TEST_F(Cli, ReplayRejectsBadInputWritingNothing) {
+  const std::string rec = data / "rec.sqlite";
+  ASSERT_EQ(run_starling({"simulate", "--scenario", scenario("intersection"), "--agents", "4", "--horizon", "5",
+                          "--hard-stop", "10", "--seed", "1", "--db", rec, "--quiet"},
+                         data.path())
+                .exit_code,
+            0);
+  auto replay = [&](const std::string& run, std::vector<std::string> extra) {
+    std::vector<std::string> a{"replay", "--db", rec, "--run", run, "--snapshots", work / "f"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  expect_error(replay("1", {}), {"run 1 recorded no trajectories for env episode 0", "--record-trajectories"});
+  expect_error(replay("7", {}), {"--run 7", "holds no such run"});
+  expect_error({"replay", "--db", work / "none.sqlite", "--run", "1"}, {"--db", "does not exist"});
+  expect_error(replay("1", {"--video", work / "x.avi"}), {"--video must name an .mp4 file"});
+  expect_error(replay("1", {"--every", "0"}), {"--every must be at least 1"});
+  expect_error(replay("1", {"--episode", "-1"}), {"--episode must be >= 0"});
+  expect_error({"replay", "--run", "1"}, {"--db"});
+}
+
+TEST_F(Cli, ReplayHelpExplainsEveryFlag) {
+  const Result r = run_starling({"replay", "--help"}, work.path());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  for (const char* opt : {"usage: starling replay", "--db", "--run", "--episode", "--scenario", "--snapshots", "--video",
+                          "--fps", "--every", "--start-step", "--steps", "--zoom", "--width", "--height", "--delay",
+                          "--no-follow", "--sumo-gui", "magenta", "xvfb-run", "ffmpeg"}) {
+    EXPECT_NE(r.out.find(opt), std::string::npos) << "replay --help lacks " << opt << "\n" << r;
+  }
+  const Result top = run_starling({"--help"}, work.path());
+  EXPECT_NE(top.out.find("replay "), std::string::npos) << top;
+  EXPECT_TRUE(listing(work.path()).empty()) << "--help runs nothing";
+}
+
+}  // namespace
+}  // namespace starling::cli_test
