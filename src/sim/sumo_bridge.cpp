@@ -185,6 +185,19 @@ bool SumoBridge::sumo_has_vehicle(const std::string& id) const {
 
 void SumoBridge::remove_all() {
   for (const auto& id : libsumo::Vehicle::getIDList()) libsumo::Vehicle::remove(id);
+  // Vehicles SUMO does not list as running still hold their ids: one waiting for insertion, one
+  // being teleported. Every id this bridge added and did not remove is removed too, so the same
+  // ids can be added again (an env episode played twice in one process, from Python).
+  std::vector<std::string> rest = libsumo::Simulation::getPendingVehicles();
+  for (const auto& [id, car] : controlled_) rest.push_back(id);
+  rest.insert(rest.end(), background_.begin(), background_.end());
+  for (const auto& id : rest) {
+    try {
+      libsumo::Vehicle::remove(id);
+    } catch (const libsumo::TraCIException&) {
+      // already gone (removed above, or arrived)
+    }
+  }
   controlled_.clear();
   background_.clear();
 }
