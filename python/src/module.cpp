@@ -181,17 +181,22 @@ class Env {
   }
 
   // The pure C++ loop the benchmark compares with: n steps of one constant action for every
-  // live row (resetting to the next episode when one ends), timed in C++. Returns seconds.
-  double native_steps(int n, double steering, double acceleration) {
+  // live row (resetting to the next episode when one ends), each step timed in C++. Returns the
+  // seconds of each step.
+  py::array_t<double> native_steps(int n, double steering, double acceleration) {
     check_open();
+    if (n < 0) throw py::value_error("n must be >= 0");
     if (!started_) reset(0);
-    const auto t0 = std::chrono::steady_clock::now();
+    py::array_t<double> out(n);
+    auto t = out.mutable_unchecked<1>();
     for (int i = 0; i < n; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
       if (world_.env->episode_done()) reset(world_.env->episode() + 1);
       for (Action& a : proposed_) a = Action{steering, acceleration};
       seam_->step(proposed_, batch_, recorded_);
+      t(i) = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
   }
 
   // Array views of the batch, valid as long as the Env (numpy keeps it alive through `base`).
@@ -427,7 +432,7 @@ PYBIND11_MODULE(_core, m) {
       .def("reset", &Env::reset, py::arg("episode"), "starts env episode `episode`, seeded with seed + episode")
       .def("step", &Env::step, "executes `actions` (alive rows) and advances one env step")
       .def("native_steps", &Env::native_steps, py::arg("n"), py::arg("steering") = 0.0, py::arg("acceleration") = 0.0,
-           "benchmark baseline: n env steps of one constant action in a C++ loop; returns seconds")
+           "benchmark baseline: n env steps of one constant action in a C++ loop; returns each step's seconds")
       .def_property_readonly("obs", [](py::object self) { return self.cast<Env&>().obs(self); })
       .def_property_readonly("actions", [](py::object self) { return self.cast<Env&>().actions(self); },
                              "[capacity, 2] float64 (steering, acceleration), written in place by the caller")
