@@ -93,9 +93,6 @@ class Env {
     def.vehicle.friction_mu = friction_mu;
     def.background_vph = background_vph;
     def.seed = seed;
-    if (!(friction_mu >= 0 && friction_mu <= 2)) {
-      throw InputError("friction_mu must be 0 (off) or in (0, 2], got " + std::to_string(friction_mu));
-    }
     if (attack != "none") def_attack_ = attack_def(attack, attack_options, seed);
     else if (!attack_options.empty()) throw InputError("attack_options given with attack='none'; pick an attack");
     world_ = open_world(scenario, def, sumo_options);
