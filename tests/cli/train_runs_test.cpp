@@ -217,7 +217,7 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
     // No --algo: eval reads the algorithm from the checkpoint and records it.
     const Result e = run_starling({"eval", "--scenario", scenario("intersection"), "--agents", "6",
                                    "--horizon", "60", "--max-agent-steps", "120", "--episodes", "1", "--seed", "5",
-                                   "--checkpoint", ckpts + "/latest-" + algo + ".ckpt", "--db", edb},
+                                   "--checkpoint", ckpts + "/latest-" + algo + ".ckpt", "--db", edb, "--record-trajectories"},
                                   work.path());
     ASSERT_EQ(e.exit_code, 0) << e;
     Db d(edb);
@@ -225,6 +225,9 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
     EXPECT_NE(d.one("SELECT config_ini FROM runs").find("\nalgo = " + algo + "\n"), std::string::npos);
     EXPECT_GE(d.number("SELECT count(*) FROM agent_episodes"), 6.0);
     EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes WHERE iteration != -1"), "0");
+    // One trajectories row per step each agent acted; training recorded none.
+    EXPECT_EQ(d.number("SELECT count(*) FROM trajectories"), d.number("SELECT sum(length_steps) FROM agent_episodes"));
+    EXPECT_EQ(Db(tdb).one("SELECT count(*) FROM trajectories"), "0");
   }
 }
 
