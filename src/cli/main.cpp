@@ -18,7 +18,8 @@ constexpr const char* kUsage =
     "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
     "  eval             evaluate a trained checkpoint\n"
     "  sweep            run a grid of train runs (scenarios x algorithms x attacks x seeds) on every core,\n"
-    "                   resumably, or emit it as a Slurm job array\n\n"
+    "                   resumably, or emit it as a Slurm job array\n"
+    "  replay           play a recorded episode in sumo-gui (on the display, or PNG frames / MP4 headless)\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
   if (command == "train") return starling::cli::train_command(args);
   if (command == "eval") return starling::cli::eval_command(args);
   if (command == "sweep") return starling::cli::sweep_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep "
+  if (command == "replay") return starling::cli::replay_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay "
             << "(see `starling --help`)\n";
   return 2;
 }

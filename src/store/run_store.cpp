@@ -30,6 +30,7 @@ constexpr const char* kSchemaTail = R"sql(
 CREATE INDEX agent_episodes_by_episode ON agent_episodes (run_id, env_episode);
 CREATE INDEX attack_steps_by_episode ON attack_steps (run_id, env_episode);
 CREATE INDEX runs_by_name ON runs (run_name);
+CREATE INDEX trajectories_by_agent ON trajectories (run_id, env_episode, agent_id, step);
 
 -- Rates per agent-episode over every agent spawned, the attack target included.
 CREATE VIEW outcome_rates AS
@@ -99,6 +100,7 @@ struct Table {
   const char* name;
   std::vector<Column<Row>> columns;
   std::vector<const char*> constraints;  // table constraints after the columns
+  const char* options = "";              // after the closing parenthesis, e.g. " WITHOUT ROWID"
 
   std::string create_sql() const {
     std::string sql = std::string("CREATE TABLE ") + name + " (";
@@ -108,7 +110,7 @@ struct Table {
       sep = ",\n  ";
     }
     for (const char* c : constraints) sql += sep + std::string(c);
-    return sql + "\n);\n";
+    return sql + "\n)" + options + ";\n";
   }
   std::string insert_sql() const {
     std::string names, marks;
@@ -246,6 +248,29 @@ const Table<IterationRow> kIterations{
     },
     {"PRIMARY KEY (run_id, iteration)"}};
 
+using TrajectoryRow = Keyed<TrajectoryRecord>;
+
+// Recorded on request only (eval / simulate --record-trajectories).
+const Table<TrajectoryRow> kTrajectories{
+    "trajectories",
+    {
+        {"run_id", "INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE", [](const TrajectoryRow& x) { return integer(x.run_id); }},
+        {"env_episode", "INTEGER NOT NULL CHECK (env_episode >= 0)", [](const TrajectoryRow& x) { return integer(x.r.env_episode); }},
+        {"step", "INTEGER NOT NULL CHECK (step >= 1)", [](const TrajectoryRow& x) { return integer(x.r.step); }},
+        {"agent_id", "INTEGER NOT NULL", [](const TrajectoryRow& x) { return integer(x.r.agent_id); }},
+        {"x_m", "REAL    NOT NULL", [](const TrajectoryRow& x) -> Value { return x.r.x_m; }},
+        {"y_m", "REAL    NOT NULL", [](const TrajectoryRow& x) -> Value { return x.r.y_m; }},
+        {"heading_rad", "REAL    NOT NULL", [](const TrajectoryRow& x) -> Value { return x.r.heading_rad; }},
+        {"speed_mps", "REAL    NOT NULL CHECK (speed_mps >= 0)", [](const TrajectoryRow& x) -> Value { return x.r.speed_mps; }},
+        {"steering", "REAL    NOT NULL", [](const TrajectoryRow& x) -> Value { return x.r.action.steering; }},
+        {"acceleration", "REAL    NOT NULL", [](const TrajectoryRow& x) -> Value { return x.r.action.acceleration; }},
+        {"is_target", "INTEGER NOT NULL CHECK (is_target IN (0, 1))", [](const TrajectoryRow& x) { return integer(x.r.is_target ? 1 : 0); }},
+        {"attacked", "INTEGER NOT NULL CHECK (attacked IN (0, 1))", [](const TrajectoryRow& x) { return integer(x.r.attacked ? 1 : 0); }},
+        {"neighbour_count", "INTEGER NOT NULL CHECK (neighbour_count >= 0)", [](const TrajectoryRow& x) { return integer(x.r.neighbour_count); }},
+    },
+    {"PRIMARY KEY (run_id, env_episode, step, agent_id)", "CHECK (attacked = 0 OR is_target = 1)"},
+    " WITHOUT ROWID"};
+
 const Table<SweepRow> kSweeps{
     "sweeps",
     {
@@ -279,7 +304,7 @@ const Table<SweepTaskRow> kSweepRuns{
 // is documented).
 std::string schema_sql() {
   return kRuns.create_sql() + kAgentEpisodes.create_sql() + kAttackSteps.create_sql() + kIterations.create_sql() +
-         kSweeps.create_sql() + kSweepRuns.create_sql() + kSchemaTail;
+         kTrajectories.create_sql() + kSweeps.create_sql() + kSweepRuns.create_sql() + kSchemaTail;
 }
 
 
@@ -397,6 +422,7 @@ struct RunStore::Impl {
   Statement begin, commit, rollback;
   Statement insert_run, end_run;
   Statement insert_episode, insert_attack, insert_iteration;
+  Statement insert_trajectory;  // trajectories
 
   int busy_retry_ms = RunStore::kBusyRetryMs;
   std::int64_t run_id = -1;
@@ -404,12 +430,13 @@ struct RunStore::Impl {
   std::vector<AgentEpisodeRecord> episodes;
   std::vector<AttackStepRecord> attacks;
   std::vector<IterationRecord> iterations;
+  std::vector<TrajectoryRecord> trajectory_rows;  // trajectories
 
   explicit Impl(std::string p) : path(std::move(p)) {}
   ~Impl() {
     // Statements are finalized before the connection closes.
     for (Statement* stmt : {&begin, &commit, &rollback, &insert_run, &end_run, &insert_episode,
-                            &insert_attack, &insert_iteration}) {
+                            &insert_attack, &insert_iteration, &insert_trajectory}) {
       *stmt = Statement();
     }
     sqlite3_close_v2(db);
@@ -470,6 +497,7 @@ struct RunStore::Impl {
     insert_episode = Statement(db, kAgentEpisodes.insert_sql().c_str());
     insert_attack = Statement(db, kAttackSteps.insert_sql().c_str());
     insert_iteration = Statement(db, kIterations.insert_sql().c_str());
+    insert_trajectory = Statement(db, kTrajectories.insert_sql().c_str());
   }
 
   // Creates the schema in an empty database, or checks the version of an existing one. Inside
@@ -560,7 +588,7 @@ struct RunStore::Impl {
     throw SimulationError("store: " + what + " in '" + path + "': " + sqlite3_errmsg(db));
   }
 
-  std::size_t pending() const { return episodes.size() + attacks.size() + iterations.size(); }
+  std::size_t pending() const { return episodes.size() + attacks.size() + iterations.size() + trajectory_rows.size(); }
 
   void require_open_run(const char* table) const {
     if (!run_open) {
@@ -588,6 +616,12 @@ struct RunStore::Impl {
         fail("cannot insert iterations row (iteration " + std::to_string(r.iteration) + ")");
       }
     }
+    for (const TrajectoryRecord& r : trajectory_rows) {
+      if (insert_trajectory.bind_row(kTrajectories, TrajectoryRow{run_id, r}).run() != SQLITE_DONE) {
+        fail("cannot insert trajectories row (env_episode " + std::to_string(r.env_episode) + ", step " +
+             std::to_string(r.step) + ", agent_id " + std::to_string(r.agent_id) + ")");
+      }
+    }
   }
 
   // Rows are cleared only once their transaction committed: a failed flush keeps them all.
@@ -597,6 +631,7 @@ struct RunStore::Impl {
     episodes.clear();
     attacks.clear();
     iterations.clear();
+    trajectory_rows.clear();
   }
 
   void set_end(RunStatus status, const std::string& message) {
@@ -666,6 +701,50 @@ void RunStore::add(const IterationRecord& row) {
   impl_->iterations.push_back(row);
 }
 
+// trajectories (begin)
+void RunStore::add(const TrajectoryRecord& row) {
+  impl_->require_open_run("trajectories");
+  require_finite(kTrajectories, TrajectoryRow{impl_->run_id, row},
+                 "run " + std::to_string(impl_->run_id) + ", env_episode " + std::to_string(row.env_episode) + ", step " +
+                     std::to_string(row.step) + ", agent_id " + std::to_string(row.agent_id));
+  impl_->trajectory_rows.push_back(row);
+}
+
+std::vector<TrajectoryRecord> RunStore::trajectory(std::int64_t run_id, int env_episode) {
+  Impl& s = *impl_;
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(s.db,
+                         "SELECT env_episode, step, agent_id, x_m, y_m, heading_rad, speed_mps, steering, acceleration,"
+                         " is_target, attacked, neighbour_count FROM trajectories"
+                         " WHERE run_id = ? AND env_episode = ? ORDER BY step, agent_id",
+                         -1, &st, nullptr) != SQLITE_OK) {
+    s.fail("cannot read the trajectories of run " + std::to_string(run_id));
+  }
+  sqlite3_bind_int64(st, 1, run_id);
+  sqlite3_bind_int(st, 2, env_episode);
+  std::vector<TrajectoryRecord> out;
+  int rc = SQLITE_ROW;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    TrajectoryRecord r;
+    r.env_episode = sqlite3_column_int(st, 0);
+    r.step = sqlite3_column_int(st, 1);
+    r.agent_id = sqlite3_column_int64(st, 2);
+    r.x_m = sqlite3_column_double(st, 3);
+    r.y_m = sqlite3_column_double(st, 4);
+    r.heading_rad = sqlite3_column_double(st, 5);
+    r.speed_mps = sqlite3_column_double(st, 6);
+    r.action = Action{sqlite3_column_double(st, 7), sqlite3_column_double(st, 8)};
+    r.is_target = sqlite3_column_int(st, 9) != 0;
+    r.attacked = sqlite3_column_int(st, 10) != 0;
+    r.neighbour_count = sqlite3_column_int(st, 11);
+    out.push_back(r);
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) s.fail("cannot read the trajectories of run " + std::to_string(run_id));
+  return out;
+}
+// trajectories (end)
+
 void RunStore::flush() { impl_->flush(); }
 
 void RunStore::end_run(RunStatus status, const std::string& message) {
@@ -684,6 +763,7 @@ void RunStore::end_run(RunStatus status, const std::string& message) {
     s.episodes.clear();
     s.attacks.clear();
     s.iterations.clear();
+    s.trajectory_rows.clear();
     std::string why = message;
     if (!why.empty()) why += "; ";
     why += "final flush failed, " + std::to_string(lost) + " rows lost: " + e.what();
