@@ -1,8 +1,9 @@
 // bench: end-to-end training throughput (agent-steps per second: simulation + inference +
 // update) of `ippo` and `copo` on the intersection at its full agent count (30 at reset, 38 batch
 // rows), over a few iterations of 1024 env steps, with one LibTorch thread, no attacker and no
-// store. Prints the split (sim / inference / update seconds) and the update's achieved FLOP rate
-// against a plain torch::mm of the same width measured in the same run.
+// store, in fp32 and (when the CPU has AMX-BF16 or AVX512-BF16) in bf16 (--precision). Prints the
+// split (sim / inference / update seconds), the update's achieved FLOP rate against a plain
+// torch::mm of the same width and precision measured in the same run, and the bf16 / fp32 ratios.
 //
 // FLOPs of the update, counted per agent sample (dense layers only; tanh, losses, Adam ignored):
 //   MACs of an MLP in -> h -> h -> out:  m(in, out) = in*h + h*h + h*out   (h = 256)
@@ -18,6 +19,7 @@
 #include "env/environment.hpp"
 #include "env/world.hpp"
 #include "learn/learner.hpp"
+#include "learn/precision.hpp"
 #include "learn/probe.hpp"
 #include "learn/trainer.hpp"
 #include "seam/attacked_env.hpp"
@@ -27,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 using namespace starling;
 
@@ -47,7 +50,8 @@ struct Totals {
   std::int64_t agent_steps = 0, samples = 0;
 };
 
-Totals run(Environment& env, learn::Algorithm algorithm, int iterations, int steps, double& flops_per_sample) {
+Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precision, int iterations, int steps,
+           double& flops_per_sample) {
   AttackedEnv seam(env, nullptr);
   TrainDef def;
   def.algorithm = algorithm;
@@ -55,12 +59,13 @@ Totals run(Environment& env, learn::Algorithm algorithm, int iterations, int ste
   def.total_env_steps = static_cast<std::int64_t>(iterations) * steps;
   def.checkpoint_every = 0;
   def.torch_threads = 1;
+  def.precision = precision;
   def.seed = 1;
   Trainer trainer(seam, def, nullptr);
   const learn::Learner& l = trainer.learner();
   const int h = def.ppo.hidden;
   flops_per_sample = def.ppo.epochs * 6.0 * (mlp_macs(l.policy_dim(), h, 2) + l.heads() * mlp_macs(l.critic_dim(), h, 1));
-  if (algorithm == learn::Algorithm::Copo) flops_per_sample += def.lcf.iters * 2.0 * 6.0 * mlp_macs(l.policy_dim(), h, 2);
+  if (algorithm == learn::parse_algorithm("copo")) flops_per_sample += def.lcf.iters * 2.0 * 6.0 * mlp_macs(l.policy_dim(), h, 2);
   Totals t;
   std::int64_t before = 0;
   const double cpu0 = cpu_seconds();
@@ -72,8 +77,8 @@ Totals run(Environment& env, learn::Algorithm algorithm, int iterations, int ste
     t.update += it.update_s;
     t.wall += static_cast<double>(n) / it.agent_steps_per_s;
     t.agent_steps += n;
-    std::printf("  %-5s iteration %d: %lld agent-steps, sim %.2f s, inference %.2f s, update %.2f s, %.0f agent-steps/s\n",
-                std::string(learn::to_string(algorithm)).c_str(), it.iteration, static_cast<long long>(n), it.sim_s,
+    std::printf("  %-5s %s iteration %d: %lld agent-steps, sim %.2f s, inference %.2f s, update %.2f s, %.0f agent-steps/s\n",
+                std::string(learn::to_string(algorithm)).c_str(), std::string(learn::to_string(precision)).c_str(), it.iteration, static_cast<long long>(n), it.sim_s,
                 it.inference_s, it.update_s, it.agent_steps_per_s);
     std::fflush(stdout);
   });
@@ -93,41 +98,67 @@ int main(int argc, char** argv) {
   World world = open_world(dir, env_def);
   Environment& env = *world.env;
 
-  // The dense baseline, before and after the runs (the machine may be shared).
+  const learn::ResolvedPrecision bf = learn::resolve_precision("auto");
+  const bool have_bf16 = bf.precision == learn::Precision::Bf16;
+
+  // The dense baselines, before and after the runs (the machine may be shared).
   constexpr int kReps = 200;
   const double mm_flops = 2.0 * 512 * 256 * 256 * kReps;
-  const double mm_before = mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1);
+  auto mm_rate = [&](bool bf16) { return mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1, bf16); };
+  const double mm32_before = mm_rate(false), mm16_before = have_bf16 ? mm_rate(true) : 0.0;
 
-  std::printf("learn_train_bench: intersection, %d agents at reset, %d batch rows, %d iterations x %d env steps, 1 torch thread\n",
-              env.agents(), env.capacity(), iterations, steps);
+  std::printf("learn_train_bench: intersection, %d agents at reset, %d batch rows, %d iterations x %d env steps, 1 torch thread\n"
+              "precision auto here: %s\n",
+              env.agents(), env.capacity(), iterations, steps, bf.record.c_str());
   struct Row {
-    const char* name;
+    std::string name;
+    learn::Precision precision;
     Totals t;
     double fps;
   };
-  Row rows[2] = {{"ippo", {}, 0}, {"copo", {}, 0}};
-  rows[0].t = run(env, learn::Algorithm::Ippo, iterations, steps, rows[0].fps);
-  rows[1].t = run(env, learn::Algorithm::Copo, iterations, steps, rows[1].fps);
-  const double mm_after = mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1);
-  const double mm = 0.5 * (mm_before + mm_after);
+  std::vector<Row> rows;
+  for (const char* algo : {"ippo", "copo"}) {
+    for (learn::Precision p : {learn::Precision::Fp32, learn::Precision::Bf16}) {
+      if (p == learn::Precision::Bf16 && !have_bf16) continue;
+      Row r{algo, p, {}, 0};
+      r.t = run(env, learn::parse_algorithm(algo), p, iterations, steps, r.fps);
+      rows.push_back(r);
+    }
+  }
+  const double mm32_after = mm_rate(false), mm16_after = have_bf16 ? mm_rate(true) : 0.0;
+  const double mm32 = 0.5 * (mm32_before + mm32_after), mm16 = 0.5 * (mm16_before + mm16_after);
 
-  std::printf("\ntorch::mm [512x256]x[256x256]: %.1f GFLOP/s (before %.1f, after %.1f)\n\n", mm * 1e-9, mm_before * 1e-9,
-              mm_after * 1e-9);
-  std::printf("%-5s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
+  std::printf("\ntorch::mm [512x256]x[256x256] fp32: %.1f GFLOP/s (before %.1f, after %.1f)\n", mm32 * 1e-9,
+              mm32_before * 1e-9, mm32_after * 1e-9);
+  if (have_bf16) {
+    std::printf("torch::mm [512x256]x[256x256] bf16: %.1f GFLOP/s (before %.1f, after %.1f), %.2f x fp32\n", mm16 * 1e-9,
+                mm16_before * 1e-9, mm16_after * 1e-9, mm16 / mm32);
+  }
+  std::printf("\n%-10s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
               "agent-steps/s", "sim s", "inference s", "update s", "ms/env-step", "update", "GFLOP/s", "vs mm");
-  std::printf("%-5s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "",
-              "(inference)", "MFLOP/smp", "(update)", "");
+  std::printf("%-10s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "",
+              "(inference)", "MFLOP/smp", "(update)", "(same prec.)");
+  auto rate = [](const Row& r) { return static_cast<double>(r.t.agent_steps) / r.t.wall; };
   for (const Row& r : rows) {
-    const double rate = static_cast<double>(r.t.agent_steps) / r.t.wall;
     const double gflops = r.fps * static_cast<double>(r.t.samples) / r.t.update * 1e-9;
-    std::printf("%-5s %12lld %14.0f %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %8.2f\n", r.name,
-                static_cast<long long>(r.t.agent_steps), rate, static_cast<double>(r.t.agent_steps) / r.t.cpu, r.t.sim,
-                r.t.inference, r.t.update,
-                r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops, gflops / (mm * 1e-9));
+    const double mm = r.precision == learn::Precision::Bf16 ? mm16 : mm32;
+    const std::string name = r.name + " " + std::string(learn::to_string(r.precision));
+    std::printf("%-10s %12lld %14.0f %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %8.2f\n", name.c_str(),
+                static_cast<long long>(r.t.agent_steps), rate(r), static_cast<double>(r.t.agent_steps) / r.t.cpu, r.t.sim,
+                r.t.inference, r.t.update, r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops,
+                gflops / (mm * 1e-9));
+  }
+  if (have_bf16) {
+    std::printf("\nbf16 / fp32, same run:\n");
+    for (std::size_t k = 0; k + 1 < rows.size(); k += 2) {
+      const Row &a = rows[k], &b = rows[k + 1];
+      std::printf("  %-5s end to end %.2f x, update time %.2f x faster, inference time %.2f x faster\n", a.name.c_str(),
+                  rate(b) / rate(a), a.t.update / b.t.update, a.t.inference / b.t.inference);
+    }
   }
   std::printf("\nwall-clock rates; 'per CPU s' divides by the process's CPU time (all its threads), which a shared\n"
               "machine disturbs less\n");
-  std::printf("goals: ippo >= 3000 and copo >= 1500 agent-steps/s end to end; update >= 0.5 x the matmul rate\n");
+  std::printf("goals (issue 10): ippo >= 15000 and copo >= 8000 agent-steps/s end to end; update >= 0.4 x the bf16 matmul rate\n");
   return 0;
 }
 #else

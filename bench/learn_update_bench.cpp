@@ -43,7 +43,7 @@ Rollout make_rollout(const Learner& learner, int samples) {
 }
 
 void BM_PpoUpdate(benchmark::State& state) {
-  const auto algorithm = static_cast<Algorithm>(state.range(0));
+  const Algorithm algorithm = algorithms()[static_cast<std::size_t>(state.range(0))];  // registry order
   const int samples = static_cast<int>(state.range(1));
   LearnerDef def;
   def.algorithm = algorithm;
@@ -61,9 +61,9 @@ void BM_PpoUpdate(benchmark::State& state) {
   state.SetLabel(std::string(to_string(algorithm)));
 }
 BENCHMARK(BM_PpoUpdate)
-    ->Args({static_cast<int>(Algorithm::Ippo), 8192})
-    ->Args({static_cast<int>(Algorithm::Mfpo), 8192})
-    ->Args({static_cast<int>(Algorithm::Copo), 8192})
+    ->Args({0, 8192})   // ippo
+    ->Args({2, 8192})   // mfpo
+    ->Args({3, 8192})   // copo
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -3,7 +3,8 @@
 # time (default 2, one per core), ENV_STEPS env steps each (default 300000, the budget at which
 # MetaDrive's curves are compared), then each run's success / crash / out by tenth of training and the
 # progress invariant. Usage: tools/learning_evidence.sh [out_dir=results/learning]
-# RUNS overrides the list: space-separated scenario:algo:seed triples.
+# RUNS overrides the list: space-separated scenario:algo:seed triples. EXTRA adds train flags to
+# every run (e.g. EXTRA="--precision bf16").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
@@ -20,7 +21,7 @@ for run in $runs; do
   echo "== starting $name ($steps env steps), log $out/$name.log"
   rm -f "$out/$name.sqlite" "$out/$name.sqlite-wal" "$out/$name.sqlite-shm"
   "$bin" train --scenario "sumo_scenarios/$scenario" --algo "$algo" --env-steps "$steps" --seed "$seed" \
-    --db "$out/$name.sqlite" --checkpoint-dir "$out/ck_$name" > "$out/$name.log" 2>&1 &
+    --db "$out/$name.sqlite" --checkpoint-dir "$out/ck_$name" ${EXTRA:-} > "$out/$name.log" 2>&1 &
 done
 wait
 tools/learning_table.sh "$out" $runs

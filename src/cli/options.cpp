@@ -112,6 +112,8 @@ namespace {
 // Options that say what to do with a run rather than how it runs: never stored.
 bool is_action_option(const std::string& name) { return name == "help" || name == "config" || name == "resume"; }
 
+}  // namespace
+
 // Shortest text that reads back as the identical double (std::to_chars round-trip guarantee):
 // plain decimals for everyday magnitudes (0.0003, 7.77777777), exponents outside them (1e+30).
 std::string double_text(double d) {
@@ -123,6 +125,8 @@ std::string double_text(double d) {
   if (res.ec != std::errc()) throw std::logic_error("cannot render a double");
   return std::string(buf, res.ptr);
 }
+
+namespace {
 
 // One option's value(s) as INI values: one entry per occurrence (repeated options repeated).
 // Every option type Starling declares is rendered exactly; any other is a programming error.

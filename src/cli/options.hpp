@@ -32,6 +32,10 @@ std::string resolved_config_ini(const po::options_description& desc, const po::v
 std::vector<std::string> config_differences(const std::string& stored_ini, const std::string& given_ini,
                                             const std::set<std::string>& ignore);
 
+// The shortest text that reads back as the identical double, as config_ini stores it: plain
+// decimals for everyday magnitudes (0.0003), exponents outside them (1e+30). For --help defaults.
+std::string double_text(double d);
+
 // Runs body, turning InputError into "starling <command>: error: ..." + exit 2 and other
 // failures into exit 1.
 int guarded(const std::string& command, const std::function<int()>& body);

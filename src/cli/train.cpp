@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -133,6 +134,56 @@ std::string number_text(double v) {
   return out.str();
 }
 
+// A flag whose default is its Def struct field's value (the field is read here, before parsing
+// writes it): the number is said once, in learn/settings.hpp or learn/trainer.hpp, and --help
+// shows doubles as config_ini stores them (shortest round-trip text) and bools as true / false.
+template <class T>
+po::typed_value<T>* from_def(T* field) {
+  return po::value(field)->default_value(*field);
+}
+po::typed_value<double>* from_def(double* field) { return po::value(field)->default_value(*field, double_text(*field)); }
+po::typed_value<bool>* from_def(bool* field) { return po::value(field)->default_value(*field, *field ? "true" : "false"); }
+
+// The network's shape: train sets it, eval must name the checkpoint's.
+void add_network_options(po::options_description& desc, learn::PpoDef& ppo, std::string& precision) {
+  desc.add_options()
+      ("precision", po::value(&precision)->default_value(precision),
+       "compute precision of the networks: fp32, bf16 (hidden layers in bfloat16 on the CPU's AMX / AVX512-BF16 units; "
+       "weights, optimiser, heads, losses, GAE and statistics stay fp32) or auto (bf16 where the CPU has such a unit, "
+       "else fp32); the choice and why go to runs.precision")
+      ("hidden", from_def(&ppo.hidden), "width of every hidden layer of the policy and value nets (1..4096)")
+      ("layers", from_def(&ppo.layers), "hidden layers of the policy and value nets (1..16)");
+}
+
+// Every PpoDef and LcfDef setting (docs/learning.md section 6); the network shape is separate.
+void add_learning_options(po::options_description& desc, TrainDef& t) {
+  learn::PpoDef& p = t.ppo;
+  learn::LcfDef& l = t.lcf;
+  desc.add_options()
+      ("lr", from_def(&p.lr), "Adam learning rate of policy and value nets, in (0, 1]")
+      ("lr-anneal", po::bool_switch(&p.lr_anneal), "decay the learning rate linearly to 0 over the run")
+      ("adam-eps", from_def(&p.adam_eps), "Adam epsilon, in (0, 1]")
+      ("gamma", from_def(&p.gamma), "discount of the own / local / neighbourhood reward, in (0, 1]")
+      ("gae-lambda", from_def(&p.lambda), "GAE lambda of every value head, in [0, 1]")
+      ("minibatch", from_def(&p.minibatch), "agent transitions per minibatch (>= 2)")
+      ("epochs", from_def(&p.epochs), "passes over each rollout (1..1000)")
+      ("clip", from_def(&p.clip), "PPO surrogate ratio clip, in (0, 10] (RLlib's TF default, which CoPO used: 0.3)")
+      ("vf-clip", from_def(&p.vf_clip), "value clip around the old prediction, finite; <= 0 = unclipped")
+      ("vf-coef", from_def(&p.vf_coef), "weight of each value head's loss, finite, >= 0")
+      ("entropy-coef", from_def(&p.entropy_coef), "entropy bonus weight, finite, >= 0")
+      ("max-grad-norm", from_def(&p.max_grad_norm), "gradient-norm clip, policy and value nets separately; 0 = off (RLlib's default)")
+      ("init-log-std", from_def(&p.init_log_std), "initial state-independent log-std of the policy, in [-10, 2]")
+      ("obs-norm", from_def(&p.normalize_obs), "running mean/variance observation normaliser: true or false (RLlib's default, NoFilter, is false)")
+      ("obs-clip", from_def(&p.obs_clip), "clip of normalised observations (with --obs-norm), in (0, 1e6]")
+      ("adv-norm", from_def(&p.normalize_advantages), "normalise advantages per minibatch: true or false")
+      ("lcf-init-mean", from_def(&l.init_mean), "copo: initial LCF mean, in (-1, 1) (0 = 0 degrees)")
+      ("lcf-init-std", from_def(&l.init_std), "copo: initial LCF std, in (0, 7.38] (exp(2), the std's clamp)")
+      ("lcf-lr", from_def(&l.lr), "copo: Adam learning rate of the LCF distribution, in (0, 1]")
+      ("lcf-iters", from_def(&l.iters), "copo: LCF meta-gradient passes over each rollout (0..1000; 0 = the LCF stays fixed)")
+      ("lcf-minibatch", from_def(&l.minibatch), "copo: meta-gradient minibatch (0 = --minibatch, else >= 2)")
+      ("lcf-gamma-global", from_def(&l.gamma_global), "copo: discount of the global-reward head, in (0, 1]");
+}
+
 // Every numeric training flag against its range, before anything starts (a learning rate of inf
 // or 1e300 would otherwise start a run that fails at its first update).
 void check_train_flags(const TrainDef& t) {
@@ -142,13 +193,34 @@ void check_train_flags(const TrainDef& t) {
   if (t.total_env_steps < 1) bad("--env-steps", "at least 1", std::to_string(t.total_env_steps));
   if (t.env_steps_per_iteration < 1) bad("--steps-per-iteration", "at least 1", std::to_string(t.env_steps_per_iteration));
   if (t.env_steps_per_iteration > 1'000'000) bad("--steps-per-iteration", "at most 1000000", std::to_string(t.env_steps_per_iteration));
-  if (!(t.ppo.lr > 0 && t.ppo.lr <= 1)) bad("--lr", "a learning rate in (0, 1]", number_text(t.ppo.lr));
-  if (t.ppo.minibatch < 2) bad("--minibatch", "at least 2", std::to_string(t.ppo.minibatch));
-  if (t.ppo.epochs < 1 || t.ppo.epochs > 1000) bad("--epochs", "in 1..1000", std::to_string(t.ppo.epochs));
-  if (!(t.ppo.clip > 0 && t.ppo.clip <= 10)) bad("--clip", "a ratio clip in (0, 10]", number_text(t.ppo.clip));
-  if (!(t.ppo.max_grad_norm >= 0) || !std::isfinite(t.ppo.max_grad_norm)) {
-    bad("--max-grad-norm", "a finite norm >= 0 (0 = off)", number_text(t.ppo.max_grad_norm));
-  }
+  const learn::PpoDef& p = t.ppo;
+  const learn::LcfDef& l = t.lcf;
+  const auto in = [&](const char* flag, double v, double lo, bool lo_open, double hi, bool hi_open, const char* want) {
+    const bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);  // false for NaN
+    if (!ok) bad(flag, want, number_text(v));
+  };
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  in("--lr", p.lr, 0, true, 1, false, "a learning rate in (0, 1]");
+  in("--adam-eps", p.adam_eps, 0, true, 1, false, "in (0, 1]");
+  in("--gamma", p.gamma, 0, true, 1, false, "a discount in (0, 1]");
+  in("--gae-lambda", p.lambda, 0, false, 1, false, "in [0, 1]");
+  if (p.minibatch < 2) bad("--minibatch", "at least 2", std::to_string(p.minibatch));
+  if (p.epochs < 1 || p.epochs > 1000) bad("--epochs", "in 1..1000", std::to_string(p.epochs));
+  in("--clip", p.clip, 0, true, 10, false, "a ratio clip in (0, 10]");
+  in("--vf-clip", p.vf_clip, -inf, true, inf, true, "a finite number (<= 0 = unclipped)");
+  in("--vf-coef", p.vf_coef, 0, false, inf, true, "a finite weight >= 0");
+  in("--entropy-coef", p.entropy_coef, 0, false, inf, true, "a finite weight >= 0");
+  in("--max-grad-norm", p.max_grad_norm, 0, false, inf, true, "a finite norm >= 0 (0 = off)");
+  in("--init-log-std", p.init_log_std, -10, false, 2, false, "in [-10, 2]");
+  in("--obs-clip", p.obs_clip, 0, true, 1e6, false, "in (0, 1e6]");
+  if (p.hidden < 1 || p.hidden > 4096) bad("--hidden", "in 1..4096", std::to_string(p.hidden));
+  if (p.layers < 1 || p.layers > 16) bad("--layers", "in 1..16", std::to_string(p.layers));
+  in("--lcf-init-mean", l.init_mean, -1, true, 1, true, "an LCF mean in (-1, 1)");
+  in("--lcf-init-std", l.init_std, 0, true, std::exp(2.0), false, "an LCF std in (0, exp(2) = 7.389]");
+  in("--lcf-lr", l.lr, 0, true, 1, false, "a learning rate in (0, 1]");
+  if (l.iters < 0 || l.iters > 1000) bad("--lcf-iters", "in 0..1000", std::to_string(l.iters));
+  if (l.minibatch < 0 || l.minibatch == 1) bad("--lcf-minibatch", "0 (= --minibatch) or at least 2", std::to_string(l.minibatch));
+  in("--lcf-gamma-global", l.gamma_global, 0, true, 1, false, "a discount in (0, 1]");
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (t.torch_threads < 0 || t.torch_threads > cores) {
     bad("--torch-threads", "in 0..the machine's " + std::to_string(cores) + " hardware threads (0 = LibTorch's default)",
@@ -162,7 +234,8 @@ int train_command(const std::vector<std::string>& args) {
   return guarded("train", [&]() -> int {
     EnvDef env_def;
     TrainDef train;
-    std::string scenario_dir, algo = "ippo", db_path, checkpoint_dir;
+    std::string scenario_dir, algo(to_string(train.algorithm)), db_path, checkpoint_dir;
+    std::string precision(to_string(train.precision));
     std::vector<std::string> sumo_options;
     bool resume = false;
     AttackFlags attack;
@@ -170,23 +243,18 @@ int train_command(const std::vector<std::string>& args) {
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
-        ("algo", po::value(&algo)->default_value("ippo"), "victim algorithm: ippo, ippo-local, mfpo, copo")
-        ("env-steps", po::value(&train.total_env_steps)->default_value(1'000'000), "training budget in env steps (each carries every live agent's sample)")
-        ("steps-per-iteration", po::value(&train.env_steps_per_iteration)->default_value(1024), "env steps collected per PPO update")
-        ("lr", po::value(&train.ppo.lr)->default_value(3e-4), "Adam learning rate, in (0, 1]")
-        ("lr-anneal", po::bool_switch(&train.ppo.lr_anneal), "decay the learning rate linearly to 0")
-        ("minibatch", po::value(&train.ppo.minibatch)->default_value(512), "agent transitions per minibatch")
-        ("epochs", po::value(&train.ppo.epochs)->default_value(5), "passes over each rollout")
-        ("clip", po::value(&train.ppo.clip)->default_value(0.2), "PPO surrogate ratio clip (RLlib's TF default, which CoPO used: 0.3)")
-        ("max-grad-norm", po::value(&train.ppo.max_grad_norm)->default_value(0.5), "global gradient-norm clip; 0 = off (RLlib's default)")
-        ("obs-norm", po::value(&train.ppo.normalize_obs)->default_value(false), "running mean/variance observation normaliser: true or false (RLlib's default, NoFilter, is false)")
-        ("torch-threads", po::value(&train.torch_threads)->default_value(1), "LibTorch threads, 0..the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")
+        ("algo", po::value(&algo)->default_value(algo), ("victim algorithm: " + learn::algorithm_names()).c_str())
+        ("env-steps", from_def(&train.total_env_steps), "training budget in env steps (each carries every live agent's sample)")
+        ("steps-per-iteration", from_def(&train.env_steps_per_iteration), "env steps collected per PPO update")
+        ("torch-threads", from_def(&train.torch_threads), "LibTorch threads, 0..the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")
         ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
         ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of the latest-<algo>.ckpt checkpoint")
-        ("checkpoint-every", po::value(&train.checkpoint_every)->default_value(10), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
+        ("checkpoint-every", from_def(&train.checkpoint_every), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
         ("resume", po::bool_switch(&resume),
          "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id; a killed, interrupted, failed or "
          "completed run); every other setting must equal the run's, --env-steps may grow");
+    add_network_options(desc, train.ppo, precision);
+    add_learning_options(desc, train);
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
@@ -202,6 +270,8 @@ int train_command(const std::vector<std::string>& args) {
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
+    const learn::ResolvedPrecision chosen = learn::resolve_precision(precision);
+    train.precision = chosen.precision;
     check_train_flags(train);
     check_db_path(db_path);
     const std::string latest = (std::filesystem::path(checkpoint_dir) / ("latest-" + algo + ".ckpt")).string();
@@ -231,6 +301,7 @@ int train_command(const std::vector<std::string>& args) {
     }
     RunInfo info = make_run_info("train", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    info.precision = chosen.record;
     if (!resume) {
       std::filesystem::create_directories(checkpoint_dir);
       lock = std::make_unique<CheckpointLock>(latest);
@@ -301,7 +372,8 @@ int eval_command(const std::vector<std::string>& args) {
   return guarded("eval", [&]() -> int {
     EnvDef env_def;
     TrainDef train;
-    std::string scenario_dir, algo = "ippo", db_path, checkpoint;
+    std::string scenario_dir, algo(to_string(train.algorithm)), db_path, checkpoint;
+    std::string precision(to_string(train.precision));
     std::vector<std::string> sumo_options;
     int episodes = 5;
     bool sample = false;
@@ -311,10 +383,11 @@ int eval_command(const std::vector<std::string>& args) {
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("checkpoint", po::value(&checkpoint)->required(), "checkpoint written by `starling train`")
-        ("algo", po::value(&algo)->default_value("ippo"), "the checkpoint's algorithm: ippo, ippo-local, mfpo, copo")
+        ("algo", po::value(&algo)->default_value(algo), ("the checkpoint's algorithm: " + learn::algorithm_names()).c_str())
         ("episodes", po::value(&episodes)->default_value(5), "env episodes to evaluate (>= 1)")
         ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action")
         ("db", po::value(&db_path)->default_value("results/eval.sqlite"), "SQLite run store");
+    add_network_options(desc, train.ppo, precision);
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
     po::variables_map vm;
@@ -329,6 +402,8 @@ int eval_command(const std::vector<std::string>& args) {
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
     train.neighbour_radius_m = env_def.neighbour_radius_m;
+    const learn::ResolvedPrecision chosen = learn::resolve_precision(precision);
+    train.precision = chosen.precision;
     train.resume_path = checkpoint;
     check_db_path(db_path);
     World world = open_world(scenario_dir, env_def, sumo_options);
@@ -338,6 +413,7 @@ int eval_command(const std::vector<std::string>& args) {
     RunStore store(db_path);
     RunInfo info = make_run_info("eval", world, config_ini, env_def.seed, attack.action);
     info.algorithm = algo;
+    info.precision = chosen.record;
     install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;

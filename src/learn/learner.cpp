@@ -3,7 +3,7 @@
 
 #include "core/errors.hpp"
 #include "learn/checkpoint_file.hpp"
-#include "learn/nets.hpp"
+#include "learn/learner_core.hpp"
 #include "learn/trainer.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -16,23 +16,6 @@
 #include <sstream>
 
 namespace starling::learn {
-
-std::string_view to_string(Algorithm algorithm) {
-  switch (algorithm) {
-    case Algorithm::Ippo: return "ippo";
-    case Algorithm::IppoLocal: return "ippo-local";
-    case Algorithm::Mfpo: return "mfpo";
-    case Algorithm::Copo: return "copo";
-  }
-  return "unknown";
-}
-
-Algorithm parse_algorithm(std::string_view name) {
-  for (Algorithm a : {Algorithm::Ippo, Algorithm::IppoLocal, Algorithm::Mfpo, Algorithm::Copo}) {
-    if (name == to_string(a)) return a;
-  }
-  throw InputError("unknown algorithm '" + std::string(name) + "' (ippo, ippo-local, mfpo, copo)");
-}
 
 void PpoDef::validate() const {
   auto fail = [](const std::string& what) { throw InputError("ppo: " + what); };
@@ -47,6 +30,7 @@ void PpoDef::validate() const {
   if (epochs < 1) fail("epochs must be >= 1");
   if (minibatch < 2) fail("minibatch must be >= 2");
   if (hidden < 1) fail("hidden must be >= 1");
+  if (layers < 1) fail("layers must be >= 1");
   if (!std::isfinite(init_log_std)) fail("init_log_std must be finite");
   if (!(obs_clip > 0)) fail("obs_clip must be > 0");
 }
@@ -71,16 +55,8 @@ void LearnerDef::validate() const {
 namespace {
 
 constexpr const char* kFormat = "starling-learner-1";
-constexpr int kActionDim = 2;
 
 std::vector<torch::Tensor> params_of(const torch::nn::Module& m) { return m.parameters(); }
-
-void require_finite(const torch::Tensor& t, const std::string& what, int iteration) {
-  if (!torch::isfinite(t).all().item<bool>()) {
-    throw SimulationError("non-finite " + what + " in training iteration " + std::to_string(iteration));
-  }
-}
-
 
 // Running means of the per-minibatch diagnostics.
 struct Meter {
@@ -113,225 +89,133 @@ struct Meter {
 
 }  // namespace
 
-struct Learner::Impl {
-  LearnerDef def;
-  int policy_dim = 0, critic_dim = 0, heads = 1;
-  torch::Generator gen;
-  GaussianPolicy policy{nullptr};
-  GaussianPolicy old_policy{nullptr};  // copo: the policy that collected the rollout
-  std::vector<ValueNet> value_nets;    // [heads]
-  std::unique_ptr<torch::optim::Adam> optimizer;
-  torch::Tensor lcf_params;            // copo: [tanh^-1(mean), log std]
-  std::unique_ptr<torch::optim::Adam> lcf_optimizer;
-  RunningNorm norm;
-
-  explicit Impl(const LearnerDef& d) : def(d), gen(at::detail::createCPUGenerator(d.seed)) {
-    def.validate();
-    if (def.torch_threads > 0) set_compute_threads(def.torch_threads);
-    const bool copo = def.algorithm == Algorithm::Copo;
-    policy_dim = def.obs_dim + (copo ? 1 : 0);
-    critic_dim = def.algorithm == Algorithm::Mfpo ? mfpo_critic_dim(def.obs_dim) : policy_dim;
-    heads = copo ? 3 : 1;
-    policy = GaussianPolicy(policy_dim, def.ppo.hidden, kActionDim, def.ppo.init_log_std, gen);
-    std::vector<torch::Tensor> all = params_of(*policy);
-    for (int h = 0; h < heads; ++h) {
-      value_nets.push_back(ValueNet(critic_dim, def.ppo.hidden, gen));
-      for (auto& p : value_nets.back()->parameters()) all.push_back(p);
-    }
-    optimizer = std::make_unique<torch::optim::Adam>(
-        all, torch::optim::AdamOptions(def.ppo.lr).eps(def.ppo.adam_eps));
-    lcf_params = torch::tensor({std::atanh(def.lcf.init_mean), std::log(def.lcf.init_std)},
-                               torch::kFloat32).set_requires_grad(true);
-    if (copo) {
-      old_policy = GaussianPolicy(policy_dim, def.ppo.hidden, kActionDim, def.ppo.init_log_std, gen);
-      lcf_optimizer = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{lcf_params},
-                                                           torch::optim::AdamOptions(def.lcf.lr));
-    }
-    norm = RunningNorm(def.obs_dim, def.ppo.obs_clip);
+void require_finite(const torch::Tensor& t, const std::string& what, int iteration) {
+  if (!torch::isfinite(t).all().item<bool>()) {
+    throw SimulationError("non-finite " + what + " in training iteration " + std::to_string(iteration));
   }
+}
 
-  std::vector<torch::Tensor> value_params() const {
-    std::vector<torch::Tensor> out;
-    for (const auto& v : value_nets) {
-      for (auto& p : v->parameters()) out.push_back(p);
+LearnerCore::LearnerCore(const LearnerDef& d)
+    : def(d), spec(&d.algorithm.spec()), gen(at::detail::createCPUGenerator(d.seed)) {
+  def.validate();
+  if (def.torch_threads > 0) set_compute_threads(def.torch_threads);
+  policy_dim = def.obs_dim + (spec->uses_lcf ? 1 : 0);
+  critic_dim = spec->critic_dim(def.obs_dim, policy_dim);
+  heads = spec->heads;
+  policy = GaussianPolicy(policy_dim, def.ppo.hidden, kActionDim, def.ppo.init_log_std, gen, def.ppo.layers);
+  std::vector<torch::Tensor> all = params_of(*policy);
+  for (int h = 0; h < heads; ++h) {
+    value_nets.push_back(ValueNet(critic_dim, def.ppo.hidden, gen, def.ppo.layers));
+    for (auto& p : value_nets.back()->parameters()) all.push_back(p);
+  }
+  optimizer = std::make_unique<torch::optim::Adam>(
+      all, torch::optim::AdamOptions(def.ppo.lr).eps(def.ppo.adam_eps));
+  lcf_params = torch::tensor({std::atanh(def.lcf.init_mean), std::log(def.lcf.init_std)},
+                             torch::kFloat32).set_requires_grad(true);
+  if (spec->uses_lcf) {
+    old_policy = GaussianPolicy(policy_dim, def.ppo.hidden, kActionDim, def.ppo.init_log_std, gen, def.ppo.layers);
+    lcf_optimizer = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{lcf_params},
+                                                         torch::optim::AdamOptions(def.lcf.lr));
+  }
+  norm = RunningNorm(def.obs_dim, def.ppo.obs_clip);
+  if (def.precision == Precision::Bf16) {
+    for (GaussianPolicy* p : {&policy, &old_policy}) {
+      if (*p) (*p)->net->compute = torch::kBFloat16;
     }
-    return out;
+    for (auto& v : value_nets) v->net->compute = torch::kBFloat16;
   }
+}
 
-  torch::Tensor lcf_mean() const { return torch::clamp(torch::tanh(lcf_params[0]), -1 + 1e-6, 1 - 1e-6); }
-  torch::Tensor lcf_std() const { return torch::exp(torch::clamp(lcf_params[1], -20.0, 2.0)); }
-
-  void set_lr(double progress) {
-    const double lr = def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
-    for (auto& group : optimizer->param_groups()) {
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-    }
+std::vector<torch::Tensor> LearnerCore::value_params() const {
+  std::vector<torch::Tensor> out;
+  for (const auto& v : value_nets) {
+    for (auto& p : v->parameters()) out.push_back(p);
   }
+  return out;
+}
 
-  // One optimiser step on a minibatch loss, with the gradient checks and norm clipping.
-  std::pair<double, double> step(const torch::Tensor& loss, int iteration) {
-    require_finite(loss, "loss", iteration);
-    optimizer->zero_grad();
-    loss.backward();
-    const auto pp = params_of(*policy);
-    const auto vp = value_params();
-    // The joint norms are finite exactly when every gradient entry is (a sum of squares that
-    // overflows float32, |g| > 1e19, counts as non-finite too): one check instead of a pass
-    // over every gradient. Clipping only rescales gradients, so throwing here still leaves
-    // every parameter unchanged.
-    const double pg = clip_grad_norm(pp, def.ppo.max_grad_norm);
-    const double vg = clip_grad_norm(vp, def.ppo.max_grad_norm);
-    if (!std::isfinite(pg)) throw SimulationError("non-finite policy gradient in training iteration " + std::to_string(iteration));
-    if (!std::isfinite(vg)) throw SimulationError("non-finite value gradient in training iteration " + std::to_string(iteration));
-    optimizer->step();
-    return {pg, vg};
+torch::Tensor LearnerCore::lcf_mean() const { return torch::clamp(torch::tanh(lcf_params[0]), -1 + 1e-6, 1 - 1e-6); }
+torch::Tensor LearnerCore::lcf_std() const { return torch::exp(torch::clamp(lcf_params[1], -20.0, 2.0)); }
+
+void LearnerCore::set_lr(double progress) {
+  const double lr = def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
+  for (auto& group : optimizer->param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
   }
+}
 
-  // The rollout as tensors.
-  struct Batch {
-    torch::Tensor obs, critic_obs, actions, logp_old, lcf;
-    std::vector<torch::Tensor> values, returns, advantages;  // per head
-    std::int64_t n = 0;
-  };
-  Batch tensors(const Rollout& ro) const {
-    Batch b;
-    b.n = static_cast<std::int64_t>(ro.size());
-    b.obs = to_tensor(ro.policy_obs().data(), b.n, policy_dim);
-    b.critic_obs = to_tensor(ro.critic_obs().data(), b.n, critic_dim);
-    b.actions = to_tensor(ro.actions().data(), b.n, kActionDim);
-    b.logp_old = to_tensor(ro.logp().data(), b.n);
-    b.lcf = to_tensor(ro.lcf().data(), b.n);
-    for (int h = 0; h < heads; ++h) {
-      b.values.push_back(to_tensor(ro.values(h).data(), b.n));
-      b.returns.push_back(to_tensor(ro.returns(h).data(), b.n));
-      b.advantages.push_back(to_tensor(ro.advantages(h).data(), b.n));
-    }
-    return b;
+std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int iteration) {
+  require_finite(loss, "loss", iteration);
+  optimizer->zero_grad();
+  loss.backward();
+  const auto pp = params_of(*policy);
+  const auto vp = value_params();
+  // The joint norms are finite exactly when every gradient entry is (a sum of squares that
+  // overflows float32, |g| > 1e19, counts as non-finite too): one check instead of a pass
+  // over every gradient. Clipping only rescales gradients, so throwing here still leaves
+  // every parameter unchanged.
+  const double pg = clip_grad_norm(pp, def.ppo.max_grad_norm);
+  const double vg = clip_grad_norm(vp, def.ppo.max_grad_norm);
+  if (!std::isfinite(pg)) throw SimulationError("non-finite policy gradient in training iteration " + std::to_string(iteration));
+  if (!std::isfinite(vg)) throw SimulationError("non-finite value gradient in training iteration " + std::to_string(iteration));
+  optimizer->step();
+  return {pg, vg};
+}
+
+Batch LearnerCore::tensors(const Rollout& ro) const {
+  Batch b;
+  b.n = static_cast<std::int64_t>(ro.size());
+  b.obs = to_tensor(ro.policy_obs().data(), b.n, policy_dim);
+  b.critic_obs = to_tensor(ro.critic_obs().data(), b.n, critic_dim);
+  b.actions = to_tensor(ro.actions().data(), b.n, kActionDim);
+  b.logp_old = to_tensor(ro.logp().data(), b.n);
+  b.lcf = to_tensor(ro.lcf().data(), b.n);
+  for (int h = 0; h < heads; ++h) {
+    b.values.push_back(to_tensor(ro.values(h).data(), b.n));
+    b.returns.push_back(to_tensor(ro.returns(h).data(), b.n));
+    b.advantages.push_back(to_tensor(ro.advantages(h).data(), b.n));
   }
+  return b;
+}
 
-  // ippo, ippo-local and mfpo: PPO with one critic. The algorithms differ only in the data the
-  // trainer collected: the reward (own / local mean) and the critic input (policy obs / MF input).
-  UpdateStats update_single_critic(const Rollout& ro, int iteration, double progress) {
-    const Batch b = tensors(ro);
-    UpdateStats out;
-    out.samples = ro.size();
-    out.explained_variance = explained_variance(ro.values(0), ro.returns(0));
-    set_lr(progress);
-    Meter meter;
-    for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
-      for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
-        const torch::Tensor adv = normalize_advantages(b.advantages[0].index_select(0, idx));
-        const torch::Tensor actions = b.actions.index_select(0, idx);
-        const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
-                                                          policy->log_std, actions);
-        const Surrogate s = clipped_surrogate(logp, b.logp_old.index_select(0, idx), adv, def.ppo.clip);
-        const torch::Tensor v = value_nets[0]->forward(b.critic_obs.index_select(0, idx));
-        const torch::Tensor vloss = clipped_value_loss(v, b.values[0].index_select(0, idx),
-                                                       b.returns[0].index_select(0, idx), def.ppo.vf_clip);
-        const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
-        const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
-        const auto [pg, vg] = step(loss, iteration);
-        meter.add(s, vloss, entropy, pg, vg);
+void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int iteration, UpdateStats& out) {
+  Meter meter;
+  for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
+    for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
+      const torch::Tensor a = advantage.index_select(0, idx);
+      const torch::Tensor adv = def.ppo.normalize_advantages ? normalize_advantages(a) : a;
+      const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
+                                                        policy->log_std, b.actions.index_select(0, idx));
+      const Surrogate s = clipped_surrogate(logp, b.logp_old.index_select(0, idx), adv, def.ppo.clip);
+      const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
+      torch::Tensor vloss;
+      for (int h = 0; h < heads; ++h) {
+        const auto k = static_cast<std::size_t>(h);
+        const torch::Tensor head_loss = clipped_value_loss(value_nets[k]->forward(cobs), b.values[k].index_select(0, idx),
+                                                           b.returns[k].index_select(0, idx), def.ppo.vf_clip);
+        vloss = h == 0 ? head_loss : vloss + head_loss;
       }
+      const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
+      const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
+      const auto [pg, vg] = step(loss, iteration);
+      meter.add(s, vloss, entropy, pg, vg);
     }
-    meter.write(out);
-    return out;
   }
+  meter.write(out);
+}
 
-  // copo: PPO on the LCF-mixed advantage with three critics, then the LCF meta-gradient step.
-  UpdateStats update_copo(const Rollout& ro, int iteration, double progress) {
-    const Batch b = tensors(ro);
-    UpdateStats out;
-    out.samples = ro.size();
-    out.explained_variance = explained_variance(ro.values(0), ro.returns(0));
-    set_lr(progress);
+UpdateStats ppo_update(LearnerCore& core, const Rollout& ro, int iteration, double progress) {
+  const Batch b = core.tensors(ro);
+  UpdateStats out;
+  out.samples = ro.size();
+  out.explained_variance = explained_variance(ro.values(0), ro.returns(0));
+  core.set_lr(progress);
+  core.ppo_epochs(b, b.advantages[0], iteration, out);
+  return out;
+}
 
-    // Local coordination: each sample's advantage mixes own and neighbourhood advantages with
-    // the LCF its agent drew for this agent-episode.
-    const torch::Tensor phi = b.lcf * (std::numbers::pi / 2.0);
-    const torch::Tensor mixed = torch::cos(phi) * b.advantages[0] + torch::sin(phi) * b.advantages[1];
-    const double mixed_mean = mixed.mean().item<double>();
-    const double mixed_std = std::max(1e-4, mixed.std(/*unbiased=*/false).item<double>());
-
-    // Keep the policy that collected the data: the meta-gradient differentiates through it.
-    {
-      torch::NoGradGuard no_grad;
-      const auto src = policy->parameters();
-      auto dst = old_policy->parameters();
-      for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
-    }
-
-    Meter meter;
-    for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
-      for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
-        const torch::Tensor adv = normalize_advantages(mixed.index_select(0, idx));
-        const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
-                                                          policy->log_std, b.actions.index_select(0, idx));
-        const Surrogate s = clipped_surrogate(logp, b.logp_old.index_select(0, idx), adv, def.ppo.clip);
-        const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
-        torch::Tensor vloss = torch::zeros({});
-        for (int h = 0; h < heads; ++h) {
-          vloss = vloss + clipped_value_loss(value_nets[static_cast<std::size_t>(h)]->forward(cobs),
-                                             b.values[static_cast<std::size_t>(h)].index_select(0, idx),
-                                             b.returns[static_cast<std::size_t>(h)].index_select(0, idx),
-                                             def.ppo.vf_clip);
-        }
-        const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
-        const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
-        const auto [pg, vg] = step(loss, iteration);
-        meter.add(s, vloss, entropy, pg, vg);
-      }
-    }
-    meter.write(out);
-
-    // Global coordination (CoPO facts 2.6): for each minibatch,
-    //   g_new = grad_theta J_global(new pi),  J_global = mean(min(r A_g, clip(r) A_g)),
-    //   g_old = grad_theta mean(log pi_old(a|s)),  c = <g_new, g_old>,
-    //   lcf_loss = -c * mean((cos(phi') A_own + sin(phi') A_nb - mixed_mean) / mixed_std),
-    // with phi' = (lcf_mean + lcf_std * eps) * pi / 2 reparameterised (fresh eps per sample, as
-    // CoPO's rsample), and one Adam step on the LCF parameters. Minimising lcf_loss raises the
-    // first-order change of J_global caused by the PPO step that the LCF distribution weights.
-    const std::int64_t lcf_mb = def.lcf.minibatch > 0 ? def.lcf.minibatch : def.ppo.minibatch;
-    const auto new_params = params_of(*policy);
-    const auto old_params = params_of(*old_policy);
-    double grad_value_sum = 0.0;
-    int meta_steps = 0;
-    for (int it = 0; it < def.lcf.iters; ++it) {
-      for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, gen)) {
-        const torch::Tensor obs = b.obs.index_select(0, idx);
-        const torch::Tensor actions = b.actions.index_select(0, idx);
-        const torch::Tensor adv_global = normalize_advantages(b.advantages[2].index_select(0, idx));
-        const torch::Tensor logp_new = diag_gaussian_log_prob(policy->mean(obs), policy->log_std, actions);
-        const Surrogate j = clipped_surrogate(logp_new, b.logp_old.index_select(0, idx), adv_global, def.ppo.clip);
-        const auto g_new = torch::autograd::grad({-j.loss}, new_params, {}, false, false, true);
-        const torch::Tensor logp_old = diag_gaussian_log_prob(old_policy->mean(obs), old_policy->log_std, actions);
-        const auto g_old = torch::autograd::grad({logp_old.mean()}, old_params, {}, false, false, true);
-        double c = 0.0;
-        for (std::size_t k = 0; k < g_new.size(); ++k) {
-          if (g_new[k].defined() && g_old[k].defined()) c += (g_new[k] * g_old[k]).sum().item<double>();
-        }
-        if (!std::isfinite(c)) {
-          throw SimulationError("non-finite LCF meta-gradient in training iteration " + std::to_string(iteration));
-        }
-        const torch::Tensor eps = torch::randn({idx.size(0)}, gen, torch::kFloat32);
-        const torch::Tensor phi_s = (lcf_mean() + lcf_std() * eps) * (std::numbers::pi / 2.0);
-        const torch::Tensor mixed_s = torch::cos(phi_s) * b.advantages[0].index_select(0, idx) +
-                                      torch::sin(phi_s) * b.advantages[1].index_select(0, idx);
-        const torch::Tensor lcf_loss = -c * ((mixed_s - mixed_mean) / mixed_std).mean();
-        require_finite(lcf_loss, "LCF loss", iteration);
-        lcf_optimizer->zero_grad();
-        lcf_loss.backward();
-        require_finite(lcf_params.grad(), "LCF gradient", iteration);
-        lcf_optimizer->step();
-        grad_value_sum += c;
-        ++meta_steps;
-      }
-    }
-    out.lcf_grad_value = meta_steps > 0 ? grad_value_sum / meta_steps : 0.0;
-    out.lcf_mean = lcf_mean().item<double>();
-    out.lcf_std = lcf_std().item<double>();
-    return out;
-  }
+struct Learner::Impl : LearnerCore {
+  using LearnerCore::LearnerCore;
 
   // --- checkpoints ------------------------------------------------------------------------
   void save(const std::string& path, const std::string& extra) const {
@@ -340,6 +224,7 @@ struct Learner::Impl {
     ar.write("algorithm", c10::IValue(std::string(to_string(def.algorithm))));
     ar.write("obs_dim", c10::IValue(static_cast<std::int64_t>(def.obs_dim)));
     ar.write("hidden", c10::IValue(static_cast<std::int64_t>(def.ppo.hidden)));
+    ar.write("layers", c10::IValue(static_cast<std::int64_t>(def.ppo.layers)));
     torch::serialize::OutputArchive pa;
     policy->save(pa);
     ar.write("policy", pa);
@@ -399,11 +284,14 @@ struct Learner::Impl {
       const std::int64_t obs = v.toInt();
       ar.read("hidden", v);
       const std::int64_t hidden = v.toInt();
-      if (algo != to_string(def.algorithm) || obs != def.obs_dim || hidden != def.ppo.hidden) {
+      // Checkpoints written before the depth was a setting hold two hidden layers.
+      const std::int64_t layers = ar.try_read("layers", v) ? v.toInt() : 2;
+      if (algo != to_string(def.algorithm) || obs != def.obs_dim || hidden != def.ppo.hidden || layers != def.ppo.layers) {
         throw InputError("checkpoint " + path + " is for algorithm " + algo + ", obs size " + std::to_string(obs) +
-                         ", hidden " + std::to_string(hidden) + "; this run is " +
+                         ", hidden " + std::to_string(hidden) + ", layers " + std::to_string(layers) + "; this run is " +
                          std::string(to_string(def.algorithm)) + ", obs size " + std::to_string(def.obs_dim) +
-                         ", hidden " + std::to_string(def.ppo.hidden));
+                         ", hidden " + std::to_string(def.ppo.hidden) + ", layers " + std::to_string(def.ppo.layers) +
+                         " (pass the checkpoint's --algo, --hidden and --layers)");
       }
       torch::serialize::InputArchive pa;
       ar.read("policy", pa);
@@ -457,8 +345,7 @@ int Learner::critic_dim() const { return impl_->critic_dim; }
 int Learner::heads() const { return impl_->heads; }
 
 std::vector<double> Learner::gammas() const {
-  std::vector<double> g(static_cast<std::size_t>(impl_->heads), impl_->def.ppo.gamma);
-  if (impl_->def.algorithm == Algorithm::Copo) g[2] = impl_->def.lcf.gamma_global;
+  std::vector<double> g = impl_->spec->gammas(impl_->def.ppo, impl_->def.lcf);
   return g;
 }
 
@@ -529,7 +416,7 @@ void Learner::values(std::span<const float> critic_obs, int rows, std::span<floa
 
 LcfDist Learner::lcf() const {
   torch::NoGradGuard no_grad;
-  if (impl_->def.algorithm != Algorithm::Copo) return {};
+  if (!impl_->spec->uses_lcf) return {};
   return {impl_->lcf_mean().item<double>(), impl_->lcf_std().item<double>()};
 }
 
@@ -550,8 +437,7 @@ UpdateStats Learner::update(const Rollout& rollout, int iteration, double progre
     empty.lcf_std = d.std;
     return empty;
   }
-  if (impl_->def.algorithm == Algorithm::Copo) return impl_->update_copo(rollout, iteration, progress);
-  return impl_->update_single_critic(rollout, iteration, progress);
+  return impl_->spec->update(*impl_, rollout, iteration, progress);
 }
 
 void Learner::save(const std::string& path, const std::string& extra) const { impl_->save(path, extra); }

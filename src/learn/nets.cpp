@@ -28,31 +28,37 @@ void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen) 
   weight.view({rows, cols}).copy_(q * gain);
 }
 
-MlpImpl::MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen)
-    : fc1(register_module("fc1", torch::nn::Linear(in, hidden))),
-      fc2(register_module("fc2", torch::nn::Linear(hidden, hidden))),
-      head(register_module("head", torch::nn::Linear(hidden, out))) {
+MlpImpl::MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen, int layers) {
+  for (int l = 0; l < layers; ++l) {
+    fc.push_back(register_module("fc" + std::to_string(l + 1), torch::nn::Linear(l == 0 ? in : hidden, hidden)));
+  }
+  head = register_module("head", torch::nn::Linear(hidden, out));
   const double hidden_gain = std::sqrt(2.0);
-  orthogonal_init(fc1->weight, hidden_gain, gen);
-  orthogonal_init(fc2->weight, hidden_gain, gen);
+  for (auto& layer : fc) orthogonal_init(layer->weight, hidden_gain, gen);
   orthogonal_init(head->weight, head_gain, gen);
   torch::NoGradGuard no_grad;
-  fc1->bias.zero_();
-  fc2->bias.zero_();
+  for (auto& layer : fc) layer->bias.zero_();
   head->bias.zero_();
 }
 
 torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
-  return head->forward(torch::tanh(fc2->forward(torch::tanh(fc1->forward(x)))));
+  torch::Tensor h = x;
+  if (compute == torch::kFloat32) {
+    for (auto& layer : fc) h = torch::tanh(layer->forward(h));
+    return head->forward(h);
+  }
+  h = h.to(compute);
+  for (auto& layer : fc) h = torch::tanh(torch::linear(h, layer->weight.to(compute), layer->bias.to(compute)));
+  return head->forward(h.to(torch::kFloat32));
 }
 
 GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std,
-                                       torch::Generator& gen)
-    : net(register_module("net", Mlp(obs_dim, hidden, action_dim, 0.01, gen))),
+                                       torch::Generator& gen, int layers)
+    : net(register_module("net", Mlp(obs_dim, hidden, action_dim, 0.01, gen, layers))),
       log_std(register_parameter("log_std", torch::full({action_dim}, init_log_std))) {}
 
-ValueNetImpl::ValueNetImpl(int in, int hidden, torch::Generator& gen)
-    : net(register_module("net", Mlp(in, hidden, 1, 1.0, gen))) {}
+ValueNetImpl::ValueNetImpl(int in, int hidden, torch::Generator& gen, int layers)
+    : net(register_module("net", Mlp(in, hidden, 1, 1.0, gen, layers))) {}
 
 torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Tensor& log_std,
                                      const torch::Tensor& action) {
@@ -218,8 +224,7 @@ std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uin
   } else {
     throw InputError(std::string("unknown network kind ") + kind);
   }
-  add_layer(out, net->fc1);
-  add_layer(out, net->fc2);
+  for (const auto& layer : net->fc) add_layer(out, layer);
   add_layer(out, net->head);
   return out;
 }
@@ -229,12 +234,13 @@ std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_st
   return out_vec(GaussianPolicy(in, hidden, 2, init_log_std, gen)->log_std);
 }
 
-double matmul_seconds(int rows, int inner, int cols, int reps, int threads) {
+double matmul_seconds(int rows, int inner, int cols, int reps, int threads, bool bf16) {
   if (threads > 0) set_compute_threads(threads);
   torch::NoGradGuard no_grad;
   torch::Generator gen = make_gen(1);
-  const torch::Tensor a = torch::randn({rows, inner}, gen, torch::kFloat32);
-  const torch::Tensor b = torch::randn({inner, cols}, gen, torch::kFloat32);
+  const auto dtype = bf16 ? torch::kBFloat16 : torch::kFloat32;
+  const torch::Tensor a = torch::randn({rows, inner}, gen, torch::kFloat32).to(dtype);
+  const torch::Tensor b = torch::randn({inner, cols}, gen, torch::kFloat32).to(dtype);
   torch::Tensor c = torch::mm(a, b);  // warm-up
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < reps; ++k) c = torch::mm(a, b);

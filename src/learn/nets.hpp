@@ -15,19 +15,24 @@ namespace starling::learn {
 // the QR decomposition of a standard normal matrix, with Q's columns sign-fixed by diag(R).
 void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen);
 
-// tanh MLP in -> hidden -> hidden -> out, orthogonal init: hidden layers gain sqrt(2), output
-// layer `head_gain`, biases 0 (the "PPO implementation details" recipe).
+// tanh MLP in -> hidden (x layers) -> out, orthogonal init: hidden layers gain sqrt(2), output
+// layer `head_gain`, biases 0 (the "PPO implementation details" recipe). Modules fc1..fcN, head.
 struct MlpImpl : torch::nn::Module {
-  MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen);
+  MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen, int layers = 2);
   torch::Tensor forward(const torch::Tensor& x);
-  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr};
+  std::vector<torch::nn::Linear> fc;  // the hidden layers, fc[0] = fc1
+  torch::nn::Linear head{nullptr};
+  // Dtype of the hidden layers' GEMMs and tanh (kBFloat16: Precision::Bf16). The parameters stay
+  // float32 (cast per forward, so gradients reach them in float32) and the head runs in float32.
+  torch::Dtype compute = torch::kFloat32;
 };
 TORCH_MODULE(Mlp);
 
 // Diagonal Gaussian policy: mean = MLP(obs) (head gain 0.01, so initial means are ~0), and a
 // state-independent log-std parameter vector (SPEC 5), initialised to init_log_std.
 struct GaussianPolicyImpl : torch::nn::Module {
-  GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std, torch::Generator& gen);
+  GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std, torch::Generator& gen,
+                     int layers = 2);
   torch::Tensor mean(const torch::Tensor& obs) { return net->forward(obs); }
   Mlp net{nullptr};
   torch::Tensor log_std;
@@ -36,7 +41,7 @@ TORCH_MODULE(GaussianPolicy);
 
 // A value network: MLP(in) -> 1 (head gain 1.0), returned as [batch].
 struct ValueNetImpl : torch::nn::Module {
-  ValueNetImpl(int in, int hidden, torch::Generator& gen);
+  ValueNetImpl(int in, int hidden, torch::Generator& gen, int layers = 2);
   torch::Tensor forward(const torch::Tensor& x) { return net->forward(x).squeeze(-1); }
   Mlp net{nullptr};
 };

@@ -38,8 +38,9 @@ struct Layer {
 std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uint64_t seed);
 std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_std, std::uint64_t seed);
 
-// Wall seconds of `reps` float32 torch::mm products [rows x inner] x [inner x cols] on
-// `threads` intra-op threads (0 = LibTorch's default): the benchmark's dense-compute baseline.
-double matmul_seconds(int rows, int inner, int cols, int reps, int threads);
+// Wall seconds of `reps` torch::mm products [rows x inner] x [inner x cols] on `threads` intra-op
+// threads (0 = LibTorch's default), in float32 or (bf16) bfloat16: the benchmarks' dense-compute
+// baseline.
+double matmul_seconds(int rows, int inner, int cols, int reps, int threads, bool bf16 = false);
 
 }  // namespace starling::learn::probe

@@ -39,6 +39,7 @@ learn::LearnerDef TrainDef::learner_def(int obs_dim) const {
   d.lcf = lcf;
   d.seed = seed;
   d.torch_threads = torch_threads;
+  d.precision = precision;
   return d;
 }
 
@@ -46,8 +47,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-bool uses_neighbourhoods(Algorithm a) { return a != Algorithm::Ippo; }
 
 // Outcomes and returns of the agent-episodes that ended in one iteration.
 struct Tally {
@@ -88,7 +87,7 @@ struct Trainer::Impl {
   std::vector<std::int64_t> acted_id;
   std::vector<float> norm_obs, policy_obs, critic_obs, values, next_norm, next_policy, next_critic, next_values;
   std::vector<float> sample, logp, logp_recorded, stored, executed, rewards;
-  std::vector<float> r_local, r_nb;
+  std::vector<float> reward_scratch;
   std::vector<Action> proposed, recorded;
 
   // This iteration's records, written only once the update succeeded.
@@ -102,7 +101,7 @@ struct Trainer::Impl {
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
         rollout(learner.policy_dim(), learner.critic_dim(), learner.heads()),
         lcf_rng(t.seed ^ 0x9e3779b97f4a7c15ULL) {
-    if (uses_neighbourhoods(def.algorithm) && std::abs(def.neighbour_radius_m - env.def().neighbour_radius_m) > 1e-9) {
+    if (def.algorithm->uses_neighbourhoods && std::abs(def.neighbour_radius_m - env.def().neighbour_radius_m) > 1e-9) {
       throw InputError("train: " + std::string(learn::to_string(def.algorithm)) + " uses a neighbourhood radius of " +
                        std::to_string(def.neighbour_radius_m) + " m but the environment computes neighbourhoods at " +
                        std::to_string(env.def().neighbour_radius_m) + " m; set the environment's neighbour radius to match");
@@ -129,15 +128,13 @@ struct Trainer::Impl {
     logp.resize(c);
     logp_recorded.resize(c);
     rewards.resize(c * static_cast<std::size_t>(heads));
-    r_local.resize(c);
-    r_nb.resize(c);
     proposed.resize(c);
     recorded.resize(c);
     if (!def.resume_path.empty()) load(def.resume_path);
   }
 
   float draw_lcf() {
-    if (def.algorithm != Algorithm::Copo) return 0.0f;
+    if (!def.algorithm->uses_lcf) return 0.0f;
     const learn::LcfDist dist = learner.lcf();
     std::normal_distribution<double> normal(0.0, 1.0);
     return static_cast<float>(std::clamp(dist.mean + dist.std * normal(lcf_rng), -1.0, 1.0));
@@ -149,7 +146,11 @@ struct Trainer::Impl {
     }
   }
 
-  // [normalised obs, (lcf + 1) / 2 for copo] of every row.
+  learn::StepView step_view() const {
+    return {batch.reward, acted, batch.neighbour_offsets, batch.neighbour_rows};
+  }
+
+  // [normalised obs, (lcf + 1) / 2 when the algorithm uses the LCF] of every row.
   void build_policy_obs(const std::vector<float>& norm, std::vector<float>& out) const {
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
@@ -161,8 +162,8 @@ struct Trainer::Impl {
   // The critic input of every row: the policy obs, or the MFPO input over this step's neighbourhoods.
   const std::vector<float>& build_critic_obs(const std::vector<float>& norm, const std::vector<float>& pol,
                                              std::vector<float>& out) const {
-    if (def.algorithm != Algorithm::Mfpo) return pol;
-    learn::mfpo_critic_input(norm, d, executed, acted, batch.neighbour_offsets, batch.neighbour_rows, out);
+    if (!def.algorithm->critic_input) return pol;
+    def.algorithm->critic_input(norm, d, executed, step_view(), out);
     return out;
   }
 
@@ -223,23 +224,7 @@ struct Trainer::Impl {
     if (any_replaced) learner.log_prob(policy_obs, stored, cap, logp_recorded);
 
     // 4. Rewards per head.
-    const auto& off = batch.neighbour_offsets;
-    const auto& nbr = batch.neighbour_rows;
-    float global = 0.0f;
-    if (def.algorithm == Algorithm::IppoLocal) learn::local_mean_rewards(batch.reward, acted, off, nbr, r_local);
-    if (def.algorithm == Algorithm::Copo) {
-      learn::neighbour_mean_rewards(batch.reward, acted, off, nbr, r_nb);
-      global = learn::global_mean_reward(batch.reward, acted);
-    }
-    for (int r = 0; r < cap; ++r) {
-      const auto k = static_cast<std::size_t>(r);
-      float* rw = rewards.data() + k * static_cast<std::size_t>(heads);
-      rw[0] = def.algorithm == Algorithm::IppoLocal ? r_local[k] : batch.reward[k];
-      if (heads == 3) {
-        rw[1] = r_nb[k];
-        rw[2] = global;
-      }
-    }
+    def.algorithm->rewards(step_view(), rewards, reward_scratch);
 
     // 5. Values of the states acted in, and the transitions.
     const std::vector<float>& critic = build_critic_obs(norm_obs, policy_obs, critic_obs);

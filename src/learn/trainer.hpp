@@ -22,7 +22,7 @@ class AttackedEnv;
 class RunStore;
 
 struct TrainDef {
-  learn::Algorithm algorithm = learn::Algorithm::Ippo;  // ippo, ippo-local, mfpo, copo
+  learn::Algorithm algorithm;               // a registered algorithm (learn/algorithm.hpp); default ippo
   std::int64_t total_env_steps = 1'000'000;  // budget; the run has ceil(total / per-iteration) iterations
   int env_steps_per_iteration = 1024;       // env steps (each carries every live agent's sample)
   learn::PpoDef ppo;                        // PPO hyperparameters (learn/learner.hpp)
@@ -33,6 +33,7 @@ struct TrainDef {
   double neighbour_radius_m = 10.0;
   std::uint64_t seed = 0;                   // learner seed (nets, sampling, shuffles) and LCF draws
   int torch_threads = 1;                    // LibTorch intra-op threads; 0 = LibTorch's default
+  learn::Precision precision = learn::Precision::Fp32;  // network compute precision (learn/precision.hpp)
   std::string checkpoint_path;              // "" = no checkpoints
   int checkpoint_every = 10;                // iterations between checkpoints (0 = only at the end)
   std::string resume_path;                  // "" = start fresh; else a checkpoint to continue from

@@ -37,6 +37,7 @@ CREATE TABLE runs (
   torch_version TEXT    NOT NULL,
   attack        TEXT    NOT NULL DEFAULT 'none',
   algorithm     TEXT    NOT NULL DEFAULT '',
+  precision     TEXT    NOT NULL DEFAULT '',
   started_at    TEXT    NOT NULL,
   ended_at      TEXT,
   status        TEXT    NOT NULL DEFAULT 'running'
@@ -334,7 +335,7 @@ struct RunStore::Impl {
     rollback = Statement(db, "ROLLBACK");
     insert_run = Statement(db,
         "INSERT INTO runs (command, scenario, seed, config_ini, git_commit, sumo_version,"
-        " torch_version, started_at, attack, algorithm, status, message) VALUES (?,?,?,?,?,?,?,?,?,?,'running','')");
+        " torch_version, started_at, attack, algorithm, precision, status, message) VALUES (?,?,?,?,?,?,?,?,?,?,?,'running','')");
     end_run = Statement(db, "UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE run_id = ?");
     insert_episode = Statement(db,
         "INSERT INTO agent_episodes (run_id, iteration, env_episode, agent_id, spawn_index,"
@@ -541,7 +542,7 @@ std::int64_t RunStore::begin_run(const RunInfo& info) {
     s.insert_run.bind(1, info.command).bind(2, info.scenario)
         .bind(3, static_cast<std::int64_t>(info.seed)).bind(4, info.config_ini)
         .bind(5, info.git_commit).bind(6, info.sumo_version).bind(7, info.torch_version)
-        .bind(8, started).bind(9, info.attack).bind(10, info.algorithm);
+        .bind(8, started).bind(9, info.attack).bind(10, info.algorithm).bind(11, info.precision);
     if (s.insert_run.run() != SQLITE_DONE) s.fail("cannot insert the run row");
     id = sqlite3_last_insert_rowid(s.db);
   });

@@ -32,6 +32,7 @@ struct RunInfo {
   std::string torch_version;   // empty when built without LibTorch
   std::string attack = "none"; // target action of the attacker: none, benign, random, anti-correlated, human-like
   std::string algorithm;       // victim algorithm of train/eval runs; empty for simulate
+  std::string precision;       // train/eval: the compute precision and why ("bf16 (auto: ...)"); empty for simulate
 };
 
 // Interrupted: stopped by SIGTERM, SIGINT or SIGHUP after flushing what it had computed.

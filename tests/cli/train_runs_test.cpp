@@ -244,6 +244,58 @@ TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
                {"--torch-threads must be in 0..the machine's " + std::to_string(cores), "got " + std::to_string(cores + 1)});
   expect_error(train({"--torch-threads", "-1"}), {"--torch-threads", "got -1"});
   expect_error(with_option(train({}), "--seed", "-1"), {"--seed must be a non-negative integer, got -1"});
+  // The PpoDef / LcfDef settings: each bound, the flag named.
+  expect_error(train({"--gamma", "0"}), {"--gamma must be a discount in (0, 1], got 0"});
+  expect_error(train({"--gae-lambda", "1.5"}), {"--gae-lambda must be in [0, 1], got 1.5"});
+  expect_error(train({"--adam-eps", "0"}), {"--adam-eps must be in (0, 1], got 0"});
+  expect_error(train({"--vf-clip", "inf"}), {"--vf-clip must be a finite number", "got inf"});
+  expect_error(train({"--vf-coef", "-1"}), {"--vf-coef must be a finite weight >= 0, got -1"});
+  expect_error(train({"--entropy-coef", "nan"}), {"--entropy-coef must be a finite weight >= 0, got nan"});
+  expect_error(train({"--init-log-std", "3"}), {"--init-log-std must be in [-10, 2], got 3"});
+  expect_error(train({"--obs-clip", "0"}), {"--obs-clip must be in (0, 1e6], got 0"});
+  expect_error(train({"--hidden", "0"}), {"--hidden must be in 1..4096, got 0"});
+  expect_error(train({"--layers", "17"}), {"--layers must be in 1..16, got 17"});
+  expect_error(train({"--lcf-init-mean", "1"}), {"--lcf-init-mean must be an LCF mean in (-1, 1), got 1"});
+  expect_error(train({"--lcf-init-std", "8"}), {"--lcf-init-std must be an LCF std in (0, exp(2) = 7.389], got 8"});
+  expect_error(train({"--lcf-lr", "2"}), {"--lcf-lr must be a learning rate in (0, 1], got 2"});
+  expect_error(train({"--lcf-iters", "-1"}), {"--lcf-iters must be in 0..1000, got -1"});
+  expect_error(train({"--lcf-minibatch", "1"}), {"--lcf-minibatch must be 0 (= --minibatch) or at least 2, got 1"});
+  expect_error(train({"--lcf-gamma-global", "1.01"}), {"--lcf-gamma-global must be a discount in (0, 1], got 1.01"});
+  expect_error(train({"--adv-norm", "maybe"}), {"adv-norm"});
+  expect_error(train({"--precision", "fp16"}), {"--precision must be fp32, bf16 or auto, got 'fp16'"});
+}
+
+// Every learning setting reaches the run: stored in config_ini (defaults included), the network
+// shape used (eval must name it), the precision and why in runs.precision.
+TEST_F(Cli, LearningSettingsAreRecordedAndTheNetworkShapeIsTheCheckpoints) {
+  const std::string ck = work / "ck";
+  const Result r = run_starling(train_args("ippo", 64, db, ck, {"--gamma", "0.98", "--hidden", "16", "--layers", "1",
+                                                                "--adv-norm", "false", "--precision", "fp32"}),
+                                work.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  Db d(db);
+  EXPECT_EQ(d.one("SELECT precision FROM runs"), "fp32 (asked for)");
+  const std::string ini = d.one("SELECT config_ini FROM runs");
+  for (const char* line : {"gamma = 0.98\n", "hidden = 16\n", "layers = 1\n", "adv-norm = false\n", "precision = fp32\n",
+                           "gae-lambda = 0.95\n", "vf-clip = 10\n", "entropy-coef = 0\n", "init-log-std = 0\n",
+                           "lcf-init-std = 0.1\n", "lcf-lr = 0.0001\n", "lcf-iters = 5\n", "lcf-gamma-global = 1\n"}) {
+    EXPECT_NE(ini.find(line), std::string::npos) << "config_ini lacks " << line << ":\n" << ini;
+  }
+  auto eval = [&](std::vector<std::string> shape) {
+    std::vector<std::string> a{"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6",
+                               "--horizon", "30", "--max-agent-steps", "60", "--episodes", "1",
+                               "--checkpoint", ck + "/latest-ippo.ckpt", "--db", work / "eval.sqlite"};
+    a.insert(a.end(), shape.begin(), shape.end());
+    return a;
+  };
+  const Result refused = run_starling(eval({"--hidden", "16"}), work.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused;
+  EXPECT_NE(refused.err.find("hidden 16, layers 1; this run is ippo, obs size 91, hidden 16, layers 2"), std::string::npos)
+      << refused;
+  EXPECT_FALSE(fs::exists(work / "eval.sqlite"));
+  const Result e = run_starling(eval({"--hidden", "16", "--layers", "1"}), work.path());
+  ASSERT_EQ(e.exit_code, 0) << e;
+  EXPECT_EQ(Db(work / "eval.sqlite").one("SELECT precision FROM runs"), "fp32 (asked for)");
 }
 
 TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {

@@ -24,7 +24,7 @@ std::string temp_path(const std::string& name) {
 
 LearnerDef copo_def(int obs_dim, std::uint64_t seed) {
   LearnerDef def;
-  def.algorithm = Algorithm::Copo;
+  def.algorithm = parse_algorithm("copo");
   def.obs_dim = obs_dim;
   def.ppo.hidden = 16;
   def.seed = seed;
@@ -45,7 +45,7 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 // text of the trainer's form.
 LearnerDef ippo_def() {
   LearnerDef def;
-  def.algorithm = Algorithm::Ippo;
+  def.algorithm = parse_algorithm("ippo");
   def.obs_dim = 91;
   def.seed = 5;
   return def;
@@ -213,7 +213,7 @@ TEST(Checkpoint, RejectsAnotherAlgorithmOrObservationSize) {
   const std::string path = temp_path("copo3.pt");
   a.save(path, "");
   LearnerDef ippo = copo_def(3, 1);
-  ippo.algorithm = Algorithm::Ippo;
+  ippo.algorithm = parse_algorithm("ippo");
   Learner b(ippo);
   EXPECT_THROW(b.load(path), InputError);
   Learner c(copo_def(4, 1));

@@ -82,7 +82,7 @@ TEST(Policy, SameSeedSameNetworksOtherSeedOtherNetworks) {
 
 TEST(Policy, LearnerBatchInferenceSamplesAroundTheMeanWithItsLogProb) {
   LearnerDef def;
-  def.algorithm = Algorithm::Copo;
+  def.algorithm = parse_algorithm("copo");
   def.obs_dim = 4;
   def.ppo.hidden = 16;
   Learner learner(def);
@@ -130,12 +130,12 @@ TEST(Policy, TorchThreadsAlsoHoldsOpenBlasThreads) {
 }
 
 TEST(Policy, AlgorithmNamesRoundTrip) {
-  for (Algorithm a : {Algorithm::Ippo, Algorithm::IppoLocal, Algorithm::Mfpo, Algorithm::Copo}) {
+  for (Algorithm a : algorithms()) {
     EXPECT_EQ(parse_algorithm(to_string(a)), a);
   }
   EXPECT_THROW(parse_algorithm("mappo"), std::runtime_error);
   LearnerDef mf;
-  mf.algorithm = Algorithm::Mfpo;
+  mf.algorithm = parse_algorithm("mfpo");
   mf.obs_dim = 91;
   mf.ppo.hidden = 8;
   Learner learner(mf);

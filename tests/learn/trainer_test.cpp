@@ -70,7 +70,7 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
 
   // ippo-local: two iterations, checkpoint at the end.
   {
-    TrainDef def = small_def(learn::Algorithm::IppoLocal, 80);
+    TrainDef def = small_def(learn::parse_algorithm("ippo-local"), 80);
     def.checkpoint_path = ckpt;
     def.checkpoint_every = 0;
     Trainer trainer(seam, def, &store);
@@ -98,7 +98,7 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
   }
   // Resume it with a larger budget: continues at iteration 3 from 80 env steps.
   {
-    TrainDef def = small_def(learn::Algorithm::IppoLocal, 120);
+    TrainDef def = small_def(learn::parse_algorithm("ippo-local"), 120);
     def.resume_path = ckpt;
     Trainer trainer(seam, def, &store);
     EXPECT_EQ(trainer.progress().iteration, 2);
@@ -116,19 +116,19 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
   }
   // A checkpoint of another algorithm is rejected.
   {
-    TrainDef def = small_def(learn::Algorithm::Copo, 40);
+    TrainDef def = small_def(learn::parse_algorithm("copo"), 40);
     def.resume_path = ckpt;
     EXPECT_THROW(Trainer(seam, def, &store), InputError);
   }
   // A neighbourhood radius other than the environment's is rejected.
   {
-    TrainDef def = small_def(learn::Algorithm::Copo, 40);
+    TrainDef def = small_def(learn::parse_algorithm("copo"), 40);
     def.neighbour_radius_m = 40.0;
     EXPECT_THROW(Trainer(seam, def, &store), InputError);
   }
   // copo: the LCF distribution is reported and moved by the meta step.
   {
-    TrainDef def = small_def(learn::Algorithm::Copo, 40);
+    TrainDef def = small_def(learn::parse_algorithm("copo"), 40);
     def.lcf.lr = 1e-2;
     store.end_run(RunStatus::Completed);
     store.begin_run(info);  // iteration numbers are unique per run
@@ -141,7 +141,7 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
   }
   // Evaluation of a resumed checkpoint: whole episodes with the mean action, no learning.
   {
-    TrainDef def = small_def(learn::Algorithm::IppoLocal, 120);
+    TrainDef def = small_def(learn::parse_algorithm("ippo-local"), 120);
     def.resume_path = ckpt;
     Trainer trainer(seam, def, nullptr);
     const auto before = trainer.progress();
@@ -153,7 +153,7 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
     EXPECT_THROW(trainer.evaluate(0, true), InputError);
   }
   // mfpo and ippo: one iteration each.
-  for (learn::Algorithm a : {learn::Algorithm::Mfpo, learn::Algorithm::Ippo}) {
+  for (learn::Algorithm a : {learn::parse_algorithm("mfpo"), learn::parse_algorithm("ippo")}) {
     store.end_run(RunStatus::Completed);
     store.begin_run(info);
     Trainer trainer(seam, small_def(a, 40), &store);

@@ -101,7 +101,7 @@ TEST(Update, NonFiniteLossIsASimulationErrorNamingTheIteration) {
 // mean. With the roles swapped it must lower it.
 double lcf_mean_after_meta_step(double nb_sign) {
   LearnerDef def;
-  def.algorithm = Algorithm::Copo;
+  def.algorithm = parse_algorithm("copo");
   def.obs_dim = 3;
   def.ppo.hidden = 16;
   def.ppo.lr = 1e-8;  // leave the policy (almost) where it was: isolate the meta step

@@ -1,0 +1,131 @@
+// learn: copo, Coordinated Policy Optimisation (Peng et al. 2021), all of it in this file.
+//   policy input   obs + (lcf + 1) / 2, the agent's local coordination factor, drawn once per
+//                  agent-episode from N(mean, std) clipped to [-1, 1] (the trainer draws it)
+//   value heads    own reward (gamma), neighbourhood reward = mean of the neighbours' rewards,
+//                  self excluded, 0 if none (gamma), global reward = mean over all rows that acted
+//                  (gamma_global); three value nets on the policy obs
+//   update         PPO on cos(phi) A_own + sin(phi) A_nb (phi = lcf * pi / 2, learn::copo_mix),
+//                  the three heads' value losses summed; then the LCF meta-gradient step
+// docs/learning.md section 3 states every formula and where it differs from CoPO.
+#include "learn/algorithm.hpp"
+#include "learn/learner_core.hpp"
+#include "learn/ppo_math.hpp"
+
+#include "core/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace starling::learn {
+namespace {
+
+std::vector<double> copo_gammas(const PpoDef& ppo, const LcfDef& lcf) { return {ppo.gamma, ppo.gamma, lcf.gamma_global}; }
+
+void copo_rewards(const StepView& step, std::span<float> out, std::vector<float>& nb) {
+  nb.resize(step.reward.size());
+  neighbour_mean_rewards(step.reward, step.acted, step.offsets, step.rows, nb);
+  const float global = global_mean_reward(step.reward, step.acted);
+  for (std::size_t k = 0; k < step.reward.size(); ++k) {
+    out[3 * k] = step.reward[k];
+    out[3 * k + 1] = nb[k];
+    out[3 * k + 2] = global;
+  }
+}
+
+UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, double progress) {
+  const Batch b = core.tensors(ro);
+  const LearnerDef& def = core.def;
+  UpdateStats out;
+  out.samples = ro.size();
+  out.explained_variance = explained_variance(ro.values(0), ro.returns(0));
+  core.set_lr(progress);
+
+  // Local coordination: each sample's advantage mixes own and neighbourhood advantages with
+  // the LCF its agent drew for this agent-episode.
+  std::vector<float> mixed_v(ro.size());
+  copo_mix(ro.advantages(0), ro.advantages(1), ro.lcf(), mixed_v);
+  const torch::Tensor mixed = to_tensor(mixed_v.data(), b.n);
+  const double mixed_mean = mixed.mean().item<double>();
+  const double mixed_std = std::max(1e-4, mixed.std(/*unbiased=*/false).item<double>());
+
+  // Keep the policy that collected the data: the meta-gradient differentiates through it.
+  {
+    torch::NoGradGuard no_grad;
+    const auto src = core.policy->parameters();
+    auto dst = core.old_policy->parameters();
+    for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
+  }
+
+  core.ppo_epochs(b, mixed, iteration, out);
+
+  // Global coordination (CoPO facts 2.6): for each minibatch,
+  //   g_new = grad_theta J_global(new pi),  J_global = mean(min(r A_g, clip(r) A_g)),
+  //   g_old = grad_theta mean(log pi_old(a|s)),  c = <g_new, g_old>,
+  //   lcf_loss = -c * mean((cos(phi') A_own + sin(phi') A_nb - mixed_mean) / mixed_std),
+  // with phi' = (lcf_mean + lcf_std * eps) * pi / 2 reparameterised (fresh eps per sample, as
+  // CoPO's rsample), and one Adam step on the LCF parameters. Minimising lcf_loss raises the
+  // first-order change of J_global caused by the PPO step that the LCF distribution weights.
+  const std::int64_t lcf_mb = def.lcf.minibatch > 0 ? def.lcf.minibatch : def.ppo.minibatch;
+  const auto new_params = core.policy->parameters();
+  const auto old_params = core.old_policy->parameters();
+  double grad_value_sum = 0.0;
+  int meta_steps = 0;
+  for (int it = 0; it < def.lcf.iters; ++it) {
+    for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, core.gen)) {
+      const torch::Tensor obs = b.obs.index_select(0, idx);
+      const torch::Tensor actions = b.actions.index_select(0, idx);
+      const torch::Tensor g_adv = b.advantages[2].index_select(0, idx);
+      const torch::Tensor adv_global = def.ppo.normalize_advantages ? normalize_advantages(g_adv) : g_adv;
+      const torch::Tensor logp_new = diag_gaussian_log_prob(core.policy->mean(obs), core.policy->log_std, actions);
+      const Surrogate j = clipped_surrogate(logp_new, b.logp_old.index_select(0, idx), adv_global, def.ppo.clip);
+      const auto g_new = torch::autograd::grad({-j.loss}, new_params, {}, false, false, true);
+      const torch::Tensor logp_old =
+          diag_gaussian_log_prob(core.old_policy->mean(obs), core.old_policy->log_std, actions);
+      const auto g_old = torch::autograd::grad({logp_old.mean()}, old_params, {}, false, false, true);
+      double c = 0.0;
+      for (std::size_t k = 0; k < g_new.size(); ++k) {
+        if (g_new[k].defined() && g_old[k].defined()) c += (g_new[k] * g_old[k]).sum().item<double>();
+      }
+      if (!std::isfinite(c)) {
+        throw SimulationError("non-finite LCF meta-gradient in training iteration " + std::to_string(iteration));
+      }
+      const torch::Tensor eps = torch::randn({idx.size(0)}, core.gen, torch::kFloat32);
+      const torch::Tensor phi_s = (core.lcf_mean() + core.lcf_std() * eps) * (std::numbers::pi / 2.0);
+      const torch::Tensor mixed_s = torch::cos(phi_s) * b.advantages[0].index_select(0, idx) +
+                                    torch::sin(phi_s) * b.advantages[1].index_select(0, idx);
+      const torch::Tensor lcf_loss = -c * ((mixed_s - mixed_mean) / mixed_std).mean();
+      require_finite(lcf_loss, "LCF loss", iteration);
+      core.lcf_optimizer->zero_grad();
+      lcf_loss.backward();
+      require_finite(core.lcf_params.grad(), "LCF gradient", iteration);
+      core.lcf_optimizer->step();
+      grad_value_sum += c;
+      ++meta_steps;
+    }
+  }
+  out.lcf_grad_value = meta_steps > 0 ? grad_value_sum / meta_steps : 0.0;
+  out.lcf_mean = core.lcf_mean().item<double>();
+  out.lcf_std = core.lcf_std().item<double>();
+  return out;
+}
+
+}  // namespace
+
+const AlgorithmSpec& copo_algorithm() {
+  static const AlgorithmSpec spec{
+      .name = "copo",
+      .summary = "own, neighbourhood and global value heads; advantage cos(phi) A_own + sin(phi) A_nb; LCF meta step",
+      .uses_neighbourhoods = true,
+      .uses_lcf = true,
+      .heads = 3,
+      .gammas = copo_gammas,
+      .rewards = copo_rewards,
+      .critic_dim = policy_sized_critic,
+      .critic_input = nullptr,
+      .update = copo_update,
+  };
+  return spec;
+}
+
+}  // namespace starling::learn
