@@ -50,8 +50,8 @@ struct Totals {
   std::int64_t agent_steps = 0, samples = 0;
 };
 
-Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precision, int iterations, int steps,
-           double& flops_per_sample) {
+Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precision, bool overlap, int iterations,
+           int steps, double& flops_per_sample) {
   AttackedEnv seam(env, nullptr);
   TrainDef def;
   def.algorithm = algorithm;
@@ -60,6 +60,7 @@ Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precis
   def.checkpoint_every = 0;
   def.torch_threads = 1;
   def.precision = precision;
+  def.overlap = overlap;
   def.seed = 1;
   Trainer trainer(seam, def, nullptr);
   const learn::Learner& l = trainer.learner();
@@ -77,8 +78,9 @@ Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precis
     t.update += it.update_s;
     t.wall += static_cast<double>(n) / it.agent_steps_per_s;
     t.agent_steps += n;
-    std::printf("  %-5s %s iteration %d: %lld agent-steps, sim %.2f s, inference %.2f s, update %.2f s, %.0f agent-steps/s\n",
-                std::string(learn::to_string(algorithm)).c_str(), std::string(learn::to_string(precision)).c_str(), it.iteration, static_cast<long long>(n), it.sim_s,
+    std::printf("  %-5s %s%s iteration %d: %lld agent-steps, sim %.2f s, inference %.2f s, update %.2f s, %.0f agent-steps/s\n",
+                std::string(learn::to_string(algorithm)).c_str(), std::string(learn::to_string(precision)).c_str(),
+                overlap ? " overlap" : "", it.iteration, static_cast<long long>(n), it.sim_s,
                 it.inference_s, it.update_s, it.agent_steps_per_s);
     std::fflush(stdout);
   });
@@ -113,16 +115,21 @@ int main(int argc, char** argv) {
   struct Row {
     std::string name;
     learn::Precision precision;
+    bool overlap;
     Totals t;
     double fps;
   };
+  // Per algorithm: fp32 synchronous (the baseline), bf16 synchronous, and both precisions with
+  // --overlap (checkpoint_every 0: the pipeline drains only after the last iteration).
   std::vector<Row> rows;
   for (const char* algo : {"ippo", "copo"}) {
-    for (learn::Precision p : {learn::Precision::Fp32, learn::Precision::Bf16}) {
-      if (p == learn::Precision::Bf16 && !have_bf16) continue;
-      Row r{algo, p, {}, 0};
-      r.t = run(env, learn::parse_algorithm(algo), p, iterations, steps, r.fps);
-      rows.push_back(r);
+    for (bool overlap : {false, true}) {
+      for (learn::Precision p : {learn::Precision::Fp32, learn::Precision::Bf16}) {
+        if (p == learn::Precision::Bf16 && !have_bf16) continue;
+        Row r{algo, p, overlap, {}, 0};
+        r.t = run(env, learn::parse_algorithm(algo), p, overlap, iterations, steps, r.fps);
+        rows.push_back(r);
+      }
     }
   }
   const double mm32_after = mm_rate(false), mm16_after = have_bf16 ? mm_rate(true) : 0.0;
@@ -134,27 +141,37 @@ int main(int argc, char** argv) {
     std::printf("torch::mm [512x256]x[256x256] bf16: %.1f GFLOP/s (before %.1f, after %.1f), %.2f x fp32\n", mm16 * 1e-9,
                 mm16_before * 1e-9, mm16_after * 1e-9, mm16 / mm32);
   }
-  std::printf("\n%-10s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
+  std::printf("\n%-18s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
               "agent-steps/s", "sim s", "inference s", "update s", "ms/env-step", "update", "GFLOP/s", "vs mm");
-  std::printf("%-10s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "",
+  std::printf("%-18s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "",
               "(inference)", "MFLOP/smp", "(update)", "(same prec.)");
   auto rate = [](const Row& r) { return static_cast<double>(r.t.agent_steps) / r.t.wall; };
   for (const Row& r : rows) {
     const double gflops = r.fps * static_cast<double>(r.t.samples) / r.t.update * 1e-9;
     const double mm = r.precision == learn::Precision::Bf16 ? mm16 : mm32;
-    const std::string name = r.name + " " + std::string(learn::to_string(r.precision));
-    std::printf("%-10s %12lld %14.0f %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %8.2f\n", name.c_str(),
+    const std::string name = r.name + " " + std::string(learn::to_string(r.precision)) + (r.overlap ? " overlap" : "");
+    std::printf("%-18s %12lld %14.0f %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %8.2f\n", name.c_str(),
                 static_cast<long long>(r.t.agent_steps), rate(r), static_cast<double>(r.t.agent_steps) / r.t.cpu, r.t.sim,
                 r.t.inference, r.t.update, r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops,
                 gflops / (mm * 1e-9));
   }
-  if (have_bf16) {
-    std::printf("\nbf16 / fp32, same run:\n");
-    for (std::size_t k = 0; k + 1 < rows.size(); k += 2) {
-      const Row &a = rows[k], &b = rows[k + 1];
-      std::printf("  %-5s end to end %.2f x, update time %.2f x faster, inference time %.2f x faster\n", a.name.c_str(),
-                  rate(b) / rate(a), a.t.update / b.t.update, a.t.inference / b.t.inference);
+  std::printf("\nagainst the fp32 synchronous run of the same algorithm, same process:\n");
+  for (const Row& r : rows) {
+    const Row* base = nullptr;
+    for (const Row& b : rows) {
+      if (b.name == r.name && b.precision == learn::Precision::Fp32 && !b.overlap) base = &b;
     }
+    if (base == &r || !base) continue;
+    std::printf("  %-5s %s%s: end to end %.2f x, update time %.2f x, inference time %.2f x\n", r.name.c_str(),
+                std::string(learn::to_string(r.precision)).c_str(), r.overlap ? " overlap" : "", rate(r) / rate(*base),
+                r.t.update / base->t.update, r.t.inference / base->t.inference);
+  }
+  // The cost of one 1M-env-step run at this run's agent-steps per env step and these rates.
+  std::printf("\none 1M-env-step run at these rates (wall hours on this machine, as loaded now):\n");
+  for (const Row& r : rows) {
+    const double per_env_step = static_cast<double>(r.t.agent_steps) / (static_cast<double>(iterations) * steps);
+    std::printf("  %-5s %s%s: %.2f h\n", r.name.c_str(), std::string(learn::to_string(r.precision)).c_str(),
+                r.overlap ? " overlap" : "", 1e6 * per_env_step / rate(r) / 3600.0);
   }
   std::printf("\nwall-clock rates; 'per CPU s' divides by the process's CPU time (all its threads), which a shared\n"
               "machine disturbs less\n");

@@ -414,6 +414,22 @@ void Learner::values(std::span<const float> critic_obs, int rows, std::span<floa
   std::copy_n(all.data_ptr<float>(), all.numel(), out.data());
 }
 
+void Learner::copy_weights_from(const Learner& other) {
+  torch::NoGradGuard no_grad;
+  auto copy = [](const torch::nn::Module& from, torch::nn::Module& to) {
+    const auto src = from.parameters();
+    auto dst = to.parameters();
+    for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
+  };
+  copy(*other.impl_->policy, *impl_->policy);
+  for (std::size_t h = 0; h < impl_->value_nets.size(); ++h) copy(*other.impl_->value_nets[h], *impl_->value_nets[h]);
+  impl_->lcf_params.copy_(other.impl_->lcf_params);
+}
+
+void Learner::set_normaliser(const RunningNorm& norm) {
+  impl_->norm.set_state(norm.count(), norm.mean(), norm.var());
+}
+
 LcfDist Learner::lcf() const {
   torch::NoGradGuard no_grad;
   if (!impl_->spec->uses_lcf) return {};
@@ -430,6 +446,9 @@ UpdateStats Learner::update(const Rollout& rollout, int iteration, double progre
       rollout.heads() != impl_->heads) {
     throw SimulationError("Learner::update: rollout layout does not match the learner");
   }
+  // The calling thread's LibTorch / OpenBLAS thread count (OpenMP's is per thread: an update on
+  // the trainer's worker thread would otherwise start one OpenMP thread per core).
+  if (impl_->def.torch_threads > 0) set_compute_threads(impl_->def.torch_threads);
   if (rollout.size() == 0) {
     UpdateStats empty;
     const LcfDist d = lcf();

@@ -65,6 +65,12 @@ class Learner {
   LcfDist lcf() const;
   std::array<double, 2> lcf_parameters() const;
 
+  // Overlapped training (TrainDef::overlap): an acting copy of the learner takes its networks
+  // and LCF parameters (weights only; the copy's normaliser, RNG and optimisers stay its own),
+  // and the learner takes the acting copy's normaliser before it saves a checkpoint.
+  void copy_weights_from(const Learner& other);
+  void set_normaliser(const RunningNorm& norm);
+
   // One PPO update (and for copo the LCF meta step) on a finished rollout. progress in [0, 1] is
   // the fraction of the run done (lr annealing). Throws SimulationError naming `iteration` on a
   // non-finite loss or gradient, before any parameter is changed by that minibatch.

@@ -12,7 +12,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
+#include <memory>
 #include <random>
+#include <tuple>
+#include <utility>
 #include <sstream>
 #include <vector>
 
@@ -73,7 +77,13 @@ struct Trainer::Impl {
   TrainDef def;
   RunStore* store;
   learn::Learner learner;
+  // TrainDef::overlap: collection acts with a copy of the learner's networks, so the update of
+  // the previous rollout can run on a worker thread meanwhile; synchronous: the learner itself.
+  std::unique_ptr<learn::Learner> actor_copy;
+  learn::Learner* actor = nullptr;
   learn::Rollout rollout;
+  learn::Rollout pending;       // overlap: the finished rollout the next update takes
+  bool have_pending = false;
   TrainProgress prog;
   int total_iterations = 0;
   std::mt19937_64 lcf_rng;
@@ -96,10 +106,12 @@ struct Trainer::Impl {
   double sim_s = 0, inference_s = 0;
   std::int64_t iter_agent_steps = 0;
   double iter_active_sum = 0, iter_wreck_sum = 0;  // live agents / wrecks after each env step
+  std::future<std::pair<learn::UpdateStats, double>> job;  // overlap: the update running meanwhile
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
         rollout(learner.policy_dim(), learner.critic_dim(), learner.heads()),
+        pending(learner.policy_dim(), learner.critic_dim(), learner.heads()),
         lcf_rng(t.seed ^ 0x9e3779b97f4a7c15ULL) {
     if (def.algorithm->uses_neighbourhoods && std::abs(def.neighbour_radius_m - env.def().neighbour_radius_m) > 1e-9) {
       throw InputError("train: " + std::string(learn::to_string(def.algorithm)) + " uses a neighbourhood radius of " +
@@ -130,12 +142,22 @@ struct Trainer::Impl {
     rewards.resize(c * static_cast<std::size_t>(heads));
     proposed.resize(c);
     recorded.resize(c);
+    actor = &learner;
+    if (def.overlap) {
+      actor_copy = std::make_unique<learn::Learner>(def.learner_def(d));
+      actor_copy->copy_weights_from(learner);
+      actor = actor_copy.get();
+    }
     if (!def.resume_path.empty()) load(def.resume_path);
+  }
+
+  ~Impl() {
+    if (job.valid()) job.wait();  // the worker reads `pending` and the learner
   }
 
   float draw_lcf() {
     if (!def.algorithm->uses_lcf) return 0.0f;
-    const learn::LcfDist dist = learner.lcf();
+    const learn::LcfDist dist = actor->lcf();
     std::normal_distribution<double> normal(0.0, 1.0);
     return static_cast<float>(std::clamp(dist.mean + dist.std * normal(lcf_rng), -1.0, 1.0));
   }
@@ -178,10 +200,10 @@ struct Trainer::Impl {
     acted = batch.alive;
     acted_id = batch.agent_id;
     auto t = Clock::now();
-    learner.update_normaliser(batch.obs, cap, acted);
-    learner.normalise(batch.obs, cap, norm_obs);
+    actor->update_normaliser(batch.obs, cap, acted);
+    actor->normalise(batch.obs, cap, norm_obs);
     build_policy_obs(norm_obs, policy_obs);
-    learner.act(policy_obs, cap, sample, logp);
+    actor->act(policy_obs, cap, sample, logp);
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
       if (!acted[k]) {
@@ -221,14 +243,14 @@ struct Trainer::Impl {
         stored[2 * k + 1] = sample[2 * k + 1];
       }
     }
-    if (any_replaced) learner.log_prob(policy_obs, stored, cap, logp_recorded);
+    if (any_replaced) actor->log_prob(policy_obs, stored, cap, logp_recorded);
 
     // 4. Rewards per head.
     def.algorithm->rewards(step_view(), rewards, reward_scratch);
 
     // 5. Values of the states acted in, and the transitions.
     const std::vector<float>& critic = build_critic_obs(norm_obs, policy_obs, critic_obs);
-    learner.values(critic, cap, values);
+    actor->values(critic, cap, values);
     const auto h = static_cast<std::size_t>(heads);
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
@@ -246,9 +268,9 @@ struct Trainer::Impl {
     bool need_next = cut || episode_over;
     for (int r = 0; r < cap && !need_next; ++r) need_next = acted[static_cast<std::size_t>(r)] && batch.truncated[static_cast<std::size_t>(r)];
     if (need_next) {
-      learner.normalise(batch.obs, cap, next_norm);
+      actor->normalise(batch.obs, cap, next_norm);
       build_policy_obs(next_norm, next_policy);
-      learner.values(build_critic_obs(next_norm, next_policy, next_critic), cap, next_values);
+      actor->values(build_critic_obs(next_norm, next_policy, next_critic), cap, next_values);
     }
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
@@ -285,13 +307,28 @@ struct Trainer::Impl {
     sim_s = inference_s = 0;
     iter_agent_steps = 0;
     iter_active_sum = iter_wreck_sum = 0;
-    for (int s = 0; s < def.env_steps_per_iteration; ++s) {
-      // A signal abandons the iteration: none of its records were handed to the store.
-      if (const int sig = interrupt_signal()) {
-        throw Interrupted(sig, "in training iteration " + std::to_string(iteration) + " (" +
-                                   std::to_string(iteration - 1) + " whole iterations recorded)");
+    // Overlap: the previous rollout's update runs on a worker thread during this collection.
+    if (have_pending) {
+      const double lagged = static_cast<double>(prog.iteration - 1) / std::max(1, total_iterations);
+      job = std::async(std::launch::async, [this, iteration, lagged] {
+        const auto t = Clock::now();
+        learn::UpdateStats u = learner.update(pending, iteration - 1, lagged);
+        return std::make_pair(u, seconds_since(t));
+      });
+      have_pending = false;
+    }
+    try {
+      for (int s = 0; s < def.env_steps_per_iteration; ++s) {
+        // A signal abandons the iteration: none of its records were handed to the store.
+        if (const int sig = interrupt_signal()) {
+          throw Interrupted(sig, "in training iteration " + std::to_string(iteration) + " (" +
+                                     std::to_string(iteration - 1) + " whole iterations recorded)");
+        }
+        collect_step(iteration, s + 1 == def.env_steps_per_iteration);
       }
-      collect_step(iteration, s + 1 == def.env_steps_per_iteration);
+    } catch (...) {
+      if (job.valid()) job.wait();
+      throw;
     }
     // A checkpoint iteration ends the env episode in progress (docs/learning.md section 5): its
     // live agents were cut above (bootstrapped with V(current obs), as a truncation) and their
@@ -310,8 +347,26 @@ struct Trainer::Impl {
     auto t = Clock::now();
     rollout.finish(learner.gammas(), def.ppo.lambda);
     const double progress = static_cast<double>(prog.iteration) / std::max(1, total_iterations);
-    const learn::UpdateStats u = learner.update(rollout, iteration, progress);
-    const double update_s = seconds_since(t);
+    learn::UpdateStats u;
+    double update_s = 0.0;
+    if (!def.overlap) {
+      u = learner.update(rollout, iteration, progress);
+      update_s = seconds_since(t);
+    } else {
+      // The update that ran during this collection (none in a run's first iteration, or after a
+      // checkpoint); then this rollout's: now, on a checkpoint iteration (the pipeline drains, so
+      // the checkpoint holds every update), else during the next collection.
+      if (job.valid()) std::tie(u, update_s) = job.get();
+      if (checkpoint_iteration(iteration)) {
+        t = Clock::now();
+        u = learner.update(rollout, iteration, progress);
+        update_s += seconds_since(t);
+      } else {
+        std::swap(rollout, pending);
+        have_pending = true;
+      }
+      actor->copy_weights_from(learner);
+    }
 
     Tally tally;
     for (const auto& rec : ended) tally.add(rec);
@@ -367,7 +422,7 @@ struct Trainer::Impl {
   std::vector<AgentEpisodeRecord> evaluate(int episodes, bool deterministic, RunStore* out_store) {
     if (episodes < 1) throw InputError("evaluate: episodes must be >= 1");
     std::vector<AgentEpisodeRecord> records;
-    const learn::LcfDist dist = learner.lcf();
+    const learn::LcfDist dist = actor->lcf();
     auto eval_lcf = [&]() { return deterministic ? static_cast<float>(dist.mean) : draw_lcf(); };
     for (int e = 0; e < episodes; ++e) {
       if (!need_reset) ++prog.env_episode;  // never continue a training episode
@@ -382,9 +437,9 @@ struct Trainer::Impl {
                                      std::to_string(env.step_count()));
         }
         acted = batch.alive;
-        learner.normalise(batch.obs, cap, norm_obs);
+        actor->normalise(batch.obs, cap, norm_obs);
         build_policy_obs(norm_obs, policy_obs);
-        learner.act(policy_obs, cap, sample, logp, deterministic);
+        actor->act(policy_obs, cap, sample, logp, deterministic);
         for (int r = 0; r < cap; ++r) {
           const auto k = static_cast<std::size_t>(r);
           if (acted[k] && (!std::isfinite(sample[2 * k]) || !std::isfinite(sample[2 * k + 1]))) {
@@ -426,7 +481,10 @@ struct Trainer::Impl {
     return s.str();
   }
 
-  void save(const std::string& path) const { learner.save(path, state_text()); }
+  void save(const std::string& path) {
+    if (actor != &learner) learner.set_normaliser(actor->normaliser());
+    learner.save(path, state_text());
+  }
 
   void load(const std::string& path) {
     const std::string text = learner.load(path);
@@ -443,6 +501,10 @@ struct Trainer::Impl {
       throw InputError("checkpoint " + path + " holds an impossible trainer state");
     }
     need_reset = true;
+    if (actor != &learner) {
+      actor->copy_weights_from(learner);
+      actor->set_normaliser(learner.normaliser());
+    }
   }
 };
 

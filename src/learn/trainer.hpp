@@ -34,6 +34,10 @@ struct TrainDef {
   std::uint64_t seed = 0;                   // learner seed (nets, sampling, shuffles) and LCF draws
   int torch_threads = 1;                    // LibTorch intra-op threads; 0 = LibTorch's default
   learn::Precision precision = learn::Precision::Fp32;  // network compute precision (learn/precision.hpp)
+  // Collect the next rollout while a worker thread updates on the last one (one iteration of
+  // policy lag: rollout k is collected with the weights after update k - 2; checkpoint iterations
+  // drain the pipeline). false = synchronous, bit-reproducible with torch_threads 1.
+  bool overlap = false;
   std::string checkpoint_path;              // "" = no checkpoints
   int checkpoint_every = 10;                // iterations between checkpoints (0 = only at the end)
   std::string resume_path;                  // "" = start fresh; else a checkpoint to continue from

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace starling {
 namespace {
@@ -160,6 +162,50 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
     expect_sane(trainer.run_iteration());
   }
   store.end_run(RunStatus::Completed);
+}
+
+
+// TrainDef::overlap: the update of rollout k runs while rollout k + 1 is collected. The first
+// rollout is collected with the initial weights in both modes and the same sampling stream, so its
+// agent-episodes equal the synchronous run's; iteration 1 reports no update (none had finished),
+// the later ones the lagged update's; the last (a checkpoint iteration) drains the pipeline; the
+// same seed gives the same records twice.
+TEST(Trainer, OverlapLagsTheUpdateByOneIterationAndIsDeterministic) {
+  EnvDef env_def;
+  env_def.agents = 8;
+  env_def.seed = 3;
+  testing::TestWorld w("intersection", env_def);
+  AttackedEnv seam(*w.env, nullptr);
+  auto play = [&](bool overlap) {
+    TrainDef def = small_def(learn::parse_algorithm("copo"), 120);  // 3 iterations of 40
+    def.checkpoint_every = 0;
+    def.overlap = overlap;
+    Trainer trainer(seam, def, nullptr);
+    std::vector<IterationRecord> its;
+    trainer.run([&](const IterationRecord& it) { its.push_back(it); });
+    return std::make_pair(its, trainer.evaluate(1, true));
+  };
+  const auto sync = play(false);
+  const auto a = play(true);
+  const auto b = play(true);
+  ASSERT_EQ(a.first.size(), 3u);
+  EXPECT_EQ(a.first[0].value_loss, 0.0);  // no update finished during iteration 1
+  EXPECT_EQ(a.first[0].agent_steps, sync.first[0].agent_steps);
+  EXPECT_EQ(a.first[0].success_rate, sync.first[0].success_rate);
+  EXPECT_EQ(a.first[0].mean_return, sync.first[0].mean_return);
+  for (int k : {1, 2}) expect_sane(a.first[static_cast<std::size_t>(k)]);
+  // Rollouts 2 and 3 were collected with other weights than the synchronous run's.
+  EXPECT_NE(a.first[2].policy_loss, sync.first[2].policy_loss);
+  EXPECT_NE(a.first[2].value_loss, sync.first[2].value_loss);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(a.first[k].policy_loss, b.first[k].policy_loss) << k;
+    EXPECT_EQ(a.first[k].mean_return, b.first[k].mean_return) << k;
+    EXPECT_EQ(a.first[k].lcf_mean, b.first[k].lcf_mean) << k;
+  }
+  ASSERT_EQ(a.second.size(), b.second.size());
+  for (std::size_t k = 0; k < a.second.size(); ++k) {
+    EXPECT_EQ(a.second[k].episode_return, b.second[k].episode_return) << k;
+  }
 }
 
 }  // namespace
