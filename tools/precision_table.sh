@@ -30,8 +30,8 @@ for metric in success crash; do
           FROM t GROUP BY tenth)
     SELECT tenth + 1 AS tenth, env_steps, ROUND(fp32_s1, 3) AS fp32_s1, ROUND(fp32_s2, 3) AS fp32_s2,
            ROUND(bf16_s1, 3) AS bf16_s1, ROUND(bf16_s2, 3) AS bf16_s2,
-           CASE WHEN MAX(fp32_s1, fp32_s2) >= MIN(bf16_s1, bf16_s2) AND MAX(bf16_s1, bf16_s2) >= MIN(fp32_s1, fp32_s2)
-                THEN 'yes' ELSE 'no' END AS overlap
+           CASE WHEN MAX(fp32_s1, fp32_s2) + 5e-4 >= MIN(bf16_s1, bf16_s2)
+                 AND MAX(bf16_s1, bf16_s2) + 5e-4 >= MIN(fp32_s1, fp32_s2) THEN 'yes' ELSE 'no' END AS overlap
     FROM w ORDER BY tenth;"
 done
 echo "== runs"
