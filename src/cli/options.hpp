@@ -38,11 +38,14 @@ std::vector<std::string> config_differences(const std::string& stored_ini, const
 std::string double_text(double d);
 
 // An option whose default is the value its Def field holds when declared (the struct's own
-// default), so that a default lives in one place; --help shows it as it reads back.
+// default), so that a default lives in one place; --help shows it as config_ini stores it
+// (doubles in the shortest round-trip text, bools as true / false).
 template <class T>
 po::typed_value<T>* from_def(T* field) {
   if constexpr (std::is_same_v<T, double>) {
     return po::value(field)->default_value(*field, double_text(*field));
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return po::value(field)->default_value(*field, *field ? "true" : "false");
   } else if constexpr (std::is_same_v<T, std::string>) {
     return po::value(field)->default_value(*field);
   } else {

@@ -98,8 +98,10 @@ std::vector<std::string> eval_args(const Grid& g, const GridRun& r) {
   std::vector<std::string> args = {"--checkpoint", checkpoint_of(r), "--algo", r.algorithm, "--scenario", r.scenario,
                                    "--attack", r.attack, "--seed", std::to_string(r.seed), "--episodes",
                                    std::to_string(g.eval_episodes), "--db", g.db, "--run-name", r.name};
+  // eval also takes the network's shape and precision, which must match the checkpoint's.
+  static const std::set<std::string> kNetwork = {"hidden", "layers", "precision"};
   for (const auto& [k, v] : r.settings) {
-    if (shared.find_nothrow(k, false)) args.push_back("--" + k + "=" + v);
+    if (shared.find_nothrow(k, false) || kNetwork.count(k)) args.push_back("--" + k + "=" + v);
   }
   return args;
 }

@@ -161,6 +161,7 @@ const Table<RunRow> kRuns{
         {"torch_version", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.info.torch_version); }},
         {"attack", "TEXT    NOT NULL DEFAULT 'none'", [](const RunRow& x) { return text(x.info.attack); }},
         {"algorithm", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.algorithm); }},
+        {"precision", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.precision); }},
         {"run_name", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.run_name); }},
         {"started_at", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.started_at); }},
         {"ended_at", "TEXT", nullptr},

@@ -34,6 +34,7 @@ struct RunInfo {
   std::string torch_version;   // empty when built without LibTorch
   std::string attack = "none"; // target action of the attacker: none, benign, random, anti-correlated, human-like
   std::string algorithm;       // victim algorithm of train/eval runs; empty for simulate
+  std::string precision;       // train/eval: the compute precision and why ("bf16 (auto: ...)"); empty for simulate
   std::string run_name;        // the sweep's name for the run (--run-name); empty outside sweeps
 };
 
