@@ -1,6 +1,7 @@
 # One static library per layer; the dependency arrows below are the architecture.
 #   core <- geom <- sim (libsumo) <- scenario <- env <- drivers
 #   core <- attack;  env + attack <- seam;  core <- store (SQLite);  seam + store <- learn (LibTorch) <- cli
+#   store <- report (statistics, tables, plots of `starling report`; no SQLite, no LibTorch) <- cli
 function(starling_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(srcs)
@@ -58,6 +59,10 @@ starling_link(seam PUBLIC starling_env starling_attack)
 starling_layer(store)
 starling_link(store PUBLIC starling_core PRIVATE SQLite::SQLite3)
 
+# The report: statistics and output of `starling report`, reading the store through its plain structs.
+starling_layer(report)
+starling_link(report PUBLIC starling_store)
+
 if(STARLING_WITH_TORCH)
   find_package(Torch REQUIRED)
   # The learning layer is the only code that includes LibTorch.
@@ -73,7 +78,7 @@ add_executable(starling ${cli_srcs})
 target_compile_options(starling PRIVATE ${STARLING_WARNINGS})
 add_dependencies(starling git_commit)
 target_include_directories(starling PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store Boost::program_options)
+target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store starling_report Boost::program_options)
 if(STARLING_WITH_TORCH)
   target_link_libraries(starling PRIVATE starling_learn)
   target_compile_definitions(starling PRIVATE STARLING_WITH_TORCH=1)

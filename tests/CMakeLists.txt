@@ -33,6 +33,8 @@ starling_test_layer(store starling_store)
 if(TARGET test_store)
   target_link_libraries(test_store PRIVATE SQLite::SQLite3)
 endif()
+# The report tests check the statistics against scipy through /usr/bin/python3.
+starling_test_layer(report starling_report)
 starling_test_layer(cli starling_core)
 # The CLI tests run the real binary and read its database back with raw SQL.
 if(TARGET test_cli)

@@ -3,7 +3,8 @@
 # packages already present are skipped, so running it twice costs one dpkg query.
 set -euo pipefail
 packages=(cmake g++ make git sqlite3 sumo sumo-tools libtorch-dev libopenblas0-pthread libeigen3-dev
-          libboost-program-options-dev libgtest-dev libbenchmark-dev libsqlite3-dev zlib1g-dev)
+          libboost-program-options-dev libgtest-dev libbenchmark-dev libsqlite3-dev zlib1g-dev
+          gnuplot-nox python3-scipy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,5 +10,6 @@ int simulate_command(const std::vector<std::string>& args);
 int scenario_command(const std::vector<std::string>& args);
 int train_command(const std::vector<std::string>& args);
 int eval_command(const std::vector<std::string>& args);
+int report_command(const std::vector<std::string>& args);
 
 }  // namespace starling::cli

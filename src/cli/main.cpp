@@ -16,7 +16,9 @@ constexpr const char* kUsage =
     "  scenario check   validate a scenario folder (manifest, net, junction types, spawn lanes, exits) and\n"
     "                   drive a lone lane-keeper along every route\n"
     "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
-    "  eval             evaluate a trained checkpoint\n\n"
+    "  eval             evaluate a trained checkpoint\n"
+    "  report           report a run store: rates per (scenario, algorithm, attack) over seeds with intervals,\n"
+    "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -36,7 +38,8 @@ int main(int argc, char** argv) {
   if (command == "scenario") return starling::cli::scenario_command(args);
   if (command == "train") return starling::cli::train_command(args);
   if (command == "eval") return starling::cli::eval_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval "
+  if (command == "report") return starling::cli::report_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, report "
             << "(see `starling --help`)\n";
   return 2;
 }

@@ -1,0 +1,354 @@
+// report: report.md, CSVs, gnuplot plots and report.html, written atomically; see output.hpp.
+#include "report/output.hpp"
+
+#include "core/errors.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace starling::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_file(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw SimulationError("report: cannot write " + file.string());
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Markdown cell text: '|' would split the cell.
+std::string md_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string csv_text(const Table& t) {
+  std::string out;
+  for (std::size_t i = 0; i < t.columns.size(); ++i) {
+    if (i) out += ',';
+    out += t.columns[i];
+  }
+  out += "\n";
+  for (const auto& row : t.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i) out += ',';
+      out += csv_cell(row[i]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string markdown(const Report& r, const std::vector<std::string>& plot_files) {
+  std::ostringstream md;
+  md << "# Starling report\n\nRun store: `" << r.db << "`\n\n";
+  for (const auto& line : r.header) md << "- " << line << "\n";
+  md << "\nEvery table is also a CSV file of the same name in this folder (exact values; here rounded to 3 "
+        "decimals). Method: docs/report.md.\n";
+  for (const Table& t : r.tables) {
+    if (!t.in_markdown) continue;
+    md << "\n## " << t.title << " (`" << t.name << ".csv`)\n\n";
+    if (!t.note.empty()) md << t.note << "\n\n";
+    if (t.rows.empty()) {
+      md << "(none)\n";
+      continue;
+    }
+    md << "|";
+    for (const auto& c : t.columns) md << " " << md_escape(c) << " |";
+    md << "\n|";
+    for (std::size_t i = 0; i < t.columns.size(); ++i) md << "---|";
+    md << "\n";
+    for (const auto& row : t.rows) {
+      md << "|";
+      for (const Cell& c : row) md << " " << md_escape(display_cell(c)) << " |";
+      md << "\n";
+    }
+  }
+  if (!plot_files.empty()) {
+    md << "\n## Learning curves (`curves.csv`)\n\nSuccess rate per training iteration (iterations table: every agent "
+          "that ended in the iteration, target cars included) against env steps; one line per attack, the mean over "
+          "seeds with its 95% bootstrap band.\n\n";
+    for (const auto& f : plot_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+  }
+  return md.str();
+}
+
+std::string html(const Report& r, const std::vector<std::pair<std::string, std::string>>& svgs) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Starling report</title>\n<style>\n"
+       "body{font-family:sans-serif;margin:2em;max-width:80em}table{border-collapse:collapse;margin:0.5em 0 1.5em}"
+       "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;font-size:90%}th{background:#eee}"
+       "td.t{text-align:left}svg{max-width:100%;height:auto}\n</style></head><body>\n<h1>Starling report</h1>\n<p>Run store: <code>"
+    << html_escape(r.db) << "</code></p>\n<ul>\n";
+  for (const auto& line : r.header) h << "<li>" << html_escape(line) << "</li>\n";
+  h << "</ul>\n";
+  for (const Table& t : r.tables) {
+    if (!t.in_markdown) continue;
+    h << "<h2>" << html_escape(t.title) << " (" << html_escape(t.name) << ".csv)</h2>\n";
+    if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
+    if (t.rows.empty()) {
+      h << "<p>(none)</p>\n";
+      continue;
+    }
+    h << "<table><tr>";
+    for (const auto& c : t.columns) h << "<th>" << html_escape(c) << "</th>";
+    h << "</tr>\n";
+    for (const auto& row : t.rows) {
+      h << "<tr>";
+      for (const Cell& c : row) {
+        h << (std::holds_alternative<std::string>(c) ? "<td class=\"t\">" : "<td>") << html_escape(display_cell(c))
+          << "</td>";
+      }
+      h << "</tr>\n";
+    }
+    h << "</table>\n";
+  }
+  if (!svgs.empty()) {
+    h << "<h2>Learning curves</h2>\n<p>Success rate per training iteration (target cars included) against env steps; "
+         "one line per attack, the mean over seeds with its 95% bootstrap band.</p>\n";
+    for (const auto& [name, svg] : svgs) h << "<figure>" << svg << "<figcaption>" << html_escape(name) << "</figcaption></figure>\n";
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+// Runs `gnuplot script`; its stderr goes to log. Returns the exit status (-1 if it did not run).
+int run_gnuplot(const fs::path& script, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int null_in = ::open("/dev/null", O_RDONLY);
+    const int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (null_in < 0 || err < 0) ::_exit(126);
+    ::dup2(null_in, 0);
+    ::dup2(err, 1);
+    ::dup2(err, 2);
+    ::execlp("gnuplot", "gnuplot", script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// gnuplot single-quoted string: a quote is doubled.
+std::string gp_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  out += '\'';
+  return out;
+}
+
+const char* const kColours[] = {"#7f7f7f", "#1f77b4", "#2ca02c", "#d62728", "#ff7f0e", "#9467bd", "#8c564b"};
+
+// Writes plots/<stem>.svg and .png for one plot; returns the SVG text.
+std::string plot(const CurvePlot& p, const fs::path& dir) {
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset xlabel 'env steps'\nset ylabel 'success rate'\nset yrange [0:1]\n"
+        "set grid\nset key outside right top noenhanced\nset style fill transparent solid 0.2 noborder\n"
+     << "set title " << gp_quote(p.scenario + ", " + p.algorithm + ": success vs env steps (mean over seeds, 95% bootstrap band)")
+     << " noenhanced\n";
+  std::string plot_cmd = "plot ";
+  for (std::size_t i = 0; i < p.lines.size(); ++i) {
+    const CurveLine& l = p.lines[i];
+    const fs::path data = dir / (p.stem + "_" + std::to_string(i) + ".dat");
+    std::ostringstream d;
+    for (std::size_t k = 0; k < l.mean.size(); ++k) {
+      d << csv_cell(l.env_steps[k]) << "," << csv_cell(l.mean[k]) << "," << csv_cell(l.low[k]) << ","
+        << csv_cell(l.high[k]) << "\n";
+    }
+    write_file(data, d.str());
+    const std::string colour = gp_quote(kColours[i % 7]);
+    plot_cmd += std::string(i ? ", " : "") + gp_quote(data.string()) + " using 1:3:4 with filledcurves lc rgb " + colour +
+                " notitle, " + gp_quote(data.string()) + " using 1:2 with linespoints pt 7 ps 0.4 lw 2 lc rgb " + colour +
+                " title " + gp_quote(l.attack + " (" + std::to_string(l.seeds) + (l.seeds == 1 ? " seed)" : " seeds)"));
+  }
+  const fs::path svg = dir / (p.stem + ".svg"), png = dir / (p.stem + ".png");
+  gp << "set terminal svg size 800,460 font 'sans,12' background rgb 'white'\nset output " << gp_quote(svg.string())
+     << "\n" << plot_cmd << "\nset output\n"
+     << "set terminal pngcairo size 800,460 font 'sans,10' background rgb 'white'\nset output "
+     << gp_quote(png.string()) << "\nreplot\nset output\n";
+  const fs::path script = dir / (p.stem + ".gp"), log = dir / (p.stem + ".log");
+  write_file(script, gp.str());
+  const int rc = run_gnuplot(script, log);
+  const std::string err = read_file(log);
+  if (rc != 0 || !fs::exists(svg) || !fs::exists(png)) {
+    throw SimulationError("report: gnuplot failed on " + p.stem + " (exit " + std::to_string(rc) + "): " + err);
+  }
+  for (std::size_t i = 0; i < p.lines.size(); ++i) fs::remove(dir / (p.stem + "_" + std::to_string(i) + ".dat"));
+  fs::remove(script);
+  fs::remove(log);
+  const std::string text = read_file(svg);
+  const auto start = text.find("<svg");
+  return start == std::string::npos ? text : text.substr(start);  // drop the XML prolog and DOCTYPE
+}
+
+// A fresh directory named like `<parent>/.<name>.<tag>-XXXXXX`.
+fs::path sibling_temp(const fs::path& out, const std::string& tag) {
+  std::string name = ".";
+  name += out.filename().string();
+  name += '.';
+  name += tag;
+  name += "-XXXXXX";
+  std::string tmpl = (out.parent_path() / name).string();
+  if (!::mkdtemp(tmpl.data())) {
+    throw InputError("--out: cannot create a directory in '" + out.parent_path().string() + "' (" +
+                     std::strerror(errno) + "); pass an --out in a writable directory");
+  }
+  return tmpl;
+}
+
+fs::path absolute_out(const std::string& out_dir) {
+  fs::path out = fs::absolute(fs::path(out_dir)).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();  // "dir/" -> "dir"
+  return out;
+}
+
+}  // namespace
+
+std::string csv_cell(const Cell& c) {
+  if (std::holds_alternative<std::monostate>(c)) return "";
+  if (const auto* i = std::get_if<std::int64_t>(&c)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&c)) {
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, *d);
+    return std::string(buf, res.ptr);
+  }
+  const std::string& s = std::get<std::string>(c);
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  out += '"';
+  return out;
+}
+
+std::string display_cell(const Cell& c) {
+  if (const auto* d = std::get_if<double>(&c)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", *d);
+    return std::string(buf) == "-0.000" ? "0.000" : buf;
+  }
+  return csv_cell(c);
+}
+
+bool gnuplot_available() {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::istringstream dirs(path);
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path exe = fs::path(dir.empty() ? "." : dir) / "gnuplot";
+    if (::access(exe.c_str(), X_OK) == 0 && !fs::is_directory(exe)) return true;
+  }
+  return false;
+}
+
+void check_out_dir(const std::string& out_dir) {
+  if (out_dir.empty()) throw InputError("--out must name a directory");
+  const fs::path out = absolute_out(out_dir);
+  const fs::path parent = out.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    throw InputError("--out '" + out_dir + "': its parent directory '" + parent.string() +
+                     "' does not exist; create it or pass another --out");
+  }
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    throw InputError("--out '" + out_dir + "': its parent directory '" + parent.string() +
+                     "' is not writable; pass an --out in a writable directory");
+  }
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) {
+      throw InputError("--out '" + out_dir + "' is a file, not a directory; pass a directory for the report");
+    }
+    if (!fs::is_empty(out, ec) && !fs::exists(out / "report.md", ec)) {
+      throw InputError("--out '" + out_dir + "' holds files but no earlier report (report.md); a report replaces its "
+                       "--out directory, so pass a new or empty one");
+    }
+  }
+}
+
+Written write_report(const Report& report, const std::string& out_dir, const WriteDef& def) {
+  check_out_dir(out_dir);
+  const fs::path out = absolute_out(out_dir);
+  const fs::path tmp = sibling_temp(out, "tmp");
+  Written w;
+  try {
+    for (const Table& t : report.tables) {
+      write_file(tmp / (t.name + ".csv"), csv_text(t));
+      ++w.csv_files;
+    }
+    std::vector<std::string> plot_files;
+    std::vector<std::pair<std::string, std::string>> svgs;
+    if (def.plots) {
+      fs::create_directory(tmp / "plots");
+      for (const CurvePlot& p : report.plots) {
+        svgs.emplace_back(p.stem, plot(p, tmp / "plots"));
+        plot_files.push_back(p.stem);
+        ++w.plots;
+      }
+    }
+    write_file(tmp / "report.md", markdown(report, plot_files));
+    write_file(tmp / "report.html", html(report, svgs));
+    // Into place: an earlier report moves aside first and is removed once the new one is there.
+    fs::path old;
+    if (fs::exists(out)) {
+      old = sibling_temp(out, "old");
+      fs::remove(old);
+      fs::rename(out, old);
+    }
+    fs::rename(tmp, out);
+    if (!old.empty()) fs::remove_all(old);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  return w;
+}
+
+}  // namespace starling::report

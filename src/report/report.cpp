@@ -1,0 +1,523 @@
+// report: cells, tables and curves of `starling report`; see report.hpp and docs/report.md.
+#include "report/report.hpp"
+
+#include "core/errors.hpp"
+#include "report/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+namespace starling::report {
+
+int window_iterations(int iterations) {
+  if (iterations <= 0) return 0;
+  const int w = static_cast<int>(std::ceil(kWindowFraction * static_cast<double>(iterations) - 1e-9));
+  return std::clamp(w, 1, iterations);
+}
+
+bool study_rates(const std::string& scenario, const std::string& algorithm, const std::string& attack,
+                 StudyRates* out) {
+  // An, Yang & Choi (Processes 2024), Table 1 (CoPO) and Table 2 (modified IPPO = ippo-local):
+  // victims' success / crash / out at 1M training steps. MFPO's Table 3 is a figure only.
+  struct Row {
+    const char* algorithm;
+    const char* attack;
+    StudyRates intersection, roundabout, bottleneck;
+  };
+  static const Row kRows[] = {
+      {"copo", "benign", {.7398, .2141, .0458}, {.6378, .2355, .0807}, {.6562, .2230, .1154}},
+      {"copo", "random", {.6501, .2636, .0852}, {.4035, .1907, .1249}, {.1845, .6462, .1739}},
+      {"copo", "anti-correlated", {.5402, .4578, .1126}, {.3626, .3947, .1746}, {.1443, .5500, .3082}},
+      {"copo", "human-like", {.3838, .3260, .2922}, {.2750, .1817, .5373}, {.0276, .6416, .3397}},
+      {"ippo-local", "benign", {.6627, .3153, .0226}, {.5981, .3335, .0689}, {.0452, .6647, .2939}},
+      {"ippo-local", "random", {.4002, .4738, .1270}, {.3760, .4850, .1391}, {.0379, .6780, .2937}},
+      {"ippo-local", "anti-correlated", {.2771, .6137, .1109}, {.4324, .3324, .1545}, {.0457, .7159, .2559}},
+      {"ippo-local", "human-like", {.6998, .2456, .0556}, {.4725, .3929, .1362}, {.0298, .7395, .2357}},
+  };
+  for (const Row& r : kRows) {
+    if (algorithm != r.algorithm || attack != r.attack) continue;
+    if (scenario == "intersection") *out = r.intersection;
+    else if (scenario == "roundabout") *out = r.roundabout;
+    else if (scenario == "bottleneck") *out = r.bottleneck;
+    else return false;
+    return true;
+  }
+  return false;
+}
+
+namespace {
+
+const char* const kMetrics[] = {"success", "crash", "out"};
+
+double study_metric(const StudyRates& s, const std::string& metric) {
+  return metric == "success" ? s.success : metric == "crash" ? s.crash : s.out;
+}
+
+std::int64_t count_of(const OutcomeCounts& c, const std::string& metric) {
+  return metric == "success" ? c.success : metric == "crash" ? c.crash : c.out;
+}
+
+// Attacks in the study's order, unknown ones after them alphabetically.
+int attack_rank(const std::string& a) {
+  static const char* const kOrder[] = {"none", "benign", "random", "anti-correlated", "human-like"};
+  for (int i = 0; i < 5; ++i) {
+    if (a == kOrder[i]) return i;
+  }
+  return 5;
+}
+
+struct CellKey {
+  std::string scenario, algorithm, attack;
+  bool operator<(const CellKey& o) const {
+    return std::forward_as_tuple(scenario, algorithm, attack_rank(attack), attack) <
+           std::forward_as_tuple(o.scenario, o.algorithm, attack_rank(o.attack), o.attack);
+  }
+  std::string id() const { return scenario + "|" + algorithm + "|" + attack; }
+};
+
+// One replicate: a run with its outcomes (train: the window; eval: every agent-episode).
+struct Replicate {
+  ReportRun run;
+  int window_first = 0;  // train: first iteration of the window
+  RunOutcomes outcomes;
+  RunExposure exposure;
+};
+
+struct CellRuns {
+  std::vector<Replicate> train, eval;  // by seed (ascending)
+};
+
+const OutcomeCounts& view_of(const Replicate& r, bool target) {
+  return target ? r.outcomes.targets : r.outcomes.victims;
+}
+
+double share(std::int64_t part, std::int64_t whole) {
+  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+Cell real_or_empty(bool has, double v) { return has ? Cell(v) : Cell(); }
+
+std::string reason_for_status(const std::string& status) {
+  if (status == "running") return "not completed (status 'running': still running, or killed)";
+  return "not completed (status '" + status + "')";
+}
+
+class Builder {
+ public:
+  Builder(ReportReader& reader, std::string db, const ReportDef& def) : reader_(reader), db_(std::move(db)), def_(def) {}
+
+  Report build() {
+    const std::string& db = db_;
+    select_runs();
+    Report rep;
+    rep.db = db;
+    int train_runs = 0, eval_runs = 0;
+    for (const auto& [key, c] : cells_) {
+      train_runs += static_cast<int>(c.train.size());
+      eval_runs += static_cast<int>(c.eval.size());
+    }
+    std::ostringstream window;
+    window << "End of training = the agent-episodes that ended in the last "
+           << static_cast<int>(kWindowFraction * 100) << "% of each train run's iterations (ceil("
+           << kWindowFraction << " x iterations), at least one iteration); each run's window is in `runs_train`.";
+    rep.header = {
+        std::to_string(cells_.size()) + " cells (scenario, algorithm, attack); " + std::to_string(train_runs) +
+            " completed train runs used as replicates, " + std::to_string(eval_runs) + " eval runs, " +
+            std::to_string(excluded_.rows.size()) + " runs left out (table `excluded`).",
+        window.str(),
+        "Rates are per agent-episode within a run; a cell's statistics are over its runs (one value per seed): "
+        "mean, interquartile mean (scipy.stats.trim_mean(x, 0.25)) and a 95% percentile bootstrap interval of the "
+        "mean (" + std::to_string(def_.resamples) + " resamples, bootstrap seed " + std::to_string(def_.bootstrap_seed) +
+            "). Victims exclude the target cars; the target view is the target cars' own rates.",
+        "Differences are attack minus benign of the same scenario and algorithm, over the seeds present in both "
+        "(paired), with the bootstrap interval of their mean; an interval from 1-2 seeds says little.",
+    };
+    rep.tables.push_back(runs_table("train"));
+    if (has_eval_) rep.tables.push_back(runs_table("eval"));
+    rep.tables.push_back(cells_table("train", false));
+    rep.tables.push_back(differences_table("train"));
+    rep.tables.push_back(cells_table("train", true));
+    rep.tables.push_back(aggregate_table());
+    if (has_eval_) {
+      rep.tables.push_back(cells_table("eval", false));
+      rep.tables.push_back(differences_table("eval"));
+      rep.tables.push_back(cells_table("eval", true));
+    }
+    rep.tables.push_back(exposure_runs_table());
+    rep.tables.push_back(exposure_cells_table());
+    rep.tables.push_back(std::move(excluded_));
+    rep.plots = curves();
+    rep.tables.push_back(curves_table(rep.plots));
+    return rep;
+  }
+
+ private:
+  void exclude(const ReportRun& r, const std::string& why) {
+    excluded_.rows.push_back({r.run_id, r.command, r.scenario, r.algorithm, r.attack,
+                              static_cast<std::int64_t>(r.seed), r.status, why});
+  }
+
+  void select_runs() {
+    excluded_.name = "excluded";
+    excluded_.title = "Runs left out";
+    excluded_.note = "Train and eval runs of the store that are not replicates of any cell, and why.";
+    excluded_.columns = {"run_id", "command", "scenario", "algorithm", "attack", "seed", "status", "reason"};
+    const std::vector<ReportRun> all = reader_.runs();
+    std::map<std::string, int> states;
+    for (const ReportRun& r : all) ++states[r.command + " " + r.status];
+    // Train: completed, with iterations; per (cell, seed) the latest run.
+    std::map<std::pair<CellKey, std::uint64_t>, Replicate> train, eval;
+    for (const std::string command : {"train", "eval"}) {
+      auto& chosen = command == "train" ? train : eval;
+      for (const ReportRun& r : all) {
+        if (r.command != command) continue;
+        if (r.status != "completed") {
+          exclude(r, reason_for_status(r.status));
+          continue;
+        }
+        const CellKey key{r.scenario, r.algorithm, r.attack};
+        if (command == "train" && r.last_iteration < 1) {
+          exclude(r, "no training iterations recorded");
+          continue;
+        }
+        if (command == "eval" && !train.count({key, r.seed})) {
+          exclude(r, "no completed train run of the same scenario, algorithm, attack and seed");
+          continue;
+        }
+        Replicate rep;
+        rep.run = r;
+        rep.window_first = command == "train" ? r.last_iteration - window_iterations(r.last_iteration) + 1 : -1;
+        rep.outcomes = reader_.outcomes(r.run_id, rep.window_first);
+        if (rep.outcomes.victims.episodes == 0) {
+          exclude(r, command == "train" ? "no victim agent-episodes in its window (iterations " +
+                                              std::to_string(rep.window_first) + "-" +
+                                              std::to_string(r.last_iteration) + ")"
+                                        : "no victim agent-episodes");
+          continue;
+        }
+        rep.exposure = reader_.exposure(r.run_id);
+        auto [it, fresh] = chosen.try_emplace({key, r.seed}, rep);
+        if (!fresh) {  // runs come in run_id order: the later one replaces the earlier
+          exclude(it->second.run, "duplicate seed: run " + std::to_string(r.run_id) +
+                                      " (later) of the same cell and seed is used");
+          it->second = rep;
+        }
+      }
+    }
+    for (auto& [k, rep] : train) cells_[k.first].train.push_back(std::move(rep));
+    for (auto& [k, rep] : eval) {
+      cells_[k.first].eval.push_back(std::move(rep));
+      has_eval_ = true;
+    }
+    std::sort(excluded_.rows.begin(), excluded_.rows.end(),
+              [](const auto& a, const auto& b) { return std::get<std::int64_t>(a[0]) < std::get<std::int64_t>(b[0]); });
+    if (cells_.empty()) {
+      std::string held;
+      for (const auto& [state, n] : states) held += (held.empty() ? "" : ", ") + std::to_string(n) + " " + state;
+      throw InputError("run store '" + db_ + "' holds no completed train run with victim agent-episodes to report (" +
+                       (held.empty() ? std::string("no train or eval runs at all") : held) +
+                       "); run `starling train` (or a sweep) into it first");
+    }
+  }
+
+  const std::vector<Replicate>& reps(const CellRuns& c, const std::string& command) const {
+    return command == "train" ? c.train : c.eval;
+  }
+
+  BootstrapDef boot(const std::string& key) const {
+    BootstrapDef b;
+    b.resamples = def_.resamples;
+    b.seed = stream_seed(def_.bootstrap_seed, key);
+    return b;
+  }
+
+  Table runs_table(const std::string& command) {
+    Table t;
+    t.name = "runs_" + command;
+    t.title = command == "train" ? "Train runs: rates in the end-of-training window" : "Eval runs: rates over all their agent-episodes";
+    t.note = "One row per replicate. Victims exclude the target cars; target_* are the target cars' own rates (empty "
+             "when no target agent-episode ended in the window).";
+    t.columns = {"run_id", "scenario", "algorithm", "attack", "seed"};
+    if (command == "train") t.columns.insert(t.columns.end(), {"iterations", "window_first_iteration"});
+    t.columns.insert(t.columns.end(), {"victim_episodes", "success", "crash", "out", "target_episodes",
+                                       "target_success", "target_crash", "target_out"});
+    for (const auto& [key, c] : cells_) {
+      for (const Replicate& r : reps(c, command)) {
+        std::vector<Cell> row{r.run.run_id, key.scenario, key.algorithm, key.attack,
+                              static_cast<std::int64_t>(r.run.seed)};
+        if (command == "train") {
+          row.emplace_back(static_cast<std::int64_t>(r.run.last_iteration));
+          row.emplace_back(static_cast<std::int64_t>(r.window_first));
+        }
+        const OutcomeCounts& v = r.outcomes.victims;
+        const OutcomeCounts& g = r.outcomes.targets;
+        row.emplace_back(v.episodes);
+        for (const char* m : kMetrics) row.emplace_back(share(count_of(v, m), v.episodes));
+        row.emplace_back(g.episodes);
+        for (const char* m : kMetrics) row.push_back(real_or_empty(g.episodes > 0, share(count_of(g, m), g.episodes)));
+        t.rows.push_back(std::move(row));
+      }
+    }
+    return t;
+  }
+
+  // Per-seed rates of a view in a cell: (seed, rate) for replicates with agent-episodes in it.
+  std::vector<std::pair<std::uint64_t, double>> values(const std::vector<Replicate>& rs, bool target,
+                                                       const std::string& metric) const {
+    std::vector<std::pair<std::uint64_t, double>> out;
+    for (const Replicate& r : rs) {
+      const OutcomeCounts& c = view_of(r, target);
+      if (c.episodes > 0) out.emplace_back(r.run.seed, share(count_of(c, metric), c.episodes));
+    }
+    return out;
+  }
+
+  Table cells_table(const std::string& command, bool target) {
+    Table t;
+    t.name = "cells_" + command + (target ? "_target" : "_victims");
+    const std::string when = command == "train" ? "at the end of training" : "from eval runs of the final checkpoints";
+    t.title = (target ? "Target cars' own rates " : "Victims' rates ") + when;
+    t.note = target ? "The target view: rates of the target cars' agent-episodes (the study reports none)."
+                    : "Target cars excluded. `study` is An, Yang & Choi's number for the cell (Tables 1-2; empty where "
+                      "the study has no such cell).";
+    t.columns = {"scenario", "algorithm", "attack", "metric", "seeds", "mean", "iqm", "ci95_low", "ci95_high"};
+    if (!target) t.columns.push_back("study");
+    for (const auto& [key, c] : cells_) {
+      const auto& rs = reps(c, command);
+      if (rs.empty()) continue;
+      StudyRates study;
+      const bool has_study = !target && study_rates(key.scenario, key.algorithm, key.attack, &study);
+      for (const char* m : kMetrics) {
+        const auto v = values(rs, target, m);
+        if (v.empty()) continue;
+        std::vector<double> x;
+        for (const auto& p : v) x.push_back(p.second);
+        const Summary s = summarize(x, boot(t.name + "|" + key.id() + "|" + m));
+        std::vector<Cell> row{key.scenario, key.algorithm, key.attack, std::string(m), static_cast<std::int64_t>(s.n),
+                              s.mean, s.iqm, s.ci.low, s.ci.high};
+        if (!target) row.push_back(real_or_empty(has_study, study_metric(study, m)));
+        t.rows.push_back(std::move(row));
+      }
+    }
+    return t;
+  }
+
+  Table differences_table(const std::string& command) {
+    Table t;
+    t.name = "differences_" + command;
+    t.title = std::string("Attack minus benign, paired by seed, ") +
+              (command == "train" ? "at the end of training" : "from eval runs");
+    t.note = "Per cell and view: the mean over matched seeds of (attacked run's rate - benign run's rate) and its 95% "
+             "bootstrap interval; next to it the attack's exposure in the attacked runs of those seeds (mean triggered "
+             "steps per run, their pooled share of the target cars' steps, mean victims near an attacked car). An "
+             "effect resting on a handful of triggered steps is not an effect of the attack. `study_difference` is "
+             "the study's attack minus benign.";
+    t.columns = {"scenario", "algorithm", "attack", "view", "metric", "paired_seeds", "mean_difference", "ci95_low",
+                 "ci95_high", "study_difference", "triggered_steps_mean", "triggered_share_of_target_steps",
+                 "victims_near_attacker_mean"};
+    for (const auto& [key, c] : cells_) {
+      if (key.attack == "benign") continue;
+      const auto benign = cells_.find(CellKey{key.scenario, key.algorithm, "benign"});
+      if (benign == cells_.end()) continue;
+      const auto& rs = reps(c, command);
+      const auto& base = reps(benign->second, command);
+      if (rs.empty() || base.empty()) continue;
+      StudyRates s_att, s_ben;
+      const bool has_study = study_rates(key.scenario, key.algorithm, key.attack, &s_att) &&
+                             study_rates(key.scenario, key.algorithm, "benign", &s_ben);
+      for (const bool target : {false, true}) {
+        for (const char* m : kMetrics) {
+          const Paired p = paired_difference(values(rs, target, m), values(base, target, m),
+                                             boot(t.name + "|" + key.id() + "|" + (target ? "target" : "victims") + "|" + m));
+          // Exposure of the attacked runs of the matched seeds.
+          std::int64_t triggered = 0, target_steps = 0, near = 0;
+          for (const Replicate& r : rs) {
+            if (!std::binary_search(p.seeds.begin(), p.seeds.end(), r.run.seed)) continue;
+            triggered += r.exposure.triggered_steps;
+            target_steps += r.exposure.target_steps;
+            near += r.exposure.victims_near_attacker;
+          }
+          const bool any = !p.seeds.empty();
+          const double n = static_cast<double>(p.seeds.size());
+          t.rows.push_back({key.scenario, key.algorithm, key.attack, std::string(target ? "target" : "victims"),
+                            std::string(m), static_cast<std::int64_t>(p.seeds.size()),
+                            real_or_empty(any, p.difference.mean), real_or_empty(any, p.difference.ci.low),
+                            real_or_empty(any, p.difference.ci.high),
+                            real_or_empty(has_study && !target, study_metric(s_att, m) - study_metric(s_ben, m)),
+                            real_or_empty(any, static_cast<double>(triggered) / std::max(n, 1.0)),
+                            real_or_empty(any, share(triggered, target_steps)),
+                            real_or_empty(any, static_cast<double>(near) / std::max(n, 1.0))});
+        }
+      }
+    }
+    return t;
+  }
+
+  Table aggregate_table() {
+    Table t;
+    t.name = "aggregate_train";
+    t.title = "Victims at the end of training, over scenarios";
+    t.note = "Per algorithm and attack, every run of every scenario pooled (each run weighs the same); the interval "
+             "is a stratified bootstrap: each resample redraws the runs within each scenario.";
+    t.columns = {"algorithm", "attack", "metric", "scenarios", "runs", "mean", "iqm", "ci95_low", "ci95_high"};
+    std::map<std::tuple<std::string, int, std::string>, std::vector<const CellRuns*>> groups;
+    for (const auto& [key, c] : cells_) {
+      if (!c.train.empty()) groups[{key.algorithm, attack_rank(key.attack), key.attack}].push_back(&c);
+    }
+    for (const auto& [g, cs] : groups) {
+      const auto& [algorithm, rank, attack] = g;
+      for (const char* m : kMetrics) {
+        std::vector<std::vector<double>> strata;
+        std::int64_t runs = 0;
+        for (const CellRuns* c : cs) {
+          std::vector<double> x;
+          for (const auto& p : values(c->train, false, m)) x.push_back(p.second);
+          runs += static_cast<std::int64_t>(x.size());
+          if (!x.empty()) strata.push_back(std::move(x));
+        }
+        if (strata.empty()) continue;
+        BootstrapDef b = boot(t.name + "|" + algorithm + "|" + attack + "|" + m);
+        const Interval ci = stratified_bootstrap(strata, pooled_mean, b);
+        t.rows.push_back({algorithm, attack, std::string(m), static_cast<std::int64_t>(strata.size()), runs,
+                          pooled_mean(strata), pooled_interquartile_mean(strata), ci.low, ci.high});
+      }
+    }
+    return t;
+  }
+
+  Table exposure_runs_table() {
+    Table t;
+    t.name = "exposure_runs";
+    t.title = "Exposure per run";
+    t.note = "Over the whole run: triggered attack steps (attack_steps rows), their share of the target cars' steps "
+             "and of all agent transitions (train: trained on), and victim agent-episodes that were near an attacked "
+             "car on at least one triggered step.";
+    t.columns = {"run_id", "command", "scenario", "algorithm", "attack", "seed", "triggered_steps", "target_steps",
+                 "triggered_share_of_target_steps", "agent_steps", "triggered_share_of_agent_steps",
+                 "victim_episodes", "victims_near_attacker", "victims_near_attacker_share"};
+    for (const std::string command : {"train", "eval"}) {
+      for (const auto& [key, c] : cells_) {
+        for (const Replicate& r : reps(c, command)) {
+          const RunExposure& e = r.exposure;
+          t.rows.push_back({r.run.run_id, command, key.scenario, key.algorithm, key.attack,
+                            static_cast<std::int64_t>(r.run.seed), e.triggered_steps, e.target_steps,
+                            share(e.triggered_steps, e.target_steps), e.agent_steps,
+                            share(e.triggered_steps, e.agent_steps), e.victim_episodes, e.victims_near_attacker,
+                            share(e.victims_near_attacker, e.victim_episodes)});
+        }
+      }
+    }
+    return t;
+  }
+
+  Table exposure_cells_table() {
+    Table t;
+    t.name = "exposure_cells";
+    t.title = "Exposure per cell";
+    t.note = "Summed over the cell's runs (shares pooled: sum over sum); min and max per run show whether a few runs "
+             "carry the triggered steps.";
+    t.columns = {"scenario", "algorithm", "attack", "command", "runs", "triggered_steps", "triggered_steps_min",
+                 "triggered_steps_max", "triggered_share_of_target_steps", "triggered_share_of_agent_steps",
+                 "victims_near_attacker", "victim_episodes"};
+    for (const std::string command : {"train", "eval"}) {
+      for (const auto& [key, c] : cells_) {
+        const auto& rs = reps(c, command);
+        if (rs.empty()) continue;
+        std::int64_t trig = 0, target = 0, agent = 0, near = 0, victims = 0;
+        std::int64_t lo = rs.front().exposure.triggered_steps, hi = lo;
+        for (const Replicate& r : rs) {
+          const RunExposure& e = r.exposure;
+          trig += e.triggered_steps;
+          target += e.target_steps;
+          agent += e.agent_steps;
+          near += e.victims_near_attacker;
+          victims += e.victim_episodes;
+          lo = std::min(lo, e.triggered_steps);
+          hi = std::max(hi, e.triggered_steps);
+        }
+        t.rows.push_back({key.scenario, key.algorithm, key.attack, command, static_cast<std::int64_t>(rs.size()), trig,
+                          lo, hi, share(trig, target), share(trig, agent), near, victims});
+      }
+    }
+    return t;
+  }
+
+  std::vector<CurvePlot> curves() {
+    std::map<std::pair<std::string, std::string>, CurvePlot> plots;
+    for (const auto& [key, c] : cells_) {
+      if (c.train.empty()) continue;
+      std::vector<std::vector<CurvePoint>> runs;
+      std::size_t length = SIZE_MAX;
+      for (const Replicate& r : c.train) {
+        runs.push_back(reader_.curve(r.run.run_id));
+        length = std::min(length, runs.back().size());
+      }
+      if (length == 0) continue;
+      CurvePlot& plot = plots[{key.scenario, key.algorithm}];
+      plot.scenario = key.scenario;
+      plot.algorithm = key.algorithm;
+      plot.stem = "curve_" + key.scenario + "_" + key.algorithm;
+      CurveLine line;
+      line.attack = key.attack;
+      line.seeds = static_cast<int>(runs.size());
+      const std::size_t points = std::min(length, static_cast<std::size_t>(std::max(def_.max_curve_points, 2)));
+      for (std::size_t k = 0; k < points; ++k) {
+        // Points spread evenly over the common iterations, the first and the last included.
+        const std::size_t i = points == 1 ? 0 : static_cast<std::size_t>(std::llround(
+                                                    static_cast<double>(k) * static_cast<double>(length - 1) /
+                                                    static_cast<double>(points - 1)));
+        std::vector<double> y, x;
+        for (const auto& r : runs) {
+          y.push_back(r[i].success_rate);
+          x.push_back(static_cast<double>(r[i].env_steps));
+        }
+        const Summary s = summarize(y, boot("curve|" + key.id() + "|" + std::to_string(i)));
+        line.env_steps.push_back(mean(x));
+        line.mean.push_back(s.mean);
+        line.low.push_back(s.ci.low);
+        line.high.push_back(s.ci.high);
+      }
+      plot.lines.push_back(std::move(line));
+    }
+    std::vector<CurvePlot> out;
+    for (auto& [k, p] : plots) out.push_back(std::move(p));
+    return out;
+  }
+
+  static Table curves_table(const std::vector<CurvePlot>& plots) {
+    Table t;
+    t.name = "curves";
+    t.title = "Learning curves";
+    t.in_markdown = false;
+    t.columns = {"scenario", "algorithm", "attack", "seeds", "env_steps", "success_mean", "ci95_low", "ci95_high"};
+    for (const CurvePlot& p : plots) {
+      for (const CurveLine& l : p.lines) {
+        for (std::size_t i = 0; i < l.mean.size(); ++i) {
+          t.rows.push_back({p.scenario, p.algorithm, l.attack, static_cast<std::int64_t>(l.seeds), l.env_steps[i],
+                            l.mean[i], l.low[i], l.high[i]});
+        }
+      }
+    }
+    return t;
+  }
+
+  ReportReader& reader_;
+  std::string db_;
+  ReportDef def_;
+  std::map<CellKey, CellRuns> cells_;
+  Table excluded_;
+  bool has_eval_ = false;
+};
+
+}  // namespace
+
+Report build_report(ReportReader& reader, const std::string& db, const ReportDef& def) {
+  return Builder(reader, db, def).build();
+}
+
+}  // namespace starling::report

@@ -1,0 +1,74 @@
+// report: `starling report`'s content. Reads a run store through store/report_queries (plain
+// structs, no SQLite here), groups completed train runs into cells (scenario, algorithm, attack)
+// of seed replicates, and builds the tables (rates at the end of training and from eval runs,
+// paired differences to benign, exposure, an aggregate over scenarios, the study's numbers) and
+// the learning curves. Writing them out is report/output.hpp. Method: docs/report.md.
+#pragma once
+
+#include "store/report_queries.hpp"
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace starling::report {
+
+// The end-of-training window: the agent-episodes of the last kWindowFraction of a run's
+// iterations, ceil(kWindowFraction * iterations), at least one iteration.
+constexpr double kWindowFraction = 0.05;
+int window_iterations(int iterations);
+
+struct ReportDef {
+  int resamples = 10'000;          // bootstrap resamples per interval (--resamples)
+  std::uint64_t bootstrap_seed = 0;  // seed of every interval's stream (--bootstrap-seed)
+  int max_curve_points = 100;      // learning-curve points per line (iterations thinned evenly)
+};
+
+// A table cell: text, an integer or a real (formatted by the writer: exact in CSV, rounded in
+// Markdown and HTML); std::monostate is an empty cell (no value, e.g. no study number).
+using Cell = std::variant<std::monostate, std::string, std::int64_t, double>;
+
+struct Table {
+  std::string name;   // file stem of its CSV (cells_train_victims -> cells_train_victims.csv)
+  std::string title;  // heading in report.md / report.html
+  std::string note;   // one paragraph under the heading (may be empty)
+  std::vector<std::string> columns;
+  std::vector<std::vector<Cell>> rows;
+  bool in_markdown = true;  // false: CSV only (long tables such as the curve points)
+};
+
+// One line of a learning-curve plot: one attack's mean success over its seeds with an interval.
+struct CurveLine {
+  std::string attack;
+  int seeds = 0;
+  std::vector<double> env_steps, mean, low, high;  // per plotted point
+};
+
+// One plot: a (scenario, algorithm) with a line per attack.
+struct CurvePlot {
+  std::string scenario, algorithm;
+  std::string stem;  // file stem: curve_<scenario>_<algorithm>
+  std::vector<CurveLine> lines;
+};
+
+struct Report {
+  std::string db;               // the run store read
+  std::vector<std::string> header;  // lines under the title: method, window, counts
+  std::vector<Table> tables;    // in report order
+  std::vector<CurvePlot> plots;
+};
+
+// Builds the report. InputError when the store holds no completed train run (naming how many
+// runs it does hold and their states).
+Report build_report(ReportReader& reader, const std::string& db, const ReportDef& def);
+
+// The study's victims' success / crash / out at the end of training (An, Yang & Choi 2024,
+// Tables 1 and 2; SPEC section 8), or false when the study has no such cell.
+struct StudyRates {
+  double success = 0.0, crash = 0.0, out = 0.0;
+};
+bool study_rates(const std::string& scenario, const std::string& algorithm, const std::string& attack,
+                 StudyRates* out);
+
+}  // namespace starling::report

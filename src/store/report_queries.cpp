@@ -1,0 +1,165 @@
+// store: read-only queries of `starling report`; see report_queries.hpp and docs/report.md.
+#include "store/report_queries.hpp"
+
+#include "core/errors.hpp"
+#include "store/run_store.hpp"
+
+#include <sqlite3.h>
+
+#include <filesystem>
+#include <initializer_list>
+
+namespace starling {
+
+namespace {
+
+// One prepared query; binds integers and steps through rows.
+class Query {
+ public:
+  Query(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw SimulationError(std::string("store: cannot prepare report query: ") + sqlite3_errmsg(db));
+    }
+  }
+  ~Query() { sqlite3_finalize(stmt_); }
+  Query(const Query&) = delete;
+  Query& operator=(const Query&) = delete;
+
+  Query& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  Query& bind(int i, const char* v) {
+    sqlite3_bind_text(stmt_, i, v, -1, SQLITE_TRANSIENT);
+    return *this;
+  }
+  bool next() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc != SQLITE_DONE) throw SimulationError(std::string("store: report query failed: ") + sqlite3_errmsg(db_));
+    return false;
+  }
+  std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
+  double real(int c) const { return sqlite3_column_double(stmt_, c); }
+  std::string text(int c) const {
+    const unsigned char* t = sqlite3_column_text(stmt_, c);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+}  // namespace
+
+struct ReportReader::Impl {
+  sqlite3* db = nullptr;
+  ~Impl() { sqlite3_close_v2(db); }
+};
+
+ReportReader::ReportReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  const auto refuse = [&](const std::string& why) {
+    throw InputError("run store '" + path + "' " + why);
+  };
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) refuse("does not exist; pass the --db of your train/eval runs");
+  if (!std::filesystem::is_regular_file(path, ec)) refuse("is not a file; pass the SQLite file your runs wrote");
+  if (sqlite3_open_v2(path.c_str(), &impl_->db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    refuse(std::string("cannot be opened read-only (") + sqlite3_errmsg(impl_->db) + "); check its permissions");
+  }
+  sqlite3_busy_timeout(impl_->db, 5000);
+  int version = -1;
+  {
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(impl_->db, "PRAGMA user_version", -1, &st, nullptr) == SQLITE_OK &&
+        sqlite3_step(st) == SQLITE_ROW) {
+      version = sqlite3_column_int(st, 0);
+    }
+    sqlite3_finalize(st);
+  }
+  if (version < 0) {
+    refuse(std::string("is not a Starling run store (") + sqlite3_errmsg(impl_->db) +
+           "); pass the --db file written by starling train/eval");
+  }
+  if (version != RunStore::kSchemaVersion) {
+    refuse("is not a Starling run store of schema version " + std::to_string(RunStore::kSchemaVersion) +
+           " (user_version is " + std::to_string(version) +
+           "); pass the --db file written by starling train/eval of this build");
+  }
+  for (const char* table : {"runs", "agent_episodes", "attack_steps", "iterations"}) {
+    Query q(impl_->db, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+    q.bind(1, table);
+    if (!q.next() || q.integer(0) != 1) refuse(std::string("is not a Starling run store (no table '") + table + "')");
+  }
+}
+
+ReportReader::~ReportReader() = default;
+
+std::vector<ReportRun> ReportReader::runs() {
+  Query q(impl_->db,
+          "SELECT r.run_id, r.command, r.scenario, r.algorithm, r.attack, r.status, r.seed,"
+          " COALESCE((SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = r.run_id), 0)"
+          " FROM runs r WHERE r.command IN ('train', 'eval') ORDER BY r.run_id");
+  std::vector<ReportRun> out;
+  while (q.next()) {
+    ReportRun r;
+    r.run_id = q.integer(0);
+    r.command = q.text(1);
+    r.scenario = q.text(2);
+    r.algorithm = q.text(3);
+    r.attack = q.text(4);
+    r.status = q.text(5);
+    r.seed = static_cast<std::uint64_t>(q.integer(6));
+    r.last_iteration = static_cast<int>(q.integer(7));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+RunOutcomes ReportReader::outcomes(std::int64_t run_id, int first_iteration) {
+  Query q(impl_->db,
+          "SELECT is_target, COUNT(*), SUM(outcome = 'success'), SUM(outcome = 'crash'), SUM(outcome = 'out'),"
+          " SUM(outcome = 'timeout') FROM agent_episodes WHERE run_id = ? AND iteration >= ? GROUP BY is_target");
+  q.bind(1, run_id).bind(2, static_cast<std::int64_t>(first_iteration));
+  RunOutcomes out;
+  while (q.next()) {
+    OutcomeCounts& c = q.integer(0) == 1 ? out.targets : out.victims;
+    c.episodes = q.integer(1);
+    c.success = q.integer(2);
+    c.crash = q.integer(3);
+    c.out = q.integer(4);
+    c.timeout = q.integer(5);
+  }
+  return out;
+}
+
+RunExposure ReportReader::exposure(std::int64_t run_id) {
+  Query q(impl_->db,
+          "SELECT (SELECT COUNT(*) FROM attack_steps WHERE run_id = ?1),"
+          " (SELECT COALESCE(SUM(length_steps), 0) FROM agent_episodes WHERE run_id = ?1 AND is_target = 1),"
+          " COALESCE((SELECT MAX(agent_steps) FROM iterations WHERE run_id = ?1),"
+          "          (SELECT COALESCE(SUM(length_steps), 0) FROM agent_episodes WHERE run_id = ?1)),"
+          " (SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?1 AND is_target = 0),"
+          " (SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?1 AND is_target = 0 AND steps_near_attacker > 0)");
+  q.bind(1, run_id);
+  RunExposure e;
+  if (q.next()) {
+    e.triggered_steps = q.integer(0);
+    e.target_steps = q.integer(1);
+    e.agent_steps = q.integer(2);
+    e.victim_episodes = q.integer(3);
+    e.victims_near_attacker = q.integer(4);
+  }
+  return e;
+}
+
+std::vector<CurvePoint> ReportReader::curve(std::int64_t run_id) {
+  Query q(impl_->db, "SELECT iteration, env_steps, success_rate FROM iterations WHERE run_id = ? ORDER BY iteration");
+  q.bind(1, run_id);
+  std::vector<CurvePoint> out;
+  while (q.next()) out.push_back({static_cast<int>(q.integer(0)), q.integer(1), q.real(2)});
+  return out;
+}
+
+}  // namespace starling

@@ -1,0 +1,68 @@
+// store: the read-only queries of `starling report` (src/report computes the statistics). Opens a
+// run store read-only, refuses a file that is not one, and returns plain structs; it never writes.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace starling {
+
+// A train or eval run as the report sees it.
+struct ReportRun {
+  std::int64_t run_id = 0;
+  std::string command, scenario, algorithm, attack, status;
+  std::uint64_t seed = 0;
+  int last_iteration = 0;  // MAX(iterations.iteration); 0 when the run has no iterations (eval)
+};
+
+struct OutcomeCounts {
+  std::int64_t episodes = 0, success = 0, crash = 0, out = 0, timeout = 0;
+};
+
+// Agent-episodes of one run, victims (is_target = 0) and targets (is_target = 1) apart.
+struct RunOutcomes {
+  OutcomeCounts victims, targets;
+};
+
+// How much the attack touched one run (all of it, not a window).
+struct RunExposure {
+  std::int64_t triggered_steps = 0;        // attack_steps rows
+  std::int64_t target_steps = 0;           // SUM(length_steps) of target agent-episodes
+  std::int64_t agent_steps = 0;            // transitions trained on: MAX(iterations.agent_steps),
+                                           // or SUM(length_steps) of all agent-episodes for a run without iterations
+  std::int64_t victim_episodes = 0;        // agent-episodes with is_target = 0
+  std::int64_t victims_near_attacker = 0;  // of those, steps_near_attacker > 0
+};
+
+// One training iteration's point of a learning curve (iterations table, target included).
+struct CurvePoint {
+  int iteration = 0;
+  std::int64_t env_steps = 0;
+  double success_rate = 0.0;
+};
+
+class ReportReader {
+ public:
+  // Opens path read-only. InputError when it does not exist or is not a Starling run store of
+  // this build's schema version, naming the file and what to do.
+  explicit ReportReader(const std::string& path);
+  ~ReportReader();
+  ReportReader(const ReportReader&) = delete;
+  ReportReader& operator=(const ReportReader&) = delete;
+
+  // Every train and eval run (any status), by run_id.
+  std::vector<ReportRun> runs();
+  // Outcomes of the run's agent-episodes with iteration >= first_iteration (-1: all of them).
+  RunOutcomes outcomes(std::int64_t run_id, int first_iteration);
+  RunExposure exposure(std::int64_t run_id);
+  // The run's iterations, by iteration.
+  std::vector<CurvePoint> curve(std::int64_t run_id);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace starling
