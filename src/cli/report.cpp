@@ -65,10 +65,9 @@ int report_command(const std::vector<std::string>& args) {
     }
     ReportReader reader(db_path);
     report::check_out_dir(out_dir);
-    std::cerr << "report: reading " << db_path << " (" << def.resamples << " bootstrap resamples per interval)\n";
     const report::Report rep = report::build_report(reader, db_path, def);
-    std::cerr << "report: writing " << rep.tables.size() << " tables" << (no_plots ? "" : " and " + std::to_string(rep.plots.size()) + " plots")
-              << "\n";
+    std::cerr << "report: " << rep.header.front() << "\nreport: writing " << rep.tables.size() << " tables"
+              << (no_plots ? "" : " and " + std::to_string(rep.plots.size()) + " plots") << "\n";
     report::WriteDef wdef;
     wdef.plots = !no_plots;
     const report::Written w = report::write_report(rep, out_dir, wdef);

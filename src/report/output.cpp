@@ -294,8 +294,9 @@ void check_out_dir(const std::string& out_dir) {
   const fs::path parent = out.parent_path();
   std::error_code ec;
   if (!fs::is_directory(parent, ec)) {
-    throw InputError("--out '" + out_dir + "': its parent directory '" + parent.string() +
-                     "' does not exist; create it or pass another --out");
+    throw InputError("--out '" + out_dir + "': its parent '" + parent.string() +
+                     (fs::exists(parent, ec) ? "' is not a directory" : "' does not exist") +
+                     "; create that directory or pass another --out");
   }
   if (::access(parent.c_str(), W_OK | X_OK) != 0) {
     throw InputError("--out '" + out_dir + "': its parent directory '" + parent.string() +
