@@ -28,7 +28,7 @@ int report_command(const std::vector<std::string>& args) {
                                      "It is replaced as a whole if it holds an earlier report; any other non-empty "
                                      "directory is refused")
         ("resamples", po::value(&def.resamples)->default_value(defaults.resamples),
-         "bootstrap resamples per interval (>= 100)")
+         "bootstrap resamples per interval (100..1000000)")
         ("bootstrap-seed", po::value(&def.bootstrap_seed)->default_value(defaults.bootstrap_seed),
          "seed of the bootstrap; the same seed and store give the same report")
         ("no-plots", po::bool_switch(&no_plots), "skip the learning-curve plots (then gnuplot is not needed)");
@@ -51,8 +51,9 @@ int report_command(const std::vector<std::string>& args) {
         "report. Method: docs/report.md.";
     if (!parse_with_config("report", usage, args, desc, nullptr, vm)) return 0;
     if (db_path.empty()) throw InputError("--db is required: the run store of your train/eval runs (e.g. results/x.sqlite)");
-    if (def.resamples < 100) {
-      throw InputError("--resamples must be at least 100 for a 95% interval, got " + std::to_string(def.resamples));
+    if (def.resamples < 100 || def.resamples > 1'000'000) {
+      throw InputError("--resamples must be in 100..1000000 (at least 100 for a 95% interval), got " +
+                       std::to_string(def.resamples));
     }
     if (out_dir.empty()) {
       const std::filesystem::path parent = std::filesystem::path(db_path).parent_path();

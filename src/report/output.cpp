@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -270,9 +271,16 @@ std::string csv_cell(const Cell& c) {
 
 std::string display_cell(const Cell& c) {
   if (const auto* d = std::get_if<double>(&c)) {
+    // Small shares (triggered steps over all agent steps) keep 3 significant digits instead of
+    // rounding to 0.000; float noise below 1e-9 shows as 0.
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3f", *d);
-    return std::string(buf) == "-0.000" ? "0.000" : buf;
+    const double a = std::fabs(*d);
+    if (a >= 1e-9 && a < 0.0005) {
+      std::snprintf(buf, sizeof buf, "%.2e", *d);
+      return buf;
+    }
+    std::snprintf(buf, sizeof buf, "%.3f", a < 1e-9 ? 0.0 : *d);
+    return buf;
   }
   return csv_cell(c);
 }

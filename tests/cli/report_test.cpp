@@ -192,7 +192,7 @@ TEST_F(ReportCli, BadInputIsOneMessageAndNothingWritten) {
   const std::string text = data / "notes.txt";
   write_text(text, "this is not a database at all, only text; long enough for a header ........\n");
   expect_error({"report", "--db", text, "--out", work / "rep"}, {"is not a Starling run store"});
-  expect_error({"report", "--db", sim, "--resamples", "10"}, {"--resamples must be at least 100"});
+  expect_error({"report", "--db", sim, "--resamples", "10"}, {"--resamples must be in 100..1000000", "got 10"});
   // --out whose parent is a file, or a directory holding other things.
   expect_error({"report", "--db", sim, "--out", text + "/rep"}, {"is not a directory"});
   const fs::path mine = work.path() / "mine";

@@ -222,7 +222,11 @@ TEST(ReportOutput, CellFormatting) {
   EXPECT_EQ(csv_cell(Cell(std::string("a,\"b\""))), "\"a,\"\"b\"\"\"");
   EXPECT_EQ(csv_cell(Cell()), "");
   EXPECT_EQ(display_cell(Cell(2.0 / 3)), "0.667");
-  EXPECT_EQ(display_cell(Cell(-0.0001)), "0.000");
+  EXPECT_EQ(display_cell(Cell(-0.0004)), "-4.00e-04");
+  EXPECT_EQ(display_cell(Cell(9.1e-5)), "9.10e-05");
+  EXPECT_EQ(display_cell(Cell(-1e-17)), "0.000");
+  EXPECT_EQ(display_cell(Cell(-0.0)), "0.000");
+  EXPECT_EQ(display_cell(Cell(0.0006)), "0.001");
 }
 
 TEST(ReportOutput, WritesFilesAndReplacesOnlyAnEarlierReport) {
