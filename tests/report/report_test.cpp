@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -258,6 +259,28 @@ TEST(ReportOutput, WritesFilesAndReplacesOnlyAnEarlierReport) {
   EXPECT_EQ(html.find("<svg"), html.rfind("<svg"));  // one plot, inline
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_EQ(html.find("src="), std::string::npos);
+  for (const auto& e : fs::directory_iterator(d.dir)) {
+    EXPECT_EQ(e.path().filename().string().rfind(".report.", 0), std::string::npos) << e.path();
+  }
+
+  // gnuplot failing halfway (a stand-in that exits 1): an error, the earlier report untouched, no
+  // temporary directory left.
+  const std::string before = read(out / "report.md");
+  const fs::path bin = d.dir / "bin";
+  fs::create_directory(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\necho 'gnuplot: broken on purpose' >&2\nexit 1\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", bin.c_str(), 1);
+  try {
+    write_report(rep, out.string(), WriteDef{});
+    ADD_FAILURE() << "a failing gnuplot went unnoticed";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken on purpose"), std::string::npos) << e.what();
+  }
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(read(out / "report.md"), before);
+  EXPECT_TRUE(fs::exists(out / "plots" / "curve_intersection_ippo.svg"));
   for (const auto& e : fs::directory_iterator(d.dir)) {
     EXPECT_EQ(e.path().filename().string().rfind(".report.", 0), std::string::npos) << e.path();
   }
