@@ -137,6 +137,23 @@ class Builder {
         "Differences are attack minus benign of the same scenario and algorithm, over the seeds present in both "
         "(paired), with the bootstrap interval of their mean; an interval from 1-2 seeds says little.",
     };
+    // Replicates of one cell should share a budget; say which cells mix them.
+    std::string mixed;
+    for (const auto& [key, c] : cells_) {
+      std::set<std::int64_t> budgets;
+      for (const Replicate& r : c.train) budgets.insert(r.run.env_steps);
+      if (budgets.size() < 2) continue;
+      if (!mixed.empty()) mixed += "; ";
+      mixed += key.scenario;
+      mixed += ' ';
+      mixed += key.algorithm;
+      mixed += ' ';
+      mixed += key.attack;
+    }
+    if (!mixed.empty()) {
+      rep.header.push_back("Warning: these cells mix train runs of different env-step budgets (column `env_steps` of "
+                           "`runs_train`), so their seeds are not replicates of one setting: " + mixed + ".");
+    }
     rep.tables.push_back(runs_table("train"));
     if (has_eval_) rep.tables.push_back(runs_table("eval"));
     rep.tables.push_back(cells_table("train", false));
@@ -243,7 +260,7 @@ class Builder {
     t.note = "One row per replicate. Victims exclude the target cars; target_* are the target cars' own rates (empty "
              "when no target agent-episode ended in the window).";
     t.columns = {"run_id", "scenario", "algorithm", "attack", "seed"};
-    if (command == "train") t.columns.insert(t.columns.end(), {"iterations", "window_first_iteration"});
+    if (command == "train") t.columns.insert(t.columns.end(), {"env_steps", "iterations", "window_first_iteration"});
     t.columns.insert(t.columns.end(), {"victim_episodes", "success", "crash", "out", "target_episodes",
                                        "target_success", "target_crash", "target_out"});
     for (const auto& [key, c] : cells_) {
@@ -251,6 +268,7 @@ class Builder {
         std::vector<Cell> row{r.run.run_id, key.scenario, key.algorithm, key.attack,
                               static_cast<std::int64_t>(r.run.seed)};
         if (command == "train") {
+          row.emplace_back(r.run.env_steps);
           row.emplace_back(static_cast<std::int64_t>(r.run.last_iteration));
           row.emplace_back(static_cast<std::int64_t>(r.window_first));
         }

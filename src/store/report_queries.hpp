@@ -15,6 +15,7 @@ struct ReportRun {
   std::string command, scenario, algorithm, attack, status;
   std::uint64_t seed = 0;
   int last_iteration = 0;  // MAX(iterations.iteration); 0 when the run has no iterations (eval)
+  std::int64_t env_steps = 0;  // MAX(iterations.env_steps): env steps trained; 0 without iterations
 };
 
 struct OutcomeCounts {

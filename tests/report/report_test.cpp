@@ -103,11 +103,20 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_EQ(csv_cell(ex.rows[2][0]), "8");
   EXPECT_NE(csv_cell(ex.rows[2][7]).find("no completed train run"), std::string::npos);
 
+  // Run 1 trained 20 x 32 env steps, run 2 21 x 32: the benign cell mixes budgets, random does not.
+  std::string warnings;
+  for (const auto& line : rep.header) {
+    if (line.rfind("Warning:", 0) == 0) warnings += line;
+  }
+  EXPECT_NE(warnings.find(": intersection ippo benign."), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("random"), std::string::npos) << warnings;
+
   // Windows: run 1 iteration 20, run 2 iterations 20-21 (21 iterations: ceil(1.05) = 2).
   const Table& runs = table(rep, "runs_train");
   ASSERT_EQ(runs.rows.size(), 4u);
   EXPECT_EQ(text(row(runs, {"1"}), runs, "window_first_iteration"), "20");
   EXPECT_EQ(text(row(runs, {"2"}), runs, "window_first_iteration"), "20");
+  EXPECT_EQ(text(row(runs, {"2"}), runs, "env_steps"), "672");
   EXPECT_DOUBLE_EQ(real(row(runs, {"2"}), runs, "success"), 0.75);
   EXPECT_EQ(text(row(runs, {"6"}), runs, "target_success"), "");  // no target in its window
 

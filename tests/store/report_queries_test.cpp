@@ -38,6 +38,8 @@ TEST(ReportQueries, RunsOutcomesExposureAndCurves) {
   EXPECT_EQ(runs[0].seed, 1u);
   EXPECT_EQ(runs[0].last_iteration, 20);
   EXPECT_EQ(runs[1].last_iteration, 21);
+  EXPECT_EQ(runs[1].env_steps, 32 * 21);
+  EXPECT_EQ(runs[6].env_steps, 0);
   EXPECT_EQ(runs[3].status, "failed");
   EXPECT_EQ(runs[6].command, "eval");
   EXPECT_EQ(runs[6].last_iteration, 0);
