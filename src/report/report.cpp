@@ -131,8 +131,8 @@ class Builder {
             std::to_string(excluded_.rows.size()) + " runs left out (table `excluded`).",
         window.str(),
         "Rates are per agent-episode within a run; a cell's statistics are over its runs (one value per seed): "
-        "mean, interquartile mean (scipy.stats.trim_mean(x, 0.25)) and a 95% percentile bootstrap interval of the "
-        "mean (" + std::to_string(def_.resamples) + " resamples, bootstrap seed " + std::to_string(def_.bootstrap_seed) +
+        "mean and interquartile mean (scipy.stats.trim_mean(x, 0.25)), each with its 95% percentile bootstrap "
+        "interval (" + std::to_string(def_.resamples) + " resamples, bootstrap seed " + std::to_string(def_.bootstrap_seed) +
             "). Victims exclude the target cars; the target view is the target cars' own rates.",
         "Differences are attack minus benign of the same scenario and algorithm, over the seeds present in both "
         "(paired), with the bootstrap interval of their mean; an interval from 1-2 seeds says little.",
@@ -303,7 +303,8 @@ class Builder {
     t.note = target ? "The target view: rates of the target cars' agent-episodes (the study reports none)."
                     : "Target cars excluded. `study` is An, Yang & Choi's number for the cell (Tables 1-2; empty where "
                       "the study has no such cell).";
-    t.columns = {"scenario", "algorithm", "attack", "metric", "seeds", "mean", "iqm", "ci95_low", "ci95_high"};
+    t.columns = {"scenario", "algorithm", "attack", "metric", "seeds", "mean", "ci95_low", "ci95_high", "iqm",
+                 "iqm_ci95_low", "iqm_ci95_high"};
     if (!target) t.columns.push_back("study");
     for (const auto& [key, c] : cells_) {
       const auto& rs = reps(c, command);
@@ -317,7 +318,7 @@ class Builder {
         for (const auto& p : v) x.push_back(p.second);
         const Summary s = summarize(x, boot(t.name + "|" + key.id() + "|" + m));
         std::vector<Cell> row{key.scenario, key.algorithm, key.attack, std::string(m), static_cast<std::int64_t>(s.n),
-                              s.mean, s.iqm, s.ci.low, s.ci.high};
+                              s.mean, s.ci.low, s.ci.high, s.iqm, s.iqm_ci.low, s.iqm_ci.high};
         if (!target) row.push_back(real_or_empty(has_study, study_metric(study, m)));
         t.rows.push_back(std::move(row));
       }
@@ -382,7 +383,8 @@ class Builder {
     t.title = "Victims at the end of training, over scenarios";
     t.note = "Per algorithm and attack, every run of every scenario pooled (each run weighs the same); the interval "
              "is a stratified bootstrap: each resample redraws the runs within each scenario.";
-    t.columns = {"algorithm", "attack", "metric", "scenarios", "runs", "mean", "iqm", "ci95_low", "ci95_high"};
+    t.columns = {"algorithm", "attack", "metric", "scenarios", "runs", "mean", "ci95_low", "ci95_high", "iqm",
+                 "iqm_ci95_low", "iqm_ci95_high"};
     std::map<std::tuple<std::string, int, std::string>, std::vector<const CellRuns*>> groups;
     for (const auto& [key, c] : cells_) {
       if (!c.train.empty()) groups[{key.algorithm, attack_rank(key.attack), key.attack}].push_back(&c);
@@ -401,8 +403,10 @@ class Builder {
         if (strata.empty()) continue;
         BootstrapDef b = boot(t.name + "|" + algorithm + "|" + attack + "|" + m);
         const Interval ci = stratified_bootstrap(strata, pooled_mean, b);
+        const Interval iqm_ci = stratified_bootstrap(strata, pooled_interquartile_mean, b);
         t.rows.push_back({algorithm, attack, std::string(m), static_cast<std::int64_t>(strata.size()), runs,
-                          pooled_mean(strata), pooled_interquartile_mean(strata), ci.low, ci.high});
+                          pooled_mean(strata), ci.low, ci.high, pooled_interquartile_mean(strata), iqm_ci.low,
+                          iqm_ci.high});
       }
     }
     return t;

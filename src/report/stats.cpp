@@ -107,6 +107,7 @@ Summary summarize(const std::vector<double>& x, const BootstrapDef& def) {
   s.mean = mean(x);
   s.iqm = interquartile_mean(x);
   s.ci = stratified_bootstrap({x}, pooled_mean, def);
+  s.iqm_ci = stratified_bootstrap({x}, pooled_interquartile_mean, def);
   return s;
 }
 

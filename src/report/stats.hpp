@@ -63,11 +63,12 @@ Interval stratified_bootstrap(const std::vector<std::vector<double>>& strata, co
 double pooled_mean(const std::vector<std::vector<double>>& strata);
 double pooled_interquartile_mean(const std::vector<std::vector<double>>& strata);
 
-// One sample's summary: mean, IQM and the bootstrap interval of the mean.
+// One sample's summary: mean, IQM and the bootstrap intervals of both (the same resamples).
 struct Summary {
   int n = 0;
   double mean = 0.0, iqm = 0.0;
-  Interval ci;
+  Interval ci;      // of the mean
+  Interval iqm_ci;  // of the IQM
 };
 Summary summarize(const std::vector<double>& x, const BootstrapDef& def);
 

@@ -128,6 +128,8 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_DOUBLE_EQ(real(bs, cells, "iqm"), 0.625);
   EXPECT_DOUBLE_EQ(real(bs, cells, "ci95_low"), 0.5);  // two values: resampled means .5, .625, .75
   EXPECT_DOUBLE_EQ(real(bs, cells, "ci95_high"), 0.75);
+  EXPECT_DOUBLE_EQ(real(bs, cells, "iqm_ci95_low"), 0.5);  // n = 2: the IQM is the mean
+  EXPECT_DOUBLE_EQ(real(bs, cells, "iqm_ci95_high"), 0.75);
   EXPECT_EQ(text(bs, cells, "study"), "");  // the study has no ippo cell
   const auto& rc = row(cells, {"intersection", "ippo", "random", "crash"});
   EXPECT_DOUBLE_EQ(real(rc, cells, "mean"), 0.375);

@@ -196,6 +196,28 @@ TEST(Stats, PercentileBootstrapCloseToScipy) {
   }
 }
 
+TEST(Stats, InterquartileMeanBootstrapCloseToScipy) {
+  // The IQM's interval against scipy's percentile bootstrap of trim_mean(x, 0.25), n = 12 and 25.
+  std::string code = "import numpy as np, scipy.stats as s\n";
+  std::vector<std::vector<double>> samples;
+  for (int n : {12, 25}) {
+    samples.push_back(sample(300 + static_cast<std::uint64_t>(n), n));
+    code += "r = s.bootstrap((np.array(" + py_list(samples.back()) +
+            "),), lambda x, axis: s.trim_mean(x, 0.25, axis=axis), method=\"percentile\", n_resamples=10000,"
+            " confidence_level=0.95, random_state=1)\n"
+            "print(repr(float(r.confidence_interval.low)), repr(float(r.confidence_interval.high)))\n";
+  }
+  const auto scipy = numbers(python(code));
+  ASSERT_EQ(scipy.size(), 2 * samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Summary ours = summarize(samples[i], def_with(10'000, 78));
+    const double width = scipy[2 * i + 1] - scipy[2 * i];
+    ASSERT_GT(width, 0.0);
+    EXPECT_NEAR(ours.iqm_ci.low, scipy[2 * i], 0.06 * width) << "n = " << samples[i].size();
+    EXPECT_NEAR(ours.iqm_ci.high, scipy[2 * i + 1], 0.06 * width) << "n = " << samples[i].size();
+  }
+}
+
 TEST(Stats, PercentileBootstrapCoversTheTrueMean) {
   // 300 samples of 20 draws from the uniform distribution on {0, .001, ..., 1} (mean 0.5): the
   // 95% interval covers 0.5 in about 93-95% of them (the percentile method under-covers a little
