@@ -17,6 +17,8 @@ constexpr const char* kUsage =
     "                   drive a lone lane-keeper along every route\n"
     "  train            train victims (ippo, ippo-local, mfpo, copo), optionally attacked\n"
     "  eval             evaluate a trained checkpoint\n"
+    "  sweep            run a grid of train runs (scenarios x algorithms x attacks x seeds) on every core,\n"
+    "                   resumably, or emit it as a Slurm job array\n"
     "  report           report a run store: rates per (scenario, algorithm, attack) over seeds with intervals,\n"
     "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n\n"
     "`starling <command> --help` explains each command's options.";
@@ -38,8 +40,9 @@ int main(int argc, char** argv) {
   if (command == "scenario") return starling::cli::scenario_command(args);
   if (command == "train") return starling::cli::train_command(args);
   if (command == "eval") return starling::cli::eval_command(args);
+  if (command == "sweep") return starling::cli::sweep_command(args);
   if (command == "report") return starling::cli::report_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, report "
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, report "
             << "(see `starling --help`)\n";
   return 2;
 }
