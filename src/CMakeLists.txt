@@ -3,6 +3,7 @@
 #   core <- attack;  env + attack <- seam;  core <- store (SQLite);  seam + store <- learn (LibTorch) <- cli
 #   core <- sweep (grid files, process pool) <- cli
 #   sim <- gui (libtraci: replays in a separate sumo-gui process) <- cli
+#   store <- report (statistics, tables, plots of `starling report`; no SQLite, no LibTorch) <- cli
 function(starling_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(srcs)
@@ -68,6 +69,10 @@ starling_link(store PUBLIC starling_core PRIVATE SQLite::SQLite3)
 starling_layer(sweep)
 starling_link(sweep PUBLIC starling_core)
 
+# The report: statistics and output of `starling report`, reading the store through its plain structs.
+starling_layer(report)
+starling_link(report PUBLIC starling_store)
+
 if(STARLING_WITH_TORCH)
   find_package(Torch REQUIRED)
   # The learning layer is the only code that includes LibTorch.
@@ -83,7 +88,7 @@ add_executable(starling ${cli_srcs})
 target_compile_options(starling PRIVATE ${STARLING_WARNINGS})
 add_dependencies(starling git_commit)
 target_include_directories(starling PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store starling_sweep starling_gui Boost::program_options)
+target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store starling_sweep starling_gui starling_report Boost::program_options)
 if(STARLING_WITH_TORCH)
   target_link_libraries(starling PRIVATE starling_learn)
   target_compile_definitions(starling PRIVATE STARLING_WITH_TORCH=1)

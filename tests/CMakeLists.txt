@@ -34,6 +34,8 @@ starling_test_layer(sweep starling_sweep)
 if(TARGET test_store)
   target_link_libraries(test_store PRIVATE SQLite::SQLite3)
 endif()
+# The report tests check the statistics against scipy through /usr/bin/python3.
+starling_test_layer(report starling_report)
 starling_test_layer(cli starling_core)
 # The CLI tests run the real binary and read its database back with raw SQL.
 if(TARGET test_cli)
@@ -68,3 +70,9 @@ if(STARLING_BUILD_PYTHON)
       ENVIRONMENT "SUMO_HOME=/usr/share/sumo;PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;STARLING_SOURCE_DIR=${STARLING_SOURCE_DIR};STARLING_OBS_DUMP=$<TARGET_FILE:starling_obs_dump>;STARLING_BINARY=$<TARGET_FILE:starling>")
   endforeach()
 endif()
+
+# A real single-node Slurm (munge, slurmctld, slurmd on localhost) runs the smoke grid as a job
+# array, then a cancelled and resubmitted one (docs/sweeps.md). Skips (77) where it cannot come up.
+add_test(NAME slurm_single_node COMMAND ${STARLING_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:starling>)
+set_tests_properties(slurm_single_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+  ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

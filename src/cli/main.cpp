@@ -19,7 +19,9 @@ constexpr const char* kUsage =
     "  eval             evaluate a trained checkpoint\n"
     "  sweep            run a grid of train runs (scenarios x algorithms x attacks x seeds) on every core,\n"
     "                   resumably, or emit it as a Slurm job array\n"
-    "  replay           play a recorded episode in sumo-gui (on the display, or PNG frames / MP4 headless)\n\n"
+    "  replay           play a recorded episode in sumo-gui (on the display, or PNG frames / MP4 headless)\n"
+    "  report           report a run store: rates per (scenario, algorithm, attack) over seeds with intervals,\n"
+    "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -41,7 +43,8 @@ int main(int argc, char** argv) {
   if (command == "eval") return starling::cli::eval_command(args);
   if (command == "sweep") return starling::cli::sweep_command(args);
   if (command == "replay") return starling::cli::replay_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay "
+  if (command == "report") return starling::cli::report_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, report "
             << "(see `starling --help`)\n";
   return 2;
 }
