@@ -74,6 +74,18 @@ TEST(Sweep, SmokeGridRunsEveryRunOnceAndASecondSweepSkipsThem) {
   ASSERT_EQ(status.exit_code, 0) << status;
   EXPECT_EQ(count_of(status.out, " done "), 8u + 1u) << status.out;  // each run's line and the summary
   EXPECT_NE(status.out.find("states: done 8\n"), std::string::npos) << status.out;
+
+  // The sweep's database through the report: one cell per algorithm and attack, over both seeds.
+  const Result report = run_starling({"report", "--db", db_path, "--out", tmp / "report", "--resamples", "200"}, source_dir());
+  ASSERT_EQ(report.exit_code, 0) << report;
+  const auto cells = lines_of(read_text(tmp / "report/cells_train_victims.csv"));
+  ASSERT_EQ(cells.size(), 1u + 4u * 3u) << read_text(tmp / "report/cells_train_victims.csv");  // success, crash, out
+  for (const char* cell : {"copo,benign", "copo,anti-correlated", "ippo-local,benign", "ippo-local,anti-correlated"}) {
+    EXPECT_EQ(count_of(read_text(tmp / "report/cells_train_victims.csv"), std::string(",") + cell + ","), 3u) << cell;
+  }
+  EXPECT_EQ(lines_of(read_text(tmp / "report/runs_train.csv")).size(), 1u + 8u);
+  EXPECT_EQ(lines_of(read_text(tmp / "report/runs_eval.csv")).size(), 1u + 8u);
+  EXPECT_TRUE(fs::exists(tmp / "report/report.html"));
 }
 
 TEST(Sweep, InterruptedSweepResumesToTheRecordsOfAnUninterruptedOne) {
