@@ -61,15 +61,6 @@ bool inflate_raw(std::string_view in, std::size_t expected, std::vector<unsigned
 
 }  // namespace
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 std::string seal_checkpoint(std::string archive) {
   const std::uint64_t size = archive.size(), sum = fnv1a64(archive);
   archive.append(kCheckpointTrailerMagic);

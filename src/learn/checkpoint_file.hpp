@@ -14,12 +14,14 @@
 #include <string>
 #include <string_view>
 
+#include "core/hash.hpp"
+
 namespace starling::learn {
 
 inline constexpr std::string_view kCheckpointTrailerMagic = "STARLING-CKPT-1\n";
 inline constexpr std::size_t kCheckpointTrailerSize = 32;
 
-std::uint64_t fnv1a64(std::string_view bytes);
+using starling::fnv1a64;  // core/hash.hpp
 
 // The archive bytes followed by their trailer.
 std::string seal_checkpoint(std::string archive);

@@ -1,6 +1,7 @@
 #include "sweep/grid.hpp"
 
 #include "core/errors.hpp"
+#include "core/hash.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -248,13 +249,8 @@ std::string normalised(const Grid& g) {
 }
 
 std::string grid_hash(const Grid& g) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
-  for (unsigned char c : normalised(g)) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(normalised(g))));
   return buf;
 }
 
