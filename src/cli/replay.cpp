@@ -38,7 +38,7 @@ std::filesystem::path temp_frames_dir() {
 
 int replay_command(const std::vector<std::string>& args) {
   return guarded("replay", [&]() -> int {
-    std::string db_path, scenario_dir, snapshots, video, sumo_gui;
+    std::string db_path, scenario_dir, snapshots, video, sumo_gui = "sumo-gui";
     std::int64_t run_id = 0;
     int episode = 0, fps = 10, steps = 0, start_step = 1;
     bool no_follow = false;
@@ -49,23 +49,23 @@ int replay_command(const std::vector<std::string>& args) {
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("db", po::value(&db_path)->required(), "SQLite run store holding the run (recorded with --record-trajectories)")
         ("run", po::value(&run_id)->required(), "run_id of the eval or simulate run to replay")
-        ("episode", po::value(&episode)->default_value(0), "env episode of the run to replay (0-based)")
+        ("episode", from_def(&episode), "env episode of the run to replay (0-based)")
         ("scenario", po::value(&scenario_dir), "scenario folder (default: the run's own --scenario, from runs.config_ini); "
          "its manifest's name must be the run's scenario")
         ("snapshots", po::value(&snapshots), "write one PNG frame per shown step into this folder (created if missing), "
          "rendering headless: sumo-gui runs under xvfb-run (Debian's xvfb)")
         ("video", po::value(&video), "assemble the frames into this H.264 .mp4 with ffmpeg (Debian's ffmpeg); headless; "
          "without --snapshots the frames go to a temporary folder")
-        ("fps", po::value(&fps)->default_value(10), "video frames per second (10 = real time at every step)")
-        ("every", po::value(&def.every)->default_value(1), "show every N-th recorded step")
-        ("start-step", po::value(&start_step)->default_value(1), "first env step to show (trajectories.step, 1 = the first)")
-        ("steps", po::value(&steps)->default_value(0), "replay only N recorded steps from the start step (0 = all)")
-        ("zoom", po::value(&def.zoom_percent)->default_value(300.0), "sumo-gui zoom in percent (100 = the whole net)")
-        ("width", po::value(&def.width)->default_value(1280), "window and frame width in pixels")
-        ("height", po::value(&def.height)->default_value(800), "window and frame height in pixels")
-        ("delay", po::value(&def.delay_ms)->default_value(100), "on a display: milliseconds per step (sumo-gui's --delay)")
+        ("fps", from_def(&fps), "video frames per second (10 = real time at every step)")
+        ("every", from_def(&def.every), "show every N-th recorded step")
+        ("start-step", from_def(&start_step), "first env step to show (trajectories.step, 1 = the first)")
+        ("steps", from_def(&steps), "replay only N recorded steps from the start step (0 = all)")
+        ("zoom", from_def(&def.zoom_percent), "sumo-gui zoom in percent (100 = the whole net)")
+        ("width", from_def(&def.width), "window and frame width in pixels")
+        ("height", from_def(&def.height), "window and frame height in pixels")
+        ("delay", from_def(&def.delay_ms), "on a display: milliseconds per step (sumo-gui's --delay)")
         ("no-follow", po::bool_switch(&no_follow), "keep the view still instead of centring it on the target")
-        ("sumo-gui", po::value(&sumo_gui)->default_value("sumo-gui"), "the sumo-gui executable");
+        ("sumo-gui", from_def(&sumo_gui), "the sumo-gui executable");
     po::variables_map vm;
     const std::string usage =
         "usage: starling replay --db FILE --run R [--episode E] [--snapshots DIR] [--video FILE.mp4]\n\n"

@@ -396,12 +396,12 @@ int sweep_command(const std::vector<std::string>& args) {
     desc.add_options()
         ("help,h", "show this help")
         ("grid", po::value(&grid_file)->required(), "the grid file (the first argument), e.g. configs/smoke.ini")
-        ("jobs,j", po::value(&jobs)->default_value(cores), "runs at once, each a process of its own (default: the machine's hardware threads)")
+        ("jobs,j", from_def(&jobs), "runs at once, each a process of its own (default: the machine's hardware threads)")
         ("out", po::value(&out_dir), "the sweep's folder, instead of the grid's [sweep] out (and its db, unless [sweep] db names one)")
         ("status", po::bool_switch(&status), "list every run's state (done, pending, running, killed, interrupted, failed, gave-up, eval-pending) and exit")
         ("task", po::value(&task), "run only task I of the expanded grid (a Slurm array task: --task \"$SLURM_ARRAY_TASK_ID\")")
         ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run) and DIR/tasks.tsv, and exit")
-        ("slurm-parallel", po::value(&parallel)->default_value(32), "with --emit-slurm: array tasks running at once (--array=0-N%K)")
+        ("slurm-parallel", from_def(&parallel), "with --emit-slurm: array tasks running at once (--array=0-N%K)")
         ("slurm-option", po::value(&slurm_options)->composing(), "with --emit-slurm: an #SBATCH line, repeatable, e.g. --slurm-option=--partition=cpu --slurm-option=--time=24:00:00");
     po::positional_options_description positional;
     positional.add("grid", 1);

@@ -225,7 +225,8 @@ int train_command(const std::vector<std::string>& args) {
   return guarded("train", [&]() -> int {
     EnvDef env_def;
     TrainDef train;
-    std::string scenario_dir, algo(to_string(train.algorithm)), db_path, checkpoint_dir, run_name;
+    std::string scenario_dir, algo(to_string(train.algorithm)), db_path = "results/train.sqlite",
+                checkpoint_dir = "results/checkpoints", run_name;
     std::string precision(to_string(train.precision));
     std::vector<std::string> sumo_options;
     bool resume = false, dry_run = false;
@@ -239,13 +240,13 @@ int train_command(const std::vector<std::string>& args) {
         ("steps-per-iteration", from_def(&train.env_steps_per_iteration), "env steps collected per PPO update")
         ("torch-threads", from_def(&train.torch_threads), "LibTorch threads, 0..the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")
         ("overlap", from_def(&train.overlap), "true: collect the next rollout while a second thread updates on the last one (one iteration of policy lag, both cores in one run; checkpoint iterations update synchronously); false: synchronous (bit-reproducible with --torch-threads 1)")
-        ("db", po::value(&db_path)->default_value("results/train.sqlite"), "SQLite run store")
-        ("checkpoint-dir", po::value(&checkpoint_dir)->default_value("results/checkpoints"), "folder of the latest-<algo>.ckpt checkpoint")
+        ("db", from_def(&db_path), "SQLite run store")
+        ("checkpoint-dir", from_def(&checkpoint_dir), "folder of the latest-<algo>.ckpt checkpoint")
         ("checkpoint-every", from_def(&train.checkpoint_every), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
         ("resume", po::bool_switch(&resume),
          "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id; a killed, interrupted, failed or "
          "completed run); every other setting must equal the run's, --env-steps may grow")
-        ("run-name", po::value(&run_name)->default_value(""), "a name recorded with the run (runs.run_name); `starling sweep` names its runs")
+        ("run-name", from_def(&run_name), "a name recorded with the run (runs.run_name); `starling sweep` names its runs")
         ("dry-run", po::bool_switch(&dry_run), "check the settings and the scenario's manifest, start and write nothing, exit 0 when they hold");
     add_network_options(desc, train.ppo, precision);
     add_learning_options(desc, train);
@@ -373,7 +374,7 @@ int eval_command(const std::vector<std::string>& args) {
   return guarded("eval", [&]() -> int {
     EnvDef env_def;
     TrainDef train;
-    std::string scenario_dir, algo, db_path, checkpoint, run_name;
+    std::string scenario_dir, algo, db_path = "results/eval.sqlite", checkpoint, run_name;
     std::string precision(to_string(train.precision));
     std::vector<std::string> sumo_options;
     int episodes = 5;
@@ -386,13 +387,13 @@ int eval_command(const std::vector<std::string>& args) {
         ("checkpoint", po::value(&checkpoint)->required(), "checkpoint written by `starling train`")
         ("algo", po::value(&algo), "optional: the checkpoint's algorithm (ippo, ippo-local, mfpo, copo) is read from the "
          "checkpoint; when given it must be that one")
-        ("episodes", po::value(&episodes)->default_value(5), "env episodes to evaluate (>= 1)")
+        ("episodes", from_def(&episodes), "env episodes to evaluate (>= 1)")
         ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action")
         ("record-trajectories", po::bool_switch(&record_trajectories),
          "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
          "(for `starling replay`; about 100 bytes per car and step)")
-        ("db", po::value(&db_path)->default_value("results/eval.sqlite"), "SQLite run store")
-        ("run-name", po::value(&run_name)->default_value(""), "a name recorded with the run (runs.run_name); `starling sweep` names its evals after their train runs");
+        ("db", from_def(&db_path), "SQLite run store")
+        ("run-name", from_def(&run_name), "a name recorded with the run (runs.run_name); `starling sweep` names its evals after their train runs");
     add_network_options(desc, train.ppo, precision);
     add_environment_options(desc, env_def, scenario_dir, sumo_options);
     add_attack_options(desc, attack);
