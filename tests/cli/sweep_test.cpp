@@ -90,9 +90,10 @@ TEST(Sweep, SmokeGridRunsEveryRunOnceAndASecondSweepSkipsThem) {
 
 TEST(Sweep, InterruptedSweepResumesToTheRecordsOfAnUninterruptedOne) {
   TempDir tmp;
-  // Two runs of 6 iterations, checkpointed every iteration.
-  write_text(tmp / "a.ini", tiny_grid(tmp / "a", "1-2", "", 192));
-  write_text(tmp / "b.ini", tiny_grid(tmp / "b", "1-2", "", 192));
+  // Two runs of 32 iterations (seconds each: long enough that the SIGTERM below, sent once both
+  // have recorded their first iteration, always finds them running), checkpointed every iteration.
+  write_text(tmp / "a.ini", tiny_grid(tmp / "a", "1-2", "", 1024));
+  write_text(tmp / "b.ini", tiny_grid(tmp / "b", "1-2", "", 1024));
   const Result whole = run_starling({"sweep", tmp / "b.ini", "--jobs", "2"}, tmp.path());
   ASSERT_EQ(whole.exit_code, 0) << whole;
 
@@ -100,7 +101,7 @@ TEST(Sweep, InterruptedSweepResumesToTheRecordsOfAnUninterruptedOne) {
   // Stop it once both runs have recorded an iteration (and so have checkpoints beyond 0).
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   for (;;) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (std::chrono::steady_clock::now() > until) break;
     if (!fs::exists(tmp / "a/sweep.sqlite")) continue;
     try {
