@@ -184,6 +184,20 @@ void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::ve
   std::cout << "states:";
   for (const auto& [state, n] : counts) std::cout << " " << state << " " << n;
   std::cout << "\n";
+  // Why the failed runs failed: their run row's message, or the last line of their log (a run
+  // that failed before its row was written, e.g. when SUMO refused to start, has only its log).
+  for (const GridRun& r : runs) {
+    const SweepTaskState& s = states.at(static_cast<std::size_t>(r.task));
+    if (s.failures == 0 || sweep::next_action(g, facts_of(r, s)) == Action::Done) continue;
+    std::string why = s.train_status == "failed" ? s.train_message : "";
+    if (why.empty()) {
+      std::ifstream log(r.log);
+      for (std::string line; std::getline(log, line);) {
+        if (!line.empty() && line.rfind("== ", 0) != 0) why = line;
+      }
+    }
+    std::cout << "  " << r.name << ": " << why << " (log " << r.log << ")\n";
+  }
 }
 
 void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::string& dir, int parallel,
@@ -260,7 +274,7 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
   std::vector<double> durations;  // of the train runs finished by this process
   auto last_report = std::chrono::steady_clock::now();
   const auto t0 = last_report;
-  int finished = 0, failed_now = 0;
+  int failed_now = 0;
   std::set<int> gave_up, busy;
   for (;;) {
     if (const int sig = interrupt_signal()) {
@@ -371,7 +385,6 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
     const GridRun& run = runs[static_cast<std::size_t>(r.task)];
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
     if (e.code == 0) {
-      ++finished;
       if (r.action != Action::Eval) durations.push_back(secs);
       std::cerr << "[" << clock_text() << "] done   " << run.name << " (" << duration_text(secs) << ")\n";
     } else if (interrupt_signal() == 0) {

@@ -141,6 +141,9 @@ TEST(Sweep, FailingRunIsRetriedThenGivenUpAndAnotherGridsDatabaseIsRefused) {
   EXPECT_EQ(Db(tmp / "o/sweep.sqlite").one("SELECT failures || '/' || attempts FROM sweep_runs"), "2/2");
   const Result status = run_starling({"sweep", tmp / "g.ini", "--status"}, tmp.path());
   EXPECT_NE(status.out.find("gave-up"), std::string::npos) << status.out;
+  // It says why, from the run's log (SUMO refused to start, before the run had a row).
+  EXPECT_NE(status.out.find("intersection-ippo-local-benign-s1: starling train: error: SUMO could not start"), std::string::npos)
+      << status.out;
   // Running it again starts nothing: it stays given up.
   const Result again = run_starling({"sweep", tmp / "g.ini"}, tmp.path());
   EXPECT_EQ(again.exit_code, 1);
