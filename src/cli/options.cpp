@@ -237,6 +237,17 @@ std::vector<std::string> config_differences(const std::string& stored_ini, const
   return out;
 }
 
+std::optional<long long> config_integer(const std::string& ini, const std::string& key) {
+  const std::string text = "\n" + ini, k = "\n" + key + " = ";
+  const auto p = text.find(k);
+  if (p == std::string::npos) return std::nullopt;
+  try {
+    return std::stoll(text.substr(p + k.size()));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();

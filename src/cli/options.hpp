@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -52,6 +53,10 @@ po::typed_value<T>* from_def(T* field) {
     return po::value(field)->default_value(*field, std::to_string(*field));
   }
 }
+
+// The integer value of `key = N` in a stored configuration (config_ini text); nullopt when the
+// key is absent or its value is not an integer.
+std::optional<long long> config_integer(const std::string& ini, const std::string& key);
 
 // Runs body, turning InputError into "starling <command>: error: ..." + exit 2 and other
 // failures into exit 1.

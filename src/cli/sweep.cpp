@@ -73,18 +73,6 @@ sweep::RunFacts facts_of(const GridRun& r, const SweepTaskState& s) {
   return f;
 }
 
-// The integer value of `key = ` in a stored config_ini; -1 when absent.
-long long config_int(const std::string& ini, const std::string& key) {
-  const std::string text = "\n" + ini, k = "\n" + key + " = ";
-  const auto p = text.find(k);
-  if (p == std::string::npos) return -1;
-  try {
-    return std::stoll(text.substr(p + k.size()));
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
 // The eval arguments of a run: its axis values and the grid's settings eval takes too (the
 // environment and attacker flags), its final checkpoint, the grid's eval-episodes.
 std::vector<std::string> eval_args(const Grid& g, const GridRun& r) {
@@ -168,7 +156,8 @@ void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::ve
     ++counts[state];
     std::string its = "-", success = "-";
     if (s.train_run >= 0) {
-      const long long steps = config_int(s.train_config, "env-steps"), per = config_int(s.train_config, "steps-per-iteration");
+      const long long steps = config_integer(s.train_config, "env-steps").value_or(-1),
+                      per = config_integer(s.train_config, "steps-per-iteration").value_or(-1);
       const long long total = steps > 0 && per > 0 ? (steps + per - 1) / per : -1;
       its = std::to_string(std::max(s.last_iteration, 0)) + "/" + (total > 0 ? std::to_string(total) : "?");
       if (s.last_iteration >= 1) {
@@ -274,8 +263,10 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
   std::vector<double> durations;  // of the train runs finished by this process
   auto last_report = std::chrono::steady_clock::now();
   const auto t0 = last_report;
-  int failed_now = 0;
+  int failed_now = 0, done = 0, pending = 0;
   std::set<int> gave_up, busy;
+  bool decided = false, slot_freed = false;
+  auto last_decision = t0;
   for (;;) {
     if (const int sig = interrupt_signal()) {
       std::cerr << "[" << clock_text() << "] " << signal_name(sig) << ": stopping " << running.size()
@@ -289,56 +280,64 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
       }
       return 128 + sig;
     }
-    const std::vector<SweepTaskState> states = store.sweep_state(g.name);
-    gave_up.clear();
-    busy.clear();
-    int done = 0, pending = 0;
-    for (int task : wanted) {
-      const GridRun& r = runs.at(static_cast<std::size_t>(task));
-      const bool mine = std::any_of(running.begin(), running.end(), [&](const auto& p) { return p.second.task == task; });
-      if (mine) continue;
-      const Action a = sweep::next_action(g, facts_of(r, states.at(static_cast<std::size_t>(task))));
-      if (a == Action::Done) {
-        ++done;
-        continue;
+    // The store and the locks are read again only when a run of this process ended (its slot is
+    // free, its row changed) or every 10 s (runs of other processes), not on every poll.
+    if (!decided || slot_freed || std::chrono::steady_clock::now() - last_decision >= std::chrono::seconds(10)) {
+      decided = true;
+      slot_freed = false;
+      last_decision = std::chrono::steady_clock::now();
+      const std::vector<SweepTaskState> states = store.sweep_state(g.name);
+      gave_up.clear();
+      busy.clear();
+      done = 0;
+      pending = 0;
+      for (int task : wanted) {
+        const GridRun& r = runs.at(static_cast<std::size_t>(task));
+        const bool mine = std::any_of(running.begin(), running.end(), [&](const auto& p) { return p.second.task == task; });
+        if (mine) continue;
+        const Action a = sweep::next_action(g, facts_of(r, states.at(static_cast<std::size_t>(task))));
+        if (a == Action::Done) {
+          ++done;
+          continue;
+        }
+        if (a == Action::GaveUp) {
+          gave_up.insert(task);
+          continue;
+        }
+        if (a == Action::Busy) {
+          busy.insert(task);
+          continue;
+        }
+        if (static_cast<int>(running.size()) >= jobs) {
+          ++pending;
+          continue;
+        }
+        std::vector<std::string> args;
+        if (a == Action::Eval) {
+          args = eval_args(g, r);
+          args.insert(args.begin(), "eval");
+        } else {
+          args = sweep::train_args(g, r);
+          args.insert(args.begin(), "train");
+          if (a == Action::Resume) args.push_back("--resume");
+        }
+        fs::create_directories(fs::path(r.log).parent_path());
+        {
+          std::ofstream log(r.log, std::ios::app);
+          log << "== " << clock_text() << " sweep " << g.name << " task " << task << ": starling";
+          for (const std::string& a2 : args) log << " " << a2;
+          log << "\n";
+        }
+        const pid_t pid = sweep::start_process(self, args, r.log);
+        // A terminal's Ctrl-C then reaches the sweep only, which forwards SIGTERM once (a second
+        // signal would end a run at once, unflushed). Under Slurm the scheduler signals every
+        // process of the task itself, and the sweep forwards nothing.
+        if (forward_signals) ::setpgid(pid, pid);
+        store.count_attempt(g.name, task, false);
+        running[pid] = Running{task, a, std::chrono::steady_clock::now()};
+        const char* what = a == Action::Eval ? "eval" : a == Action::Resume ? "resume" : "train";
+        std::cerr << "[" << clock_text() << "] start  " << r.name << " (task " << task << ", " << what << "), log " << r.log << "\n";
       }
-      if (a == Action::GaveUp) {
-        gave_up.insert(task);
-        continue;
-      }
-      if (a == Action::Busy) {
-        busy.insert(task);
-        continue;
-      }
-      if (static_cast<int>(running.size()) >= jobs) {
-        ++pending;
-        continue;
-      }
-      std::vector<std::string> args;
-      if (a == Action::Eval) {
-        args = eval_args(g, r);
-        args.insert(args.begin(), "eval");
-      } else {
-        args = sweep::train_args(g, r);
-        args.insert(args.begin(), "train");
-        if (a == Action::Resume) args.push_back("--resume");
-      }
-      fs::create_directories(fs::path(r.log).parent_path());
-      {
-        std::ofstream log(r.log, std::ios::app);
-        log << "== " << clock_text() << " sweep " << g.name << " task " << task << ": starling";
-        for (const std::string& a2 : args) log << " " << a2;
-        log << "\n";
-      }
-      const pid_t pid = sweep::start_process(self, args, r.log);
-      // A terminal's Ctrl-C then reaches the sweep only, which forwards SIGTERM once (a second
-      // signal would end a run at once, unflushed). Under Slurm the scheduler signals every
-      // process of the task itself, and the sweep forwards nothing.
-      if (forward_signals) ::setpgid(pid, pid);
-      store.count_attempt(g.name, task, false);
-      running[pid] = Running{task, a, std::chrono::steady_clock::now()};
-      const char* what = a == Action::Eval ? "eval" : a == Action::Resume ? "resume" : "train";
-      std::cerr << "[" << clock_text() << "] start  " << r.name << " (task " << task << ", " << what << "), log " << r.log << "\n";
     }
     const auto now = std::chrono::steady_clock::now();
     if (running.empty()) {
@@ -382,6 +381,7 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
     if (it == running.end()) continue;
     const Running r = it->second;
     running.erase(it);
+    slot_freed = true;
     const GridRun& run = runs[static_cast<std::size_t>(r.task)];
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
     if (e.code == 0) {

@@ -95,18 +95,8 @@ std::string check_resume_matches(const StoredRun& run, std::int64_t run_id, cons
   column("algorithm", "algo", run.algorithm, info.algorithm);
   column("scenario", "scenario", run.scenario, info.scenario);
   // The budget: stored and given as integers; a stored budget this build cannot read counts as 0.
-  auto budget = [](const std::string& ini) -> long long {
-    const std::string key = "\nenv-steps = ";
-    const std::string text = "\n" + ini;
-    const auto p = text.find(key);
-    if (p == std::string::npos) return 0;
-    try {
-      return std::stoll(text.substr(p + key.size()));
-    } catch (const std::exception&) {
-      return 0;
-    }
-  };
-  const long long had = budget(run.config_ini), now = budget(info.config_ini);
+  const long long had = config_integer(run.config_ini, "env-steps").value_or(0),
+                  now = config_integer(info.config_ini, "env-steps").value_or(0);
   if (now < had) {
     diffs.push_back("--env-steps: the run has '" + std::to_string(had) + "', this invocation '" + std::to_string(now) +
                     "' (the budget may only grow)");

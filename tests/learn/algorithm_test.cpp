@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/learner.hpp"
+#include "support/hood.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +15,8 @@
 namespace starling::learn {
 namespace {
 
-// As rewards_test: row 3 did not act. row 0: neighbours {1, 3, 2}, row 1: {0}, row 2: none, row 3: {0}.
-struct Hood {
-  std::vector<float> reward{1.0f, 2.0f, 4.0f, 100.0f};
-  std::vector<std::uint8_t> acted{1, 1, 1, 0};
-  std::vector<int> offsets{0, 3, 4, 4, 5};
-  std::vector<int> rows{1, 3, 2, 0, 0};
+// The neighbourhood of rewards_test (tests/support/hood.hpp), as the view an algorithm reads.
+struct Hood : testing_hood::Hood {
   StepView view() const { return {reward, acted, offsets, rows}; }
 };
 

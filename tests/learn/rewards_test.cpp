@@ -1,6 +1,7 @@
 // The reward each algorithm trains on, the MFPO critic input and the CoPO advantage mix,
 // against hand-built neighbourhoods.
 #include "learn/ppo_math.hpp"
+#include "support/hood.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,14 +12,7 @@
 namespace starling::learn {
 namespace {
 
-// Four rows; row 3 did not act this step (an empty or dead slot) but appears in row 0's list.
-//   row 0: neighbours {1, 3, 2}   row 1: {0}   row 2: none   row 3: {0}
-struct Hood {
-  std::vector<float> reward{1.0f, 2.0f, 4.0f, 100.0f};
-  std::vector<std::uint8_t> acted{1, 1, 1, 0};
-  std::vector<int> offsets{0, 3, 4, 4, 5};
-  std::vector<int> rows{1, 3, 2, 0, 0};
-};
+using testing_hood::Hood;  // tests/support/hood.hpp
 
 TEST(Rewards, IppoLocalIsTheMeanOfOwnAndNeighbours) {
   const Hood h;
