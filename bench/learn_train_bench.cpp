@@ -13,7 +13,9 @@
 //   policy and log pi_old through the old one, each forward + backward)
 // The baseline multiplies [512 x 256] x [256 x 256]: one hidden layer on one minibatch.
 //
-// Usage: learn_train_bench [iterations=3] [env_steps_per_iteration=1024]
+// Usage: learn_train_bench [iterations=3] [env_steps_per_iteration=1024] [only=NAME]
+//   only: run just the configurations whose name (e.g. "ippo bf16 overlap") contains NAME, for
+//   profiling one of them (perf record ... learn_train_bench 3 1024 "ippo bf16 overlap")
 //   (prints a table; tee it into bench/results/learn_train.txt)
 #ifdef STARLING_BENCH_LEARN
 #include "env/environment.hpp"
@@ -94,6 +96,7 @@ Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precis
 int main(int argc, char** argv) {
   const int iterations = argc > 1 ? std::atoi(argv[1]) : 3;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 1024;
+  const std::string only = argc > 3 ? argv[3] : "";
   const std::string dir = std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/intersection";
   EnvDef env_def;
   env_def.seed = 1;
@@ -126,6 +129,8 @@ int main(int argc, char** argv) {
     for (bool overlap : {false, true}) {
       for (learn::Precision p : {learn::Precision::Fp32, learn::Precision::Bf16}) {
         if (p == learn::Precision::Bf16 && !have_bf16) continue;
+        const std::string name = std::string(algo) + " " + std::string(learn::to_string(p)) + (overlap ? " overlap" : "");
+        if (!only.empty() && name.find(only) == std::string::npos) continue;
         Row r{algo, p, overlap, {}, 0};
         r.t = run(env, learn::parse_algorithm(algo), p, overlap, iterations, steps, r.fps);
         rows.push_back(r);

@@ -2,6 +2,7 @@
 #include "learn/nets.hpp"
 
 #include "core/errors.hpp"
+#include "learn/fast_tanh.hpp"
 #include "learn/probe.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -28,6 +29,46 @@ void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen) 
   weight.view({rows, cols}).copy_(q * gain);
 }
 
+namespace {
+
+// tanh of a contiguous float32 or bfloat16 tensor through fast_tanh.hpp's kernels.
+torch::Tensor tanh_values(const torch::Tensor& x) {
+  const torch::Tensor in = x.contiguous();
+  torch::Tensor out = torch::empty_like(in);
+  const auto n = static_cast<std::size_t>(in.numel());
+  if (in.scalar_type() == torch::kFloat32) {
+    tanh_f32(in.data_ptr<float>(), out.data_ptr<float>(), n);
+  } else if (in.scalar_type() == torch::kBFloat16) {
+    static_assert(sizeof(c10::BFloat16) == sizeof(std::uint16_t));
+    tanh_bf16(reinterpret_cast<const std::uint16_t*>(in.data_ptr<c10::BFloat16>()),
+              reinterpret_cast<std::uint16_t*>(out.data_ptr<c10::BFloat16>()), n);
+  } else {
+    throw SimulationError("fast tanh: unsupported dtype " + std::string(c10::toString(in.scalar_type())));
+  }
+  return out;
+}
+
+// y = tanh(x) with the derivative from the output, dy/dx = 1 - y^2 (LibTorch's tanh_backward).
+struct FastTanh : torch::autograd::Function<FastTanh> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& x) {
+    torch::Tensor y = tanh_values(x);
+    ctx->save_for_backward({y});
+    return y;
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grad) {
+    const torch::Tensor y = ctx->get_saved_variables()[0];
+    return {at::tanh_backward(grad[0], y)};
+  }
+};
+
+}  // namespace
+
+torch::Tensor fast_tanh(const torch::Tensor& x) {
+  if (torch::GradMode::is_enabled() && x.requires_grad()) return FastTanh::apply(x);
+  return tanh_values(x);
+}
+
 MlpImpl::MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen, int layers) {
   for (int l = 0; l < layers; ++l) {
     fc.push_back(register_module("fc" + std::to_string(l + 1), torch::nn::Linear(l == 0 ? in : hidden, hidden)));
@@ -44,11 +85,11 @@ MlpImpl::MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator
 torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
   torch::Tensor h = x;
   if (compute == torch::kFloat32) {
-    for (auto& layer : fc) h = torch::tanh(layer->forward(h));
+    for (auto& layer : fc) h = fast_tanh(layer->forward(h));
     return head->forward(h);
   }
   h = h.to(compute);
-  for (auto& layer : fc) h = torch::tanh(torch::linear(h, layer->weight.to(compute), layer->bias.to(compute)));
+  for (auto& layer : fc) h = fast_tanh(torch::linear(h, layer->weight.to(compute), layer->bias.to(compute)));
   return head->forward(h.to(torch::kFloat32));
 }
 
@@ -211,6 +252,13 @@ std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<cons
 
 double gaussian_entropy(std::span<const float> log_std) {
   return diag_gaussian_entropy(vec(log_std)).item<double>();
+}
+
+std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const float> upstream) {
+  const torch::Tensor xt = vec(x).set_requires_grad(true);
+  const torch::Tensor loss = (learn::fast_tanh(xt) * vec(upstream)).sum();
+  loss.backward();
+  return out_vec(xt.grad());
 }
 
 std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uint64_t seed) {

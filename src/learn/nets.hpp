@@ -15,6 +15,10 @@ namespace starling::learn {
 // the QR decomposition of a standard normal matrix, with Q's columns sign-fixed by diag(R).
 void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen);
 
+// tanh through fast_tanh.hpp's kernels (float32 or bfloat16; a few float ULPs from std::tanh),
+// differentiable (dy/dx = 1 - y^2) when grad mode is on and x requires grad.
+torch::Tensor fast_tanh(const torch::Tensor& x);
+
 // tanh MLP in -> hidden (x layers) -> out, orthogonal init: hidden layers gain sqrt(2), output
 // layer `head_gain`, biases 0 (the "PPO implementation details" recipe). Modules fc1..fcN, head.
 struct MlpImpl : torch::nn::Module {

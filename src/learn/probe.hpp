@@ -29,6 +29,10 @@ std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<cons
                                      std::span<const float> action, int dim);
 double gaussian_entropy(std::span<const float> log_std);
 
+// The gradient d/dx sum(upstream * fast_tanh(x)) as autograd computes it through the learner's
+// tanh (learn/nets.hpp fast_tanh), in float32.
+std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const float> upstream);
+
 // Weights of a freshly initialised network, layer by layer (row-major [out, in]).
 struct Layer {
   int out = 0, in = 0;

@@ -1,0 +1,103 @@
+// learn: tanh kernels (fast_tanh.hpp). Written with GCC's vector extensions, 16 lanes at a time,
+// so that the selects compile to blends; target_clones builds one copy per instruction set
+// (AVX-512, AVX2, baseline SSE2) and the dynamic loader picks the best one for the CPU.
+#include "learn/fast_tanh.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace starling::learn {
+namespace {
+
+constexpr std::size_t kLanes = 16;
+typedef float F __attribute__((vector_size(4 * kLanes)));
+typedef std::uint32_t U __attribute__((vector_size(4 * kLanes)));
+typedef std::int32_t I __attribute__((vector_size(4 * kLanes)));
+typedef std::uint16_t H __attribute__((vector_size(2 * kLanes)));
+
+// Every operation is lane-wise and without branches; comparisons give all-ones lanes.
+[[gnu::always_inline]] inline F tanh_lanes(F a) {
+  const float k = 7.90531110763549805f;
+  F x = a > k ? F{} + k : a;  // NaN lanes compare false and pass through
+  x = x < -k ? F{} - k : x;
+  const F x2 = x * x;
+  F p = x2 * -2.76076847742355e-16f + 2.00018790482477e-13f;
+  p = x2 * p + -8.60467152213735e-11f;
+  p = x2 * p + 5.12229709037114e-08f;
+  p = x2 * p + 1.48572235717979e-05f;
+  p = x2 * p + 6.37261928875436e-04f;
+  p = x2 * p + 4.89352455891786e-03f;
+  p = x * p;
+  F q = x2 * 1.19825839466702e-06f + 1.18534705686654e-04f;
+  q = x2 * q + 2.26843463243900e-03f;
+  q = x2 * q + 4.89352518554385e-03f;
+  const F r = p / q;
+  U bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  bits &= 0x7FFFFFFFu;
+  F ax;
+  std::memcpy(&ax, &bits, sizeof ax);
+  return ax < 4e-4f ? a : r;  // tiny inputs are their own tanh; NaN lanes keep r = NaN
+}
+
+[[gnu::always_inline]] inline F widen(H h) {
+  const U u = __builtin_convertvector(h, U) << 16;  // bfloat16 is the upper half of a float
+  F f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+// Round to nearest even, as c10::BFloat16's round_to_nearest_even; a NaN keeps its quiet bit.
+[[gnu::always_inline]] inline H narrow(F f) {
+  U u;
+  std::memcpy(&u, &f, sizeof u);
+  const U rounded = (u + 0x7FFFu + ((u >> 16) & 1u)) >> 16;
+  const I nan = (u & 0x7FFFFFFFu) > 0x7F800000u;
+  const U quiet = (u >> 16) | 0x40u;
+  const U out = nan ? quiet : rounded;
+  return __builtin_convertvector(out, H);
+}
+
+}  // namespace
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_f32(const float* in, float* out,
+                                                                            std::size_t n) {
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    F a;
+    std::memcpy(&a, in + i, sizeof a);
+    const F y = tanh_lanes(a);
+    std::memcpy(out + i, &y, sizeof y);
+  }
+  if (i < n) {  // the tail, through a zero-padded block
+    float block[kLanes] = {};
+    std::copy(in + i, in + n, block);
+    F a;
+    std::memcpy(&a, block, sizeof a);
+    const F y = tanh_lanes(a);
+    std::memcpy(block, &y, sizeof y);
+    std::copy(block, block + (n - i), out + i);
+  }
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_bf16(const std::uint16_t* in,
+                                                                             std::uint16_t* out, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    H a;
+    std::memcpy(&a, in + i, sizeof a);
+    const H y = narrow(tanh_lanes(widen(a)));
+    std::memcpy(out + i, &y, sizeof y);
+  }
+  if (i < n) {
+    std::uint16_t block[kLanes] = {};
+    std::copy(in + i, in + n, block);
+    H a;
+    std::memcpy(&a, block, sizeof a);
+    const H y = narrow(tanh_lanes(widen(a)));
+    std::memcpy(block, &y, sizeof y);
+    std::copy(block, block + (n - i), out + i);
+  }
+}
+
+}  // namespace starling::learn
