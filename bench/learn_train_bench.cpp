@@ -1,6 +1,6 @@
 // bench: end-to-end training throughput (agent-steps per second: simulation + inference +
 // update) of `ippo` and `copo` on the intersection at its full agent count (30 at reset, 38 batch
-// rows), over a few iterations of 1024 env steps, with one LibTorch thread, no attacker and no
+// rows), over 10 iterations of 1024 env steps, with one LibTorch thread, no attacker and no
 // store, in fp32 and (when the CPU has AMX-BF16 or AVX512-BF16) in bf16 (--precision). Prints the
 // split (sim / inference / update seconds), the update's achieved FLOP rate against a plain
 // torch::mm of the same width and precision measured in the same run, and the bf16 / fp32 ratios.
@@ -13,7 +13,7 @@
 //   policy and log pi_old through the old one, each forward + backward)
 // The baseline multiplies [512 x 256] x [256 x 256]: one hidden layer on one minibatch.
 //
-// Usage: learn_train_bench [iterations=3] [env_steps_per_iteration=1024] [only=NAME]
+// Usage: learn_train_bench [iterations=10] [env_steps_per_iteration=1024] [only=NAME]
 //   only: run just the configurations whose name (e.g. "ippo bf16 overlap") contains NAME, for
 //   profiling one of them (perf record ... learn_train_bench 3 1024 "ippo bf16 overlap")
 //   (prints a table; tee it into bench/results/learn_train.txt)
@@ -59,7 +59,7 @@ Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precis
   def.algorithm = algorithm;
   def.env_steps_per_iteration = steps;
   def.total_env_steps = static_cast<std::int64_t>(iterations) * steps;
-  def.checkpoint_every = 0;
+  def.checkpoint_every = 10;  // train's default: with --overlap the pipeline drains every 10th iteration
   def.torch_threads = 1;
   def.precision = precision;
   def.overlap = overlap;
@@ -94,7 +94,7 @@ Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precis
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int iterations = argc > 1 ? std::atoi(argv[1]) : 3;
+  const int iterations = argc > 1 ? std::atoi(argv[1]) : 10;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 1024;
   const std::string only = argc > 3 ? argv[3] : "";
   const std::string dir = std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/intersection";
@@ -123,7 +123,9 @@ int main(int argc, char** argv) {
     double fps;
   };
   // Per algorithm: fp32 synchronous (the baseline), bf16 synchronous, and both precisions with
-  // --overlap (checkpoint_every 0: the pipeline drains only after the last iteration).
+  // --overlap. 10 iterations with train's checkpoint interval of 10 are one whole cycle of a long
+  // run: a first collection without an update beside it, 9 collections overlapped with the update
+  // of the one before, and the 10th iteration's update after it (the drain before a checkpoint).
   std::vector<Row> rows;
   for (const char* algo : {"ippo", "copo"}) {
     for (bool overlap : {false, true}) {

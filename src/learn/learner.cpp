@@ -414,6 +414,26 @@ void Learner::values(std::span<const float> critic_obs, int rows, std::span<floa
   std::copy_n(all.data_ptr<float>(), all.numel(), out.data());
 }
 
+void Learner::complete(Rollout& rollout) const {
+  if (rollout.values_pending()) {
+    if (impl_->def.torch_threads > 0) set_compute_threads(impl_->def.torch_threads);  // the calling thread's
+    const auto cd = static_cast<std::size_t>(impl_->critic_dim), h = static_cast<std::size_t>(impl_->heads);
+    auto evaluate = [&](std::span<const float> obs, std::size_t rows) {
+      std::vector<float> out(rows * h);
+      constexpr std::size_t kChunk = 4096;
+      for (std::size_t start = 0; start < rows; start += kChunk) {
+        const std::size_t n = std::min(kChunk, rows - start);
+        values(obs.subspan(start * cd, n * cd), static_cast<int>(n), std::span<float>(out).subspan(start * h, n * h));
+      }
+      return out;
+    };
+    const std::vector<float> v = evaluate(rollout.critic_obs(), rollout.size());
+    const std::vector<float> boot = evaluate(rollout.bootstrap_critic_obs(), rollout.bootstrap_count());
+    rollout.set_values(v, boot);
+  }
+  rollout.finish(gammas(), impl_->def.ppo.lambda);
+}
+
 void Learner::copy_weights_from(const Learner& other) {
   torch::NoGradGuard no_grad;
   auto copy = [](const torch::nn::Module& from, torch::nn::Module& to) {

@@ -71,6 +71,12 @@ class Learner {
   void copy_weights_from(const Learner& other);
   void set_normaliser(const RunningNorm& norm);
 
+  // Finishes a collected rollout: evaluates its pending values (every transition's critic input
+  // and the pending bootstraps, in batches of up to 4096 rows, with the value nets as they are
+  // now) and computes every head's advantages and returns (Rollout::finish with gammas() and
+  // PpoDef::lambda).
+  void complete(Rollout& rollout) const;
+
   // One PPO update (and for copo the LCF meta step) on a finished rollout. progress in [0, 1] is
   // the fraction of the run done (lr annealing). Throws SimulationError naming `iteration` on a
   // non-finite loss or gradient, before any parameter is changed by that minibatch.

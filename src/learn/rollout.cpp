@@ -36,6 +36,9 @@ void Rollout::clear() {
   agent_.clear();
   ended_.clear();
   open_last_.assign(open_last_.size(), -1);
+  pending_ = given_ = false;
+  boot_obs_.clear();
+  boot_index_.clear();
 }
 
 void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_obs,
@@ -44,8 +47,12 @@ void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_
   if (row < 0) throw SimulationError("Rollout::add: negative row");
   if (policy_obs.size() != static_cast<std::size_t>(policy_dim_) ||
       critic_obs.size() != static_cast<std::size_t>(critic_dim_) ||
-      values.size() != static_cast<std::size_t>(heads_) || rewards.size() != static_cast<std::size_t>(heads_)) {
+      (!values.empty() && values.size() != static_cast<std::size_t>(heads_)) ||
+      rewards.size() != static_cast<std::size_t>(heads_)) {
     throw SimulationError("Rollout::add: input of the wrong size");
+  }
+  if ((values.empty() && given_) || (!values.empty() && pending_)) {
+    throw SimulationError("Rollout::add: a rollout holds given or pending values, not both");
   }
   if (static_cast<std::size_t>(row) >= open_last_.size()) open_last_.resize(static_cast<std::size_t>(row) + 1, -1);
   const int index = static_cast<int>(logp_.size());
@@ -67,7 +74,7 @@ void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_
   lcf_.push_back(lcf);
   for (int h = 0; h < heads_; ++h) {
     const auto k = static_cast<std::size_t>(h);
-    values_[k].push_back(values[k]);
+    values_[k].push_back(values.empty() ? 0.0f : values[k]);
     rewards_[k].push_back(rewards[k]);
     bootstrap_[k].push_back(0.0f);
   }
@@ -75,12 +82,14 @@ void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_
   row_.push_back(row);
   agent_.push_back(agent_id);
   ended_.push_back(0);
+  (values.empty() ? pending_ : given_) = true;
 }
 
 void Rollout::end(int row, bool terminated, std::span<const float> bootstrap_values) {
   if (!open(row)) throw SimulationError("Rollout::end: row " + std::to_string(row) + " has no open trajectory");
   int& last = open_last_[static_cast<std::size_t>(row)];
   const auto i = static_cast<std::size_t>(last);
+  if (!terminated && pending_) throw SimulationError("Rollout::end: the values are pending: end a truncation with end_pending");
   if (!terminated && bootstrap_values.size() != static_cast<std::size_t>(heads_)) {
     throw SimulationError("Rollout::end: bootstrap of the wrong size");
   }
@@ -89,6 +98,35 @@ void Rollout::end(int row, bool terminated, std::span<const float> bootstrap_val
   }
   ended_[i] = 1;
   last = -1;
+}
+
+void Rollout::end_pending(int row, std::span<const float> next_critic_obs) {
+  if (!open(row)) throw SimulationError("Rollout::end_pending: row " + std::to_string(row) + " has no open trajectory");
+  if (next_critic_obs.size() != static_cast<std::size_t>(critic_dim_)) {
+    throw SimulationError("Rollout::end_pending: next critic input of the wrong size");
+  }
+  if (!pending_) throw SimulationError("Rollout::end_pending: the rollout's values were given, not pending");
+  int& last = open_last_[static_cast<std::size_t>(row)];
+  boot_obs_.insert(boot_obs_.end(), next_critic_obs.begin(), next_critic_obs.end());
+  boot_index_.push_back(last);
+  ended_[static_cast<std::size_t>(last)] = 1;
+  last = -1;
+}
+
+void Rollout::set_values(std::span<const float> values, std::span<const float> bootstrap) {
+  const auto h = static_cast<std::size_t>(heads_);
+  if (!pending_) throw SimulationError("Rollout::set_values: no values are pending");
+  if (values.size() != size() * h || bootstrap.size() != boot_index_.size() * h) {
+    throw SimulationError("Rollout::set_values: values of the wrong size");
+  }
+  for (std::size_t i = 0; i < size(); ++i) {
+    for (std::size_t k = 0; k < h; ++k) values_[k][i] = values[i * h + k];
+  }
+  for (std::size_t b = 0; b < boot_index_.size(); ++b) {
+    for (std::size_t k = 0; k < h; ++k) bootstrap_[k][static_cast<std::size_t>(boot_index_[b])] = bootstrap[b * h + k];
+  }
+  pending_ = false;
+  given_ = true;
 }
 
 bool Rollout::open(int row) const {
@@ -106,6 +144,7 @@ std::vector<int> Rollout::open_rows() const {
 void Rollout::finish(std::span<const double> gammas, double lambda) {
   if (gammas.size() != static_cast<std::size_t>(heads_)) throw SimulationError("Rollout::finish: one gamma per head");
   if (!open_rows().empty()) throw SimulationError("Rollout::finish: trajectories still open (missing cut)");
+  if (pending_) throw SimulationError("Rollout::finish: values are still pending (Learner::complete)");
   for (int h = 0; h < heads_; ++h) {
     const auto k = static_cast<std::size_t>(h);
     adv_[k].assign(size(), 0.0f);

@@ -4,6 +4,9 @@
 // arrival order, so GAE runs over the flat store (learn/ppo_math.hpp: gae_linked) without
 // regrouping. A trajectory ends on termination (no bootstrap), on truncation (bootstrap with
 // V(final obs)) or at the rollout cut (bootstrap with V(current obs)).
+// Values may be given with each transition, or left to the learner: the trainer stores the
+// critic inputs (and, at truncations and the cut, the next critic input) and Learner::complete
+// evaluates them all in a few large batches before the update (docs/learning.md section 5).
 // Value "heads": 1 for ippo / ippo-local / mfpo (own or central value), 3 for copo
 // (own, neighbourhood, global); each head has its own reward, value, gamma, advantage and return.
 #pragma once
@@ -30,6 +33,7 @@ class Rollout {
   // log-probability under the acting policy, the value and reward of every head, and the agent's
   // LCF (CoPO; 0 otherwise). The row's previous transition, if its trajectory is open, must be of
   // the same agent (SimulationError otherwise).
+  // `values` empty: the values are pending (set_values). A rollout holds either kind only.
   void add(int row, std::int64_t agent_id, std::span<const float> policy_obs,
            std::span<const float> critic_obs, const std::array<float, 2>& action, float logp,
            std::span<const float> values, std::span<const float> rewards, float lcf = 0.0f);
@@ -38,6 +42,18 @@ class Rollout {
   // bootstrap is 0 and bootstrap_values is ignored (may be empty); otherwise (truncation, cut)
   // bootstrap_values[head] = V(next obs).
   void end(int row, bool terminated, std::span<const float> bootstrap_values);
+  // Ends it by truncation or cut with V(next obs) pending: next_critic_obs is that observation's
+  // critic input, evaluated by set_values.
+  void end_pending(int row, std::span<const float> next_critic_obs);
+
+  // Pending values: true once a transition was added without values, until set_values.
+  bool values_pending() const { return pending_; }
+  // The critic inputs of the pending bootstraps, [bootstrap_count() * critic_dim], in end order.
+  std::span<const float> bootstrap_critic_obs() const { return boot_obs_; }
+  std::size_t bootstrap_count() const { return boot_index_.size(); }
+  // Sets every pending value: values [size() * heads] (row-major, transition by transition) of
+  // the critic inputs critic_obs(), bootstrap [bootstrap_count() * heads] of bootstrap_critic_obs().
+  void set_values(std::span<const float> values, std::span<const float> bootstrap);
   bool open(int row) const;
   std::vector<int> open_rows() const;  // rows whose trajectory still needs an end (for the cut)
 
@@ -68,6 +84,9 @@ class Rollout {
   std::vector<std::int64_t> agent_;
   std::vector<std::uint8_t> ended_;  // 1 = last transition of its trajectory (terminated/truncated/cut)
   std::vector<int> open_last_;       // per row: index of the open trajectory's last transition, -1
+  bool pending_ = false, given_ = false;  // values pending / given with the transitions
+  std::vector<float> boot_obs_;      // pending bootstraps: next critic inputs, and
+  std::vector<int> boot_index_;      // the transition each one ends
 };
 
 }  // namespace starling::learn

@@ -95,7 +95,7 @@ struct Trainer::Impl {
   std::vector<float> row_lcf;
   std::vector<std::uint8_t> acted;
   std::vector<std::int64_t> acted_id;
-  std::vector<float> norm_obs, policy_obs, critic_obs, values, next_norm, next_policy, next_critic, next_values;
+  std::vector<float> norm_obs, policy_obs, critic_obs, next_norm, next_policy, next_critic;
   std::vector<float> sample, logp, logp_recorded, stored, executed, rewards;
   std::vector<float> reward_scratch;
   std::vector<Action> proposed, recorded;
@@ -132,8 +132,6 @@ struct Trainer::Impl {
     next_policy.resize(policy_obs.size());
     critic_obs.resize(c * static_cast<std::size_t>(cd));
     next_critic.resize(critic_obs.size());
-    values.resize(c * static_cast<std::size_t>(heads));
-    next_values.resize(values.size());
     sample.resize(c * 2);
     stored.resize(c * 2);
     executed.resize(c * 2);
@@ -248,9 +246,9 @@ struct Trainer::Impl {
     // 4. Rewards per head.
     def.algorithm->rewards(step_view(), rewards, reward_scratch);
 
-    // 5. Values of the states acted in, and the transitions.
+    // 5. The transitions. Their values (and the bootstraps below) are left to the learner, which
+    //    evaluates the whole rollout in a few large batches before the update (Learner::complete).
     const std::vector<float>& critic = build_critic_obs(norm_obs, policy_obs, critic_obs);
-    actor->values(critic, cap, values);
     const auto h = static_cast<std::size_t>(heads);
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
@@ -259,27 +257,28 @@ struct Trainer::Impl {
       rollout.add(r, acted_id[k], {policy_obs.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)},
                   {critic.data() + k * static_cast<std::size_t>(cd), static_cast<std::size_t>(cd)},
                   {stored[2 * k], stored[2 * k + 1]}, replaced ? logp_recorded[k] : logp[k],
-                  {values.data() + k * h, h}, {rewards.data() + k * h, h}, row_lcf[k]);
+                  {}, {rewards.data() + k * h, h}, row_lcf[k]);
       ++iter_agent_steps;
     }
 
-    // 6. Trajectory ends: termination (no bootstrap), truncation and the rollout cut (V(next obs)).
+    // 6. Trajectory ends: termination (no bootstrap), truncation and the rollout cut (bootstrap
+    //    with V(next obs), whose critic input is stored for Learner::complete).
     const bool episode_over = env.episode_done();
     bool need_next = cut || episode_over;
     for (int r = 0; r < cap && !need_next; ++r) need_next = acted[static_cast<std::size_t>(r)] && batch.truncated[static_cast<std::size_t>(r)];
+    const float* next = nullptr;
     if (need_next) {
       actor->normalise(batch.obs, cap, next_norm);
       build_policy_obs(next_norm, next_policy);
-      actor->values(build_critic_obs(next_norm, next_policy, next_critic), cap, next_values);
+      next = build_critic_obs(next_norm, next_policy, next_critic).data();
     }
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
       if (!acted[k]) continue;
-      const std::span<const float> boot{next_values.data() + k * h, h};
       if (batch.terminated[k]) {
         rollout.end(r, true, {});
       } else if (batch.truncated[k] || !batch.alive[k] || cut || episode_over) {
-        rollout.end(r, false, boot);
+        rollout.end_pending(r, {next + k * static_cast<std::size_t>(cd), static_cast<std::size_t>(cd)});
       }
     }
     inference_s += seconds_since(t);
@@ -312,6 +311,7 @@ struct Trainer::Impl {
       const double lagged = static_cast<double>(prog.iteration - 1) / std::max(1, total_iterations);
       job = std::async(std::launch::async, [this, iteration, lagged] {
         const auto t = Clock::now();
+        learner.complete(pending);
         learn::UpdateStats u = learner.update(pending, iteration - 1, lagged);
         return std::make_pair(u, seconds_since(t));
       });
@@ -345,11 +345,11 @@ struct Trainer::Impl {
       ++prog.env_episode;
     }
     auto t = Clock::now();
-    rollout.finish(learner.gammas(), def.ppo.lambda);
     const double progress = static_cast<double>(prog.iteration) / std::max(1, total_iterations);
     learn::UpdateStats u;
     double update_s = 0.0;
     if (!def.overlap) {
+      learner.complete(rollout);
       u = learner.update(rollout, iteration, progress);
       update_s = seconds_since(t);
     } else {
@@ -359,6 +359,7 @@ struct Trainer::Impl {
       if (job.valid()) std::tie(u, update_s) = job.get();
       if (checkpoint_iteration(iteration)) {
         t = Clock::now();
+        learner.complete(rollout);
         u = learner.update(rollout, iteration, progress);
         update_s += seconds_since(t);
       } else {

@@ -84,6 +84,68 @@ TEST(Gae, RolloutLinksInterleavedRowsPerAgent) {
   EXPECT_NEAR(ro.advantages(0)[9], -0.07f, 1e-5);
 }
 
+// The same rollout with its values left pending: set_values puts each value and bootstrap where
+// the given-values rollout had it (checked through the hand-computed advantages above), in the
+// order the transitions and the pending ends came.
+TEST(Gae, PendingValuesSetLaterGiveTheSameAdvantages) {
+  Rollout ro(/*policy_dim=*/1, /*critic_dim=*/2, /*heads=*/1);
+  const std::array<float, 2> a{0.0f, 0.0f};
+  const std::vector<std::int64_t> agent_of_t{0, 0, 1, 1, 2};
+  std::vector<float> values, boots;  // what the learner would compute, in the rollout's order
+  std::vector<float> boot_inputs;    // the critic inputs it would compute them from
+  for (int t = 0; t < 5; ++t) {
+    const float obs = static_cast<float>(t);
+    const float cobs[2] = {obs, 10.0f};
+    const float r = kRewards[static_cast<std::size_t>(t)];
+    ro.add(0, agent_of_t[static_cast<std::size_t>(t)], {&obs, 1}, cobs, a, 0.0f, {}, {&r, 1});
+    values.push_back(kValues[static_cast<std::size_t>(t)]);
+    const float r7 = 0.0f, cobs7[2] = {obs, 70.0f};
+    ro.add(3, 100, {&obs, 1}, cobs7, a, 0.0f, {}, {&r7, 1});
+    values.push_back(7.0f);
+    if (t == 1) {
+      const float next[2] = {2.0f, 20.0f};
+      ro.end_pending(0, next);
+      boots.push_back(2.0f);
+      boot_inputs.insert(boot_inputs.end(), next, next + 2);
+    }
+    if (t == 3) ro.end(0, /*terminated=*/true, {});
+  }
+  const float cut0[2] = {1.5f, 15.0f}, cut3[2] = {7.0f, 77.0f};
+  ro.end_pending(0, cut0);
+  ro.end_pending(3, cut3);
+  boots.insert(boots.end(), {1.5f, 7.0f});
+  boot_inputs.insert(boot_inputs.end(), {1.5f, 15.0f, 7.0f, 77.0f});
+  const std::vector<double> gammas{0.99};
+  EXPECT_TRUE(ro.values_pending());
+  EXPECT_THROW(ro.finish(gammas, 0.95), std::runtime_error);  // nothing to compute advantages from yet
+  ASSERT_EQ(ro.bootstrap_count(), 3u);
+  EXPECT_EQ(std::vector<float>(ro.bootstrap_critic_obs().begin(), ro.bootstrap_critic_obs().end()), boot_inputs);
+  EXPECT_THROW(ro.set_values(values, std::vector<float>(2)), std::runtime_error);  // one bootstrap short
+  ro.set_values(values, boots);
+  EXPECT_FALSE(ro.values_pending());
+  ro.finish(gammas, 0.95);
+  for (int t = 0; t < 5; ++t) {
+    const auto i = static_cast<std::size_t>(2 * t);
+    EXPECT_NEAR(ro.advantages(0)[i], kExpected[static_cast<std::size_t>(t)], 1e-4) << "t=" << t;
+    EXPECT_NEAR(ro.returns(0)[i], kExpected[static_cast<std::size_t>(t)] + kValues[static_cast<std::size_t>(t)], 1e-4);
+  }
+  EXPECT_NEAR(ro.advantages(0)[9], -0.07f, 1e-5);
+}
+
+TEST(Gae, RolloutRefusesMixingGivenAndPendingValues) {
+  Rollout ro(1, 1, 1);
+  const float x = 0.0f;
+  const std::array<float, 2> a{0.0f, 0.0f};
+  ro.add(0, 1, {&x, 1}, {&x, 1}, a, 0.0f, {}, {&x, 1});
+  EXPECT_THROW(ro.add(1, 2, {&x, 1}, {&x, 1}, a, 0.0f, {&x, 1}, {&x, 1}), std::runtime_error);
+  EXPECT_THROW(ro.end(0, /*terminated=*/false, {&x, 1}), std::runtime_error);  // a pending rollout ends with end_pending
+  Rollout given(1, 1, 1);
+  given.add(0, 1, {&x, 1}, {&x, 1}, a, 0.0f, {&x, 1}, {&x, 1});
+  EXPECT_THROW(given.add(1, 2, {&x, 1}, {&x, 1}, a, 0.0f, {}, {&x, 1}), std::runtime_error);
+  EXPECT_THROW(given.end_pending(0, {&x, 1}), std::runtime_error);
+  EXPECT_THROW(given.set_values(std::vector<float>(1), {}), std::runtime_error);
+}
+
 TEST(Gae, RolloutRejectsANewAgentInAnOpenRowAndUnfinishedTrajectories) {
   Rollout ro(1, 1, 1);
   const float x = 0.0f;

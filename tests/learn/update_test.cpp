@@ -33,6 +33,51 @@ void collect_bandit(Learner& learner, Rollout& ro, int n) {
   ro.finish(g, learner.def().ppo.lambda);
 }
 
+// Learner::complete on a copo rollout (3 heads) of more rows than one evaluation batch (4096):
+// every pending value and bootstrap equals Learner::values of its own critic input alone, and the
+// advantages are those of Rollout::finish on the given values (GAE by hand: r + gamma V' - V for
+// one-step trajectories with a bootstrap).
+TEST(Update, CompleteEvaluatesPendingValuesInBatchesAsOneByOne) {
+  LearnerDef def;
+  def.algorithm = parse_algorithm("copo");
+  def.obs_dim = 3;
+  def.ppo.hidden = 16;
+  def.seed = 4;
+  Learner learner(def);
+  const int pd = learner.policy_dim(), cd = learner.critic_dim(), heads = learner.heads();
+  ASSERT_EQ(heads, 3);
+  const int n = 5000;
+  Rollout ro(pd, cd, heads);
+  std::vector<float> obs(static_cast<std::size_t>(pd)), next(static_cast<std::size_t>(cd));
+  const std::vector<float> r{1.0f, 0.5f, -0.25f};
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < pd; ++j) obs[static_cast<std::size_t>(j)] = std::sin(0.01f * static_cast<float>(i * (j + 1)));
+    for (int j = 0; j < cd; ++j) next[static_cast<std::size_t>(j)] = std::cos(0.02f * static_cast<float>(i + j));
+    ro.add(i, i, obs, obs, {0.0f, 0.0f}, 0.0f, {}, r);
+    if (i % 2 == 0) {
+      ro.end(i, /*terminated=*/true, {});
+    } else {
+      ro.end_pending(i, next);
+    }
+  }
+  learner.complete(ro);
+  ASSERT_FALSE(ro.values_pending());
+  const std::vector<double> gammas = learner.gammas();
+  std::vector<float> v(static_cast<std::size_t>(heads)), vb(static_cast<std::size_t>(heads));
+  for (int i : {0, 1, 4095, 4096, 4097, n - 1}) {
+    const auto k = static_cast<std::size_t>(i);
+    learner.values(ro.critic_obs().subspan(k * static_cast<std::size_t>(cd), static_cast<std::size_t>(cd)), 1, v);
+    for (int j = 0; j < cd; ++j) next[static_cast<std::size_t>(j)] = std::cos(0.02f * static_cast<float>(i + j));
+    learner.values(next, 1, vb);
+    for (int h = 0; h < heads; ++h) {
+      const auto hh = static_cast<std::size_t>(h);
+      EXPECT_NEAR(ro.values(h)[k], v[hh], 1e-5) << i << " head " << h;
+      const double boot = i % 2 == 0 ? 0.0 : gammas[hh] * vb[hh];
+      EXPECT_NEAR(ro.advantages(h)[k], r[hh] + boot - v[hh], 1e-4) << i << " head " << h;
+    }
+  }
+}
+
 TEST(Update, PpoMovesTheBanditPolicyTowardsTheBestAction) {
   LearnerDef def;
   def.obs_dim = 2;
