@@ -148,18 +148,21 @@ int main(int argc, char** argv) {
     std::printf("torch::mm [512x256]x[256x256] bf16: %.1f GFLOP/s (before %.1f, after %.1f), %.2f x fp32\n", mm16 * 1e-9,
                 mm16_before * 1e-9, mm16_after * 1e-9, mm16 / mm32);
   }
-  std::printf("\n%-18s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
-              "agent-steps/s", "sim s", "inference s", "update s", "ms/env-step", "update", "GFLOP/s", "vs mm");
-  std::printf("%-18s %12s %14s %14s %8s %12s %9s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "",
-              "(inference)", "MFLOP/smp", "(update)", "(same prec.)");
+  std::printf("\n%-18s %12s %14s %14s %8s %8s %12s %9s %8s %14s %10s %12s %8s\n", "algo", "agent-steps", "agent-steps/s",
+              "agent-steps/s", "wall s", "sim s", "inference s", "update s", "other s", "ms/env-step", "update", "GFLOP/s", "vs mm");
+  std::printf("%-18s %12s %14s %14s %8s %8s %12s %9s %8s %14s %10s %12s %8s\n", "", "", "(end to end)", "(per CPU s)", "", "", "", "",
+              "(note)", "(inference)", "MFLOP/smp", "(update)", "(same prec.)");
   auto rate = [](const Row& r) { return static_cast<double>(r.t.agent_steps) / r.t.wall; };
   for (const Row& r : rows) {
     const double gflops = r.fps * static_cast<double>(r.t.samples) / r.t.update * 1e-9;
     const double mm = r.precision == learn::Precision::Bf16 ? mm16 : mm32;
     const std::string name = r.name + " " + std::string(learn::to_string(r.precision)) + (r.overlap ? " overlap" : "");
-    std::printf("%-18s %12lld %14.0f %14.0f %8.2f %12.2f %9.2f %14.3f %10.2f %12.1f %8.2f\n", name.c_str(),
-                static_cast<long long>(r.t.agent_steps), rate(r), static_cast<double>(r.t.agent_steps) / r.t.cpu, r.t.sim,
-                r.t.inference, r.t.update, r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops,
+    // other: bookkeeping (records, tallies, the rollout's GAE in fp32 ...) and, with --overlap, the
+    // waits for an update that outlasted its collection; the update itself is off this thread then.
+    const double other = r.t.wall - r.t.sim - r.t.inference - (r.overlap ? 0.0 : r.t.update);
+    std::printf("%-18s %12lld %14.0f %14.0f %8.2f %8.2f %12.2f %9.2f %8.2f %14.3f %10.2f %12.1f %8.2f\n", name.c_str(),
+                static_cast<long long>(r.t.agent_steps), rate(r), static_cast<double>(r.t.agent_steps) / r.t.cpu, r.t.wall,
+                r.t.sim, r.t.inference, r.t.update, other, r.t.inference / (iterations * steps) * 1e3, r.fps * 1e-6, gflops,
                 gflops / (mm * 1e-9));
   }
   std::printf("\nagainst the fp32 synchronous run of the same algorithm, same process:\n");
@@ -181,7 +184,8 @@ int main(int argc, char** argv) {
                 r.overlap ? " overlap" : "", 1e6 * per_env_step / rate(r) / 3600.0);
   }
   std::printf("\nwall-clock rates; 'per CPU s' divides by the process's CPU time (all its threads), which a shared\n"
-              "machine disturbs less\n");
+              "machine disturbs less; 'other s' = wall - sim - inference - update (synchronous) or wall - sim -\n"
+              "inference (--overlap: the update runs beside them, so this is bookkeeping plus waiting for it)\n");
   std::printf("goals (issue 10): ippo >= 15000 and copo >= 8000 agent-steps/s end to end; update >= 0.4 x the bf16 matmul rate\n");
   return 0;
 }

@@ -1,45 +1,67 @@
 #!/usr/bin/env bash
-# Learning unchanged under bf16 (issue 10): benign ippo on the intersection, seeds 1 and 2, in fp32
-# and in bf16, as tools/learning_evidence.sh wrote them (DIR/fp32 and DIR/bf16). Prints success and
-# crash by tenth of training (mean over the iterations of that tenth) for the four runs, each
-# precision's seed range, and whether the two ranges overlap in that tenth.
-# Usage: tools/precision_table.sh [DIR=results/precision]
-#   (the runs: for p in fp32 bf16; do ENV_STEPS=100000 RUNS="intersection:ippo:1 intersection:ippo:2" \
-#    EXTRA="--precision $p" tools/learning_evidence.sh DIR/$p; done)
+# Learning unchanged under bf16 and --overlap (issue 10): benign ippo on the intersection in each
+# configuration directory DIR/CFG (as tools/learning_evidence.sh wrote them), seeds SEEDS. Prints, per
+# tenth of training (mean over the iterations of that tenth), each run's success and crash, each
+# configuration's seed range and mean, and whether every configuration's mean lies inside the
+# reference configuration's seed range (the first CFG) and the ranges overlap.
+# Usage: tools/precision_table.sh [DIR=results/precision] [CFG...=fp32 bf16 bf16-overlap]
+#   SEEDS="1 2 3" (default); the runs, for each CFG and its flags:
+#   ENV_STEPS=100000 RUNS="intersection:ippo:1 intersection:ippo:2 intersection:ippo:3" \
+#     EXTRA="--precision bf16 --overlap true" tools/learning_evidence.sh DIR/bf16-overlap
 set -euo pipefail
 dir=${1:-results/precision}
-for p in fp32 bf16; do
-  for s in 1 2; do
-    [ -f "$dir/$p/intersection_ippo_s$s.sqlite" ] || { echo "no $dir/$p/intersection_ippo_s$s.sqlite"; exit 1; }
-  done
-done
-tenths() {  # alias db
-  echo "SELECT '$1' AS run, (iteration - 1) * 10 / (SELECT MAX(iteration) FROM $1.iterations) AS tenth,
-        AVG(success_rate) AS success, AVG(crash_rate) AS crash, MAX(env_steps) AS env_steps
-        FROM $1.iterations GROUP BY tenth"
-}
-for metric in success crash; do
-  echo "== $metric by tenth of training (fp32 s1, s2 | bf16 s1, s2 | ranges overlap)"
-  sqlite3 -header -column ":memory:" "
-    ATTACH '$dir/fp32/intersection_ippo_s1.sqlite' AS f1; ATTACH '$dir/fp32/intersection_ippo_s2.sqlite' AS f2;
-    ATTACH '$dir/bf16/intersection_ippo_s1.sqlite' AS b1; ATTACH '$dir/bf16/intersection_ippo_s2.sqlite' AS b2;
-    WITH t AS ($(tenths f1) UNION ALL $(tenths f2) UNION ALL $(tenths b1) UNION ALL $(tenths b2)),
-    w AS (SELECT tenth, MAX(env_steps) AS env_steps,
-                 MAX(CASE run WHEN 'f1' THEN $metric END) AS fp32_s1, MAX(CASE run WHEN 'f2' THEN $metric END) AS fp32_s2,
-                 MAX(CASE run WHEN 'b1' THEN $metric END) AS bf16_s1, MAX(CASE run WHEN 'b2' THEN $metric END) AS bf16_s2
-          FROM t GROUP BY tenth)
-    SELECT tenth + 1 AS tenth, env_steps, ROUND(fp32_s1, 3) AS fp32_s1, ROUND(fp32_s2, 3) AS fp32_s2,
-           ROUND(bf16_s1, 3) AS bf16_s1, ROUND(bf16_s2, 3) AS bf16_s2,
-           CASE WHEN MAX(fp32_s1, fp32_s2) + 5e-4 >= MIN(bf16_s1, bf16_s2)
-                 AND MAX(bf16_s1, bf16_s2) + 5e-4 >= MIN(fp32_s1, fp32_s2) THEN 'yes' ELSE 'no' END AS overlap
-    FROM w ORDER BY tenth;"
-done
-echo "== runs"
-for p in fp32 bf16; do
-  for s in 1 2; do
-    sqlite3 "$dir/$p/intersection_ippo_s$s.sqlite" \
-      "SELECT '$p seed $s: ' || status || ', ' || precision || ', commit ' || git_commit || ', ' || MAX(i.env_steps) || ' env steps, '
-              || COUNT(*) || ' iterations'
-       FROM runs r JOIN iterations i USING (run_id)"
-  done
-done
+shift || true
+cfgs=("$@")
+[ ${#cfgs[@]} -gt 0 ] || cfgs=(fp32 bf16 bf16-overlap)
+seeds=${SEEDS:-"1 2 3"}
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+"$py" - "$dir" "$seeds" "${cfgs[@]}" <<'PY'
+import os, sqlite3, sys
+d, seeds, cfgs = sys.argv[1], [int(s) for s in sys.argv[2].split()], sys.argv[3:]
+runs = {}
+for c in cfgs:
+    for s in seeds:
+        path = os.path.join(d, c, f"intersection_ippo_s{s}.sqlite")
+        if not os.path.isfile(path):
+            sys.exit(f"precision_table: no {path} (run tools/learning_evidence.sh for {c}, seed {s})")
+        db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        rows = db.execute("""SELECT (iteration - 1) * 10 / (SELECT MAX(iteration) FROM iterations) AS tenth,
+                                    AVG(success_rate), AVG(crash_rate), MAX(env_steps)
+                             FROM iterations GROUP BY tenth ORDER BY tenth""").fetchall()
+        info = db.execute("""SELECT status, precision, git_commit, config_ini LIKE '%overlap = true%',
+                                    (SELECT MAX(env_steps) FROM iterations), (SELECT COUNT(*) FROM iterations),
+                                    (SELECT SUM(sim_s) FROM iterations), (SELECT SUM(inference_s) FROM iterations),
+                                    (SELECT SUM(update_s) FROM iterations)
+                             FROM runs""").fetchone()
+        runs[(c, s)] = ({t: (su, cr, es) for t, su, cr, es in rows}, info)
+        db.close()
+ref = cfgs[0]
+for k, name in ((0, "success"), (1, "crash")):
+    print(f"== {name} by tenth of training (mean over its iterations); range = [min, max] over seeds {seeds}")
+    head = ["tenth", "env_steps"] + [f"{c}_s{s}" for c in cfgs for s in seeds] + \
+           [f"{c} mean [range]" for c in cfgs] + ["means in ref range", "ranges overlap"]
+    print("  ".join(head))
+    inside_all = overlap_all = 0
+    for t in range(10):
+        vals = {c: [runs[(c, s)][0][t][k] for s in seeds] for c in cfgs}
+        env_steps = max(runs[(c, s)][0][t][2] for c in cfgs for s in seeds)
+        lo = {c: min(v) for c, v in vals.items()}
+        hi = {c: max(v) for c, v in vals.items()}
+        mean = {c: sum(v) / len(v) for c, v in vals.items()}
+        inside = all(lo[ref] - 5e-4 <= mean[c] <= hi[ref] + 5e-4 for c in cfgs)
+        overlap = all(hi[a] + 5e-4 >= lo[b] for a in cfgs for b in cfgs)
+        inside_all += inside
+        overlap_all += overlap
+        cells = [str(t + 1), str(env_steps)] + [f"{v:.3f}" for c in cfgs for v in vals[c]] + \
+                [f"{mean[c]:.3f} [{lo[c]:.3f}, {hi[c]:.3f}]" for c in cfgs] + \
+                ["yes" if inside else "no", "yes" if overlap else "no"]
+        print("  ".join(cells))
+    print(f"   tenths with every mean inside {ref}'s seed range: {inside_all}/10; with all ranges overlapping: {overlap_all}/10")
+print("== runs")
+for c in cfgs:
+    for s in seeds:
+        st, prec, commit, overlap, es, its, sim, inf, upd = runs[(c, s)][1]
+        print(f"{c} seed {s}: {st}, {prec}{', overlap' if overlap else ''}, commit {commit}, {es} env steps, "
+              f"{its} iterations; sim {sim:.0f} s, inference {inf:.0f} s, update {upd:.0f} s")
+PY

@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "learn/checkpoint_file.hpp"
+#include "learn/flat_adam.hpp"
 #include "learn/learner_core.hpp"
 #include "learn/trainer.hpp"
 
@@ -117,6 +118,9 @@ LearnerCore::LearnerCore(const LearnerDef& d)
     lcf_optimizer = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{lcf_params},
                                                          torch::optim::AdamOptions(def.lcf.lr));
   }
+  flat.tensors = all;
+  flat.lr = def.ppo.lr;
+  flatten();
   norm = RunningNorm(def.obs_dim, def.ppo.obs_clip);
   if (def.precision == Precision::Bf16) {
     for (GaussianPolicy* p : {&policy, &old_policy}) {
@@ -126,39 +130,113 @@ LearnerCore::LearnerCore(const LearnerDef& d)
   }
 }
 
-std::vector<torch::Tensor> LearnerCore::value_params() const {
-  std::vector<torch::Tensor> out;
-  for (const auto& v : value_nets) {
-    for (auto& p : v->parameters()) out.push_back(p);
-  }
-  return out;
-}
-
 torch::Tensor LearnerCore::lcf_mean() const { return torch::clamp(torch::tanh(lcf_params[0]), -1 + 1e-6, 1 - 1e-6); }
 torch::Tensor LearnerCore::lcf_std() const { return torch::exp(torch::clamp(lcf_params[1], -20.0, 2.0)); }
 
 void LearnerCore::set_lr(double progress) {
-  const double lr = def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
+  flat.lr = def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
   for (auto& group : optimizer->param_groups()) {
-    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(flat.lr);
+  }
+}
+
+void LearnerCore::flatten() {
+  torch::NoGradGuard no_grad;
+  std::int64_t n = 0;
+  for (const auto& t : flat.tensors) n += t.numel();
+  if (!flat.params.defined() || flat.params.numel() != n) {
+    flat.params = torch::empty({n}, torch::kFloat32);
+    flat.grads = torch::zeros({n}, torch::kFloat32);
+    flat.exp_avg = torch::zeros({n}, torch::kFloat32);
+    flat.exp_avg_sq = torch::zeros({n}, torch::kFloat32);
+  }
+  flat.policy_numel = 0;
+  for (const auto& t : policy->parameters()) flat.policy_numel += t.numel();
+  std::int64_t at = 0;
+  for (auto& t : flat.tensors) {
+    const std::int64_t k = t.numel();
+    torch::Tensor slot = flat.params.narrow(0, at, k).view(t.sizes());
+    if (slot.data_ptr() != t.data_ptr()) {
+      slot.copy_(t);
+      t.set_data(slot);
+    }
+    t.mutable_grad() = flat.grads.narrow(0, at, k).view(t.sizes());
+    at += k;
+  }
+}
+
+void LearnerCore::moments_to_optimizer() {
+  if (flat.step == 0) return;  // as torch's Adam: no state before its first step
+  std::int64_t at = 0;
+  for (const auto& t : flat.tensors) {
+    const std::int64_t k = t.numel();
+    auto state = std::make_unique<torch::optim::AdamParamState>();
+    state->step(flat.step);
+    state->exp_avg(flat.exp_avg.narrow(0, at, k).view(t.sizes()).clone());
+    state->exp_avg_sq(flat.exp_avg_sq.narrow(0, at, k).view(t.sizes()).clone());
+    optimizer->state()[c10::guts::to_string(t.unsafeGetTensorImpl())] = std::move(state);
+    at += k;
+  }
+}
+
+void LearnerCore::moments_from_optimizer() {
+  torch::NoGradGuard no_grad;
+  flat.step = 0;
+  flat.exp_avg.zero_();
+  flat.exp_avg_sq.zero_();
+  std::int64_t at = 0;
+  for (const auto& t : flat.tensors) {
+    const std::int64_t k = t.numel();
+    const auto it = optimizer->state().find(c10::guts::to_string(t.unsafeGetTensorImpl()));
+    if (it != optimizer->state().end()) {
+      const auto& state = static_cast<const torch::optim::AdamParamState&>(*it->second);
+      if (flat.step != 0 && state.step() != flat.step) {
+        throw InputError("checkpoint: the optimiser's parameters hold different step counts");
+      }
+      flat.step = state.step();
+      flat.exp_avg.narrow(0, at, k).copy_(state.exp_avg().reshape({k}));
+      flat.exp_avg_sq.narrow(0, at, k).copy_(state.exp_avg_sq().reshape({k}));
+    }
+    at += k;
   }
 }
 
 std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int iteration) {
   require_finite(loss, "loss", iteration);
-  optimizer->zero_grad();
+  flat.grads.zero_();
   loss.backward();
-  const auto pp = params_of(*policy);
-  const auto vp = value_params();
-  // The joint norms are finite exactly when every gradient entry is (a sum of squares that
-  // overflows float32, |g| > 1e19, counts as non-finite too): one check instead of a pass
-  // over every gradient. Clipping only rescales gradients, so throwing here still leaves
+  // Backward accumulated into the flat gradient buffer (the grads are views of it, and autograd
+  // adds into a defined gradient in place).
+  float* g = flat.grads.data_ptr<float>();
+  {
+    std::int64_t at = 0;
+    for (const auto& t : flat.tensors) {
+      if (t.grad().data_ptr() != static_cast<void*>(g + at)) {
+        throw SimulationError("learner: a gradient left the flat buffer in training iteration " + std::to_string(iteration));
+      }
+      at += t.numel();
+    }
+  }
+  const auto np = static_cast<std::size_t>(flat.policy_numel);
+  const auto nv = static_cast<std::size_t>(flat.grads.numel()) - np;
+  // The joint norms are finite exactly when every gradient entry is: one check instead of a
+  // pass over every gradient. Clipping only rescales gradients, so throwing here still leaves
   // every parameter unchanged.
-  const double pg = clip_grad_norm(pp, def.ppo.max_grad_norm);
-  const double vg = clip_grad_norm(vp, def.ppo.max_grad_norm);
+  const double pg = std::sqrt(sum_squares(g, np));
+  const double vg = std::sqrt(sum_squares(g + np, nv));
   if (!std::isfinite(pg)) throw SimulationError("non-finite policy gradient in training iteration " + std::to_string(iteration));
   if (!std::isfinite(vg)) throw SimulationError("non-finite value gradient in training iteration " + std::to_string(iteration));
-  optimizer->step();
+  const double max_norm = def.ppo.max_grad_norm;
+  if (max_norm > 0.0 && pg > max_norm) scale(g, np, max_norm / (pg + 1e-6));
+  if (max_norm > 0.0 && vg > max_norm) scale(g + np, nv, max_norm / (vg + 1e-6));
+  // The parameters change in place through their buffer (every graph that saved one was consumed
+  // by the backward above).
+  ++flat.step;
+  adam_step(flat.params.data_ptr<float>(), g, flat.exp_avg.data_ptr<float>(), flat.exp_avg_sq.data_ptr<float>(),
+            static_cast<std::size_t>(flat.params.numel()), flat.lr, 0.9, 0.999, def.ppo.adam_eps, flat.step);
+  // As an in-place op would: the version counters tell autograd (and the inference cast cache,
+  // nets.hpp) that the parameters changed.
+  for (const auto& t : flat.tensors) torch::autograd::impl::bump_version(t);
   return {pg, vg};
 }
 
@@ -234,6 +312,7 @@ struct Learner::Impl : LearnerCore {
       ar.write("value" + std::to_string(h), va);
     }
     torch::serialize::OutputArchive oa;
+    const_cast<Impl*>(this)->moments_to_optimizer();
     optimizer->save(oa);
     ar.write("optimizer", oa);
     ar.write("lcf_params", lcf_params.detach().clone(), /*is_buffer=*/true);
@@ -304,6 +383,8 @@ struct Learner::Impl : LearnerCore {
       torch::serialize::InputArchive oa;
       ar.read("optimizer", oa);
       optimizer->load(oa);
+      flatten();  // loading replaced the parameters' storage
+      moments_from_optimizer();
       torch::Tensor t;
       ar.read("lcf_params", t, true);
       {

@@ -25,6 +25,18 @@ struct Batch {
   std::int64_t n = 0;
 };
 
+// Every parameter the optimiser trains (the policy's, then each value net's) as views into one
+// float32 buffer, their gradients as views into another, and Adam's moments beside them
+// (flat_adam.hpp). torch::optim::Adam stays the checkpoint format of the moments: save() writes
+// them into its per-parameter state and load() reads them back.
+struct FlatParams {
+  std::vector<torch::Tensor> tensors;   // the parameters, in optimiser order
+  torch::Tensor params, grads, exp_avg, exp_avg_sq;  // [n]
+  std::int64_t policy_numel = 0;        // policy parameters come first
+  std::int64_t step = 0;                // Adam steps taken
+  double lr = 0;                        // the current learning rate (set_lr)
+};
+
 struct LearnerCore {
   LearnerDef def;
   const AlgorithmSpec* spec;
@@ -33,17 +45,22 @@ struct LearnerCore {
   GaussianPolicy policy{nullptr};
   GaussianPolicy old_policy{nullptr};  // uses_lcf: the policy that collected the rollout
   std::vector<ValueNet> value_nets;    // [heads]
-  std::unique_ptr<torch::optim::Adam> optimizer;
+  std::unique_ptr<torch::optim::Adam> optimizer;  // checkpoint format of the moments (FlatParams)
+  FlatParams flat;
   torch::Tensor lcf_params;            // [tanh^-1(mean), log std] (trained when uses_lcf)
   std::unique_ptr<torch::optim::Adam> lcf_optimizer;
   RunningNorm norm;
 
   explicit LearnerCore(const LearnerDef& d);
 
-  std::vector<torch::Tensor> value_params() const;
   torch::Tensor lcf_mean() const;  // clamp(tanh(param0), +-(1 - 1e-6))
   torch::Tensor lcf_std() const;   // exp(clamp(param1, -20, 2))
   void set_lr(double progress);    // the lr schedule (PpoDef::lr_anneal)
+  // Points every trained parameter and its gradient at the flat buffers, copying the current
+  // values in (after construction, and after a checkpoint's load replaced the tensors' storage).
+  void flatten();
+  void moments_to_optimizer();     // flat moments -> torch Adam state (before saving)
+  void moments_from_optimizer();   // torch Adam state -> flat moments (after loading)
   Batch tensors(const Rollout& ro) const;
 
   // One optimiser step on a minibatch loss: finiteness checks, separate gradient-norm clips of

@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "learn/fast_tanh.hpp"
+#include "learn/flat_adam.hpp"
 #include "learn/probe.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -89,8 +90,29 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
     return head->forward(h);
   }
   h = h.to(compute);
-  for (auto& layer : fc) h = fast_tanh(torch::linear(h, layer->weight.to(compute), layer->bias.to(compute)));
+  for (std::size_t l = 0; l < fc.size(); ++l) {
+    const auto [w, b] = hidden_params(l);
+    h = fast_tanh(torch::linear(h, w, b));
+  }
   return head->forward(h.to(torch::kFloat32));
+}
+
+std::pair<torch::Tensor, torch::Tensor> MlpImpl::hidden_params(std::size_t layer) {
+  const torch::Tensor& w = fc[layer]->weight;
+  const torch::Tensor& b = fc[layer]->bias;
+  if (torch::GradMode::is_enabled()) return {w.to(compute), b.to(compute)};  // differentiable casts
+  if (cast_cache_.size() != fc.size()) cast_cache_.assign(fc.size(), CastCache{});
+  CastCache& c = cast_cache_[layer];
+  if (c.wp != w.data_ptr() || c.wv != w._version() || c.bp != b.data_ptr() || c.bv != b._version() ||
+      c.w.scalar_type() != compute) {
+    c.w = w.to(compute);
+    c.b = b.to(compute);
+    c.wp = w.data_ptr();
+    c.bp = b.data_ptr();
+    c.wv = w._version();
+    c.bv = b._version();
+  }
+  return {c.w, c.b};
 }
 
 GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std,
@@ -154,22 +176,6 @@ std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, 
     start += len;
   }
   return out;
-}
-
-double clip_grad_norm(const std::vector<torch::Tensor>& params, double max_norm) {
-  torch::NoGradGuard no_grad;
-  double sq = 0.0;
-  for (const auto& p : params) {
-    if (p.grad().defined()) sq += p.grad().pow(2).sum().item<double>();
-  }
-  const double norm = std::sqrt(sq);
-  if (max_norm > 0.0 && norm > max_norm) {
-    const double scale = max_norm / (norm + 1e-6);
-    for (const auto& p : params) {
-      if (p.grad().defined()) p.grad().mul_(scale);
-    }
-  }
-  return norm;
 }
 
 void set_compute_threads(int n) {
@@ -259,6 +265,28 @@ std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const 
   const torch::Tensor loss = (learn::fast_tanh(xt) * vec(upstream)).sum();
   loss.backward();
   return out_vec(xt.grad());
+}
+
+AdamComparison compare_adam(int n, int steps, double lr, double eps, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  const torch::Tensor start = torch::randn({n}, gen, torch::kFloat32);
+  std::vector<torch::Tensor> grads;
+  for (int s = 0; s < steps; ++s) grads.push_back(torch::randn({n}, gen, torch::kFloat32) * (1.0 + s));
+  torch::Tensor p = start.clone().set_requires_grad(true);
+  torch::optim::Adam adam({p}, torch::optim::AdamOptions(lr).eps(eps));
+  std::vector<float> q(start.data_ptr<float>(), start.data_ptr<float>() + n), m(static_cast<std::size_t>(n)),
+      v(static_cast<std::size_t>(n));
+  for (int s = 0; s < steps; ++s) {
+    p.mutable_grad() = grads[static_cast<std::size_t>(s)].clone();
+    adam.step();
+    adam_step(q.data(), grads[static_cast<std::size_t>(s)].data_ptr<float>(), m.data(), v.data(),
+              static_cast<std::size_t>(n), lr, 0.9, 0.999, eps, s + 1);
+  }
+  AdamComparison r;
+  const torch::Tensor mine = torch::from_blob(q.data(), {n}, torch::kFloat32);
+  r.max_diff = (mine - p.detach()).abs().max().item<double>();
+  r.max_change = (p.detach() - start).abs().max().item<double>();
+  return r;
 }
 
 std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uint64_t seed) {

@@ -29,6 +29,19 @@ struct MlpImpl : torch::nn::Module {
   // Dtype of the hidden layers' GEMMs and tanh (kBFloat16: Precision::Bf16). The parameters stay
   // float32 (cast per forward, so gradients reach them in float32) and the head runs in float32.
   torch::Dtype compute = torch::kFloat32;
+
+ private:
+  // Without autograd (inference) the bf16 casts of each hidden layer's weight and bias are kept
+  // until a parameter changes: keyed by the parameter's storage and version counter, which every
+  // in-place change bumps (copy_, a checkpoint's load, and the learner's Adam step explicitly).
+  struct CastCache {
+    torch::Tensor w, b;
+    const void* wp = nullptr;
+    const void* bp = nullptr;
+    std::int64_t wv = -1, bv = -1;
+  };
+  std::vector<CastCache> cast_cache_;
+  std::pair<torch::Tensor, torch::Tensor> hidden_params(std::size_t layer);
 };
 TORCH_MODULE(Mlp);
 
@@ -81,10 +94,6 @@ torch::Tensor normalize_advantages(const torch::Tensor& advantages);
 // One epoch's minibatches: a random permutation of 0..n-1 split into k = max(1, round(n / size))
 // contiguous chunks whose sizes differ by at most one (so there is never a tiny tail minibatch).
 std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, torch::Generator& gen);
-
-// Rescales the gradients of `params` so that their joint L2 norm is at most max_norm (if > 0);
-// returns the norm before clipping.
-double clip_grad_norm(const std::vector<torch::Tensor>& params, double max_norm);
 
 // Sets LibTorch's intra-op threads and, when LibTorch runs on OpenBLAS, OpenBLAS's own pool
 // (torch::set_num_threads leaves it alone: an OpenBLAS pthreads build then starts one thread per

@@ -33,6 +33,14 @@ double gaussian_entropy(std::span<const float> log_std);
 // tanh (learn/nets.hpp fast_tanh), in float32.
 std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const float> upstream);
 
+// `steps` Adam steps on seeded parameters [n] with seeded gradients, once with flat_adam.hpp's
+// adam_step and once with torch::optim::Adam (lr, eps as given): the largest difference of the
+// parameters afterwards, and their largest change from the start.
+struct AdamComparison {
+  double max_diff = 0, max_change = 0;
+};
+AdamComparison compare_adam(int n, int steps, double lr, double eps, std::uint64_t seed);
+
 // Weights of a freshly initialised network, layer by layer (row-major [out, in]).
 struct Layer {
   int out = 0, in = 0;

@@ -89,7 +89,14 @@ TEST(Precision, Bf16NetworksStayNearFp32AndLearn) {
   bf.save(path, "x");
   Learner back(small(Precision::Fp32));
   EXPECT_EQ(back.load(path), "x");
+  // Inference reuses each layer's bf16 casts until a parameter changes: after 15 updates the
+  // learner's means equal, bit for bit, those of a fresh bf16 learner loaded from its checkpoint.
+  Learner bf_back(small(Precision::Bf16));
+  bf_back.load(path);
   std::filesystem::remove(path);
+  std::vector<float> mean_bf_back(2);
+  bf_back.policy_mean(x, 1, mean_bf_back);
+  EXPECT_EQ(mean_bf_back, mean);
   std::vector<float> mean_back(2);
   back.policy_mean(x, 1, mean_back);
   EXPECT_NEAR(mean_back[0], mean[0], 0.02);
