@@ -1,6 +1,6 @@
 // bench: end-to-end training throughput (agent-steps per second: simulation + inference +
 // update) of `ippo` and `copo` on the intersection at its full agent count (30 at reset, 38 batch
-// rows), over 10 iterations of 1024 env steps, with one LibTorch thread, no attacker and no
+// rows), over 10 iterations of 1024 env steps, with one LibTorch thread (by default), no attacker and no
 // store, in fp32 and (when the CPU has AMX-BF16 or AVX512-BF16) in bf16 (--precision). Prints the
 // split (sim / inference / update seconds), the update's achieved FLOP rate against a plain
 // torch::mm of the same width and precision measured in the same run, and the bf16 / fp32 ratios.
@@ -14,8 +14,10 @@
 // The baseline multiplies [512 x 256] x [256 x 256]: one hidden layer on one minibatch.
 //
 // Usage: learn_train_bench [iterations=10] [env_steps_per_iteration=1024] [only=NAME]
+//   [torch_threads=1]
 //   only: run just the configurations whose name (e.g. "ippo bf16 overlap") contains NAME, for
-//   profiling one of them (perf record ... learn_train_bench 3 1024 "ippo bf16 overlap")
+//   profiling one of them (perf record ... learn_train_bench 3 1024 "ippo bf16 overlap"); "" = all
+//   torch_threads: --torch-threads of every run (with --overlap it is the update thread's count)
 //   (prints a table; tee it into bench/results/learn_train.txt)
 #ifdef STARLING_BENCH_LEARN
 #include "env/environment.hpp"
@@ -53,14 +55,14 @@ struct Totals {
 };
 
 Totals run(Environment& env, learn::Algorithm algorithm, learn::Precision precision, bool overlap, int iterations,
-           int steps, double& flops_per_sample) {
+           int steps, int threads, double& flops_per_sample) {
   AttackedEnv seam(env, nullptr);
   TrainDef def;
   def.algorithm = algorithm;
   def.env_steps_per_iteration = steps;
   def.total_env_steps = static_cast<std::int64_t>(iterations) * steps;
   def.checkpoint_every = 10;  // train's default: with --overlap the pipeline drains every 10th iteration
-  def.torch_threads = 1;
+  def.torch_threads = threads;
   def.precision = precision;
   def.overlap = overlap;
   def.seed = 1;
@@ -97,6 +99,7 @@ int main(int argc, char** argv) {
   const int iterations = argc > 1 ? std::atoi(argv[1]) : 10;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 1024;
   const std::string only = argc > 3 ? argv[3] : "";
+  const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
   const std::string dir = std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/intersection";
   EnvDef env_def;
   env_def.seed = 1;
@@ -112,9 +115,9 @@ int main(int argc, char** argv) {
   auto mm_rate = [&](bool bf16) { return mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1, bf16); };
   const double mm32_before = mm_rate(false), mm16_before = have_bf16 ? mm_rate(true) : 0.0;
 
-  std::printf("learn_train_bench: intersection, %d agents at reset, %d batch rows, %d iterations x %d env steps, 1 torch thread\n"
+  std::printf("learn_train_bench: intersection, %d agents at reset, %d batch rows, %d iterations x %d env steps, %d torch thread(s)\n"
               "precision auto here: %s\n",
-              env.agents(), env.capacity(), iterations, steps, bf.record.c_str());
+              env.agents(), env.capacity(), iterations, steps, threads, bf.record.c_str());
   struct Row {
     std::string name;
     learn::Precision precision;
@@ -134,7 +137,7 @@ int main(int argc, char** argv) {
         const std::string name = std::string(algo) + " " + std::string(learn::to_string(p)) + (overlap ? " overlap" : "");
         if (!only.empty() && name.find(only) == std::string::npos) continue;
         Row r{algo, p, overlap, {}, 0};
-        r.t = run(env, learn::parse_algorithm(algo), p, overlap, iterations, steps, r.fps);
+        r.t = run(env, learn::parse_algorithm(algo), p, overlap, iterations, steps, threads, r.fps);
         rows.push_back(r);
       }
     }
