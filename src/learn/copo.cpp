@@ -78,7 +78,7 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       const torch::Tensor g_adv = b.advantages[2].index_select(0, idx);
       const torch::Tensor adv_global = def.ppo.normalize_advantages ? normalize_advantages(g_adv) : g_adv;
       const torch::Tensor logp_new = diag_gaussian_log_prob(core.policy->mean(obs), core.policy->log_std, actions);
-      const Surrogate j = clipped_surrogate(logp_new, b.logp_old.index_select(0, idx), adv_global, def.ppo.clip);
+      const Surrogate j = core.surrogate(b, idx, logp_new, adv_global);
       const auto g_new = torch::autograd::grad({-j.loss}, new_params, {}, false, false, true);
       const torch::Tensor logp_old =
           diag_gaussian_log_prob(core.old_policy->mean(obs), core.old_policy->log_std, actions);

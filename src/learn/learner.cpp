@@ -240,7 +240,7 @@ std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int itera
   return {pg, vg};
 }
 
-Batch LearnerCore::tensors(const Rollout& ro) const {
+Batch LearnerCore::tensors(const Rollout& ro) {
   Batch b;
   b.n = static_cast<std::int64_t>(ro.size());
   b.obs = to_tensor(ro.policy_obs().data(), b.n, policy_dim);
@@ -248,12 +248,31 @@ Batch LearnerCore::tensors(const Rollout& ro) const {
   b.actions = to_tensor(ro.actions().data(), b.n, kActionDim);
   b.logp_old = to_tensor(ro.logp().data(), b.n);
   b.lcf = to_tensor(ro.lcf().data(), b.n);
+  if (def.decoupled) {
+    torch::NoGradGuard no_grad;
+    std::vector<torch::Tensor> parts;
+    constexpr std::int64_t kChunk = 4096;
+    for (std::int64_t start = 0; start < b.n; start += kChunk) {
+      const std::int64_t len = std::min(kChunk, b.n - start);
+      parts.push_back(diag_gaussian_log_prob(policy->mean(b.obs.narrow(0, start, len)), policy->log_std,
+                                             b.actions.narrow(0, start, len)));
+    }
+    b.logp_prox = parts.empty() ? torch::zeros({0}) : torch::cat(parts);
+    b.behaviour_weight = torch::exp(b.logp_prox - b.logp_old);
+  }
   for (int h = 0; h < heads; ++h) {
     b.values.push_back(to_tensor(ro.values(h).data(), b.n));
     b.returns.push_back(to_tensor(ro.returns(h).data(), b.n));
     b.advantages.push_back(to_tensor(ro.advantages(h).data(), b.n));
   }
   return b;
+}
+
+Surrogate LearnerCore::surrogate(const Batch& b, const torch::Tensor& idx, const torch::Tensor& logp_new,
+                                 const torch::Tensor& advantages) const {
+  if (!b.logp_prox.defined()) return clipped_surrogate(logp_new, b.logp_old.index_select(0, idx), advantages, def.ppo.clip);
+  return clipped_surrogate(logp_new, b.logp_prox.index_select(0, idx), advantages, def.ppo.clip,
+                           b.behaviour_weight.index_select(0, idx));
 }
 
 void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int iteration, UpdateStats& out) {
@@ -264,7 +283,7 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       const torch::Tensor adv = def.ppo.normalize_advantages ? normalize_advantages(a) : a;
       const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
                                                         policy->log_std, b.actions.index_select(0, idx));
-      const Surrogate s = clipped_surrogate(logp, b.logp_old.index_select(0, idx), adv, def.ppo.clip);
+      const Surrogate s = surrogate(b, idx, logp, adv);
       const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
       torch::Tensor vloss;
       for (int h = 0; h < heads; ++h) {
@@ -448,15 +467,31 @@ void Learner::act(std::span<const float> obs, int rows, std::span<float> actions
                   bool deterministic) {
   c10::InferenceMode inference;  // cheaper than NoGradGuard: no autograd or version tracking
   const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
-  const torch::Tensor mean = impl_->policy->mean(x);
-  torch::Tensor a = mean;
-  if (!deterministic) {
-    a = mean + torch::exp(impl_->policy->log_std) * torch::randn(mean.sizes(), impl_->gen, torch::kFloat32);
+  const torch::Tensor mean = impl_->policy->mean(x).contiguous();  // [rows, 2]
+  // The sample a = mean + std z and its log-prob sum_j (-z_j^2 / 2 - log std_j - log(2 pi) / 2)
+  // (nets.hpp diag_gaussian_log_prob with (a - mean) / std = z) in plain loops: at 38 rows a
+  // LibTorch op costs more than its arithmetic.
+  const torch::Tensor log_std = impl_->policy->log_std.detach().contiguous();
+  const torch::Tensor std_dev = torch::exp(log_std);
+  const float* m = mean.data_ptr<float>();
+  const float* ls = log_std.data_ptr<float>();
+  const float* sd = std_dev.data_ptr<float>();
+  const auto n = static_cast<std::size_t>(rows);
+  const auto half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * std::numbers::pi));
+  torch::Tensor noise;
+  if (!deterministic) noise = torch::randn({rows, kActionDim}, impl_->gen, torch::kFloat32);
+  const float* z = deterministic ? nullptr : noise.data_ptr<float>();
+  constexpr auto dims = static_cast<std::size_t>(kActionDim);
+  for (std::size_t r = 0; r < n; ++r) {
+    float lp = 0.0f;
+    for (std::size_t j = 0; j < dims; ++j) {
+      const std::size_t k = r * dims + j;
+      const float zj = z ? z[k] : 0.0f;
+      actions[k] = z ? m[k] + sd[j] * zj : m[k];
+      lp += -0.5f * zj * zj - ls[j] - half_log_2pi;
+    }
+    logp[r] = lp;
   }
-  const torch::Tensor lp = diag_gaussian_log_prob(mean, impl_->policy->log_std, a).contiguous();
-  const torch::Tensor ac = a.contiguous();
-  std::copy_n(ac.data_ptr<float>(), ac.numel(), actions.data());
-  std::copy_n(lp.data_ptr<float>(), lp.numel(), logp.data());
 }
 
 void Learner::log_prob(std::span<const float> obs, std::span<const float> actions, int rows,

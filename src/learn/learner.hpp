@@ -28,6 +28,11 @@ struct LearnerDef {
   std::uint64_t seed = 0;       // network init, action sampling, minibatch shuffles, LCF samples
   int torch_threads = 1;        // torch::set_num_threads; 0 = leave LibTorch's default
   Precision precision = Precision::Fp32;  // compute dtype of the hidden layers (learn/precision.hpp)
+  // Decoupled PPO (Hilton et al. 2021), for rollouts collected by an older policy (TrainDef::overlap):
+  // the clip is centred on the policy at the update's start (the "proximal" policy) instead of
+  // the behaviour policy that collected, and each sample's surrogate is weighted by
+  // pi_prox / pi_behaviour. With the behaviour policy equal to the proximal one it is plain PPO.
+  bool decoupled = false;
   void validate() const;        // InputError
 };
 

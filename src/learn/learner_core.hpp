@@ -21,6 +21,9 @@ void require_finite(const torch::Tensor& t, const std::string& what, int iterati
 // A finished rollout as tensors (copies).
 struct Batch {
   torch::Tensor obs, critic_obs, actions, logp_old, lcf;
+  // LearnerDef::decoupled: log pi_prox(a|s) of the policy at the update's start, and the
+  // behaviour weights exp(logp_prox - logp_old); undefined otherwise.
+  torch::Tensor logp_prox, behaviour_weight;
   std::vector<torch::Tensor> values, returns, advantages;  // per head
   std::int64_t n = 0;
 };
@@ -61,7 +64,12 @@ struct LearnerCore {
   void flatten();
   void moments_to_optimizer();     // flat moments -> torch Adam state (before saving)
   void moments_from_optimizer();   // torch Adam state -> flat moments (after loading)
-  Batch tensors(const Rollout& ro) const;
+  Batch tensors(const Rollout& ro);  // decoupled: also the proximal log-probs (a forward pass)
+
+  // The clipped surrogate of minibatch `idx` for the new log-probs: around logp_old (plain PPO)
+  // or, decoupled, around logp_prox with each sample's min(...) weighted by its behaviour weight.
+  Surrogate surrogate(const Batch& b, const torch::Tensor& idx, const torch::Tensor& logp_new,
+                      const torch::Tensor& advantages) const;
 
   // One optimiser step on a minibatch loss: finiteness checks, separate gradient-norm clips of
   // the policy and of the value nets. Returns the two norms before clipping.

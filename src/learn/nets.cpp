@@ -136,13 +136,14 @@ torch::Tensor diag_gaussian_entropy(const torch::Tensor& log_std) {
 }
 
 Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
-                            const torch::Tensor& advantages, double clip) {
+                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights) {
   const torch::Tensor log_ratio = logp_new - logp_old;
   const torch::Tensor ratio = torch::exp(log_ratio);
   const torch::Tensor unclipped = ratio * advantages;
   const torch::Tensor clipped = torch::clamp(ratio, 1.0 - clip, 1.0 + clip) * advantages;
   Surrogate out;
-  out.loss = -torch::min(unclipped, clipped).mean();
+  const torch::Tensor objective = torch::min(unclipped, clipped);
+  out.loss = -(weights.defined() ? weights * objective : objective).mean();
   torch::NoGradGuard no_grad;
   out.clip_fraction = ((ratio - 1.0).abs() > clip).to(torch::kFloat32).mean();
   out.approx_kl = ((ratio - 1.0) - log_ratio).mean();
@@ -224,8 +225,9 @@ void add_layer(std::vector<Layer>& out, const torch::nn::Linear& lin) {
 }  // namespace
 
 SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
-                                  std::span<const float> advantages, double clip) {
-  const Surrogate s = learn::clipped_surrogate(vec(logp_new), vec(logp_old), vec(advantages), clip);
+                                  std::span<const float> advantages, double clip, std::span<const float> weights) {
+  const Surrogate s = learn::clipped_surrogate(vec(logp_new), vec(logp_old), vec(advantages), clip,
+                                               weights.empty() ? torch::Tensor{} : vec(weights));
   return {s.loss.item<double>(), s.clip_fraction.item<double>(), s.approx_kl.item<double>()};
 }
 

@@ -78,8 +78,10 @@ torch::Tensor diag_gaussian_entropy(const torch::Tensor& log_std);
 struct Surrogate {
   torch::Tensor loss, clip_fraction, approx_kl;
 };
+// With `weights` (decoupled PPO), loss = -mean(w * min(ratio A, clip(ratio) A)); the diagnostics
+// stay unweighted.
 Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
-                            const torch::Tensor& advantages, double clip);
+                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights = {});
 
 // Clipped value loss (PPO2 / RLlib "old_value_loss"):
 //   v_clip = v_old + clip(v - v_old, -vf_clip, vf_clip)

@@ -12,8 +12,9 @@ namespace starling::learn::probe {
 struct SurrogateValues {
   double loss = 0, clip_fraction = 0, approx_kl = 0;
 };
+// weights: decoupled PPO's per-sample behaviour weights (empty: plain PPO).
 SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
-                                  std::span<const float> advantages, double clip);
+                                  std::span<const float> advantages, double clip, std::span<const float> weights = {});
 double clipped_value_loss(std::span<const float> v, std::span<const float> v_old,
                           std::span<const float> returns, double vf_clip);
 std::vector<float> normalize_advantages(std::span<const float> advantages);

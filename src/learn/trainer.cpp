@@ -44,6 +44,7 @@ learn::LearnerDef TrainDef::learner_def(int obs_dim) const {
   d.seed = seed;
   d.torch_threads = torch_threads;
   d.precision = precision;
+  d.decoupled = overlap;  // the overlap's one iteration of lag: clip around the learner's policy
   return d;
 }
 

@@ -27,6 +27,21 @@ TEST(PpoLoss, ClippedSurrogateHandComputed) {
   EXPECT_NEAR(kl, 0.0730930, 1e-6);
 }
 
+// Decoupled PPO: the same ratios (now against the proximal policy) with behaviour weights
+// 2, 0.5, 1, 0.25: loss = -(2 * 1 + 0.5 * 1.2 + 1 * -0.8 + 0.25 * -2.2) / 4 = -0.3125; the
+// diagnostics are the unweighted ones.
+TEST(PpoLoss, DecoupledSurrogateWeightsEachSampleByItsBehaviourWeight) {
+  const std::vector<float> logp_prox{0.0f, 0.0f, 0.0f, 0.0f};
+  const std::vector<float> logp_new{0.0f, std::log(1.5f), std::log(0.5f), std::log(1.1f)};
+  const std::vector<float> adv{1.0f, 1.0f, -1.0f, -2.0f};
+  const std::vector<float> w{2.0f, 0.5f, 1.0f, 0.25f};
+  const auto s = probe::clipped_surrogate(logp_new, logp_prox, adv, 0.2, w);
+  EXPECT_NEAR(s.loss, -0.3125, 1e-6);
+  EXPECT_NEAR(s.clip_fraction, 0.5, 1e-9);
+  const std::vector<float> ones(4, 1.0f);
+  EXPECT_NEAR(probe::clipped_surrogate(logp_new, logp_prox, adv, 0.2, ones).loss, 0.2, 1e-6);  // = plain PPO
+}
+
 TEST(PpoLoss, SurrogateAtRatioOneIsMinusTheMeanAdvantage) {
   const std::vector<float> lp{0.3f, -1.0f, 2.0f};
   const std::vector<float> adv{1.0f, 2.0f, 6.0f};

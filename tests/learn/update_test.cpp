@@ -112,6 +112,46 @@ TEST(Update, PpoMovesTheBanditPolicyTowardsTheBestAction) {
   EXPECT_NEAR(stats.entropy, ls[0] + ls[1] + 2 * 1.418938533, 0.05);
 }
 
+// Decoupled PPO (LearnerDef::decoupled, on with --overlap). On data its own policy collected it is
+// plain PPO (the proximal policy is the behaviour policy, every weight 1). On data a policy two
+// updates older collected (the overlap's lag), its clip is centred on the learner's own policy:
+// the first epoch starts at ratio 1, so fewer samples are clipped than by plain PPO, which
+// measures its ratios from the old behaviour policy.
+TEST(Update, DecoupledIsPlainPpoWithoutLagAndClipsLessWithIt) {
+  LearnerDef def;
+  def.obs_dim = 2;
+  def.ppo.hidden = 32;
+  def.ppo.lr = 3e-3;
+  def.seed = 8;
+  LearnerDef dec = def;
+  dec.decoupled = true;
+  Learner plain(def), decoupled(dec), behaviour(def);
+  const std::vector<float> obs{0.5f, 0.5f};
+  std::vector<float> mp(2), md(2);
+  {
+    Rollout ro(plain.policy_dim(), plain.critic_dim(), plain.heads());
+    collect_bandit(behaviour, ro, 1024);  // the same weights as both learners (same seed)
+    const UpdateStats sp = plain.update(ro, 0, 0.0);
+    const UpdateStats sd = decoupled.update(ro, 0, 0.0);
+    plain.policy_mean(obs, 1, mp);
+    decoupled.policy_mean(obs, 1, md);
+    EXPECT_NEAR(mp[0], md[0], 1e-4);
+    EXPECT_NEAR(mp[1], md[1], 1e-4);
+    EXPECT_NEAR(sp.clip_fraction, sd.clip_fraction, 0.02);
+  }
+  // A second update on data of the never-updated policy: a lag of one update.
+  double clipped_plain = 0, clipped_decoupled = 0;
+  for (int round = 0; round < 3; ++round) {
+    Rollout ro(plain.policy_dim(), plain.critic_dim(), plain.heads());
+    collect_bandit(behaviour, ro, 1024);
+    clipped_plain += plain.update(ro, 1 + round, 0.0).clip_fraction;
+    clipped_decoupled += decoupled.update(ro, 1 + round, 0.0).clip_fraction;
+  }
+  EXPECT_LT(clipped_decoupled, clipped_plain);
+  decoupled.policy_mean(obs, 1, md);
+  EXPECT_TRUE(std::isfinite(md[0]) && std::isfinite(md[1]));
+}
+
 TEST(Update, NonFiniteLossIsASimulationErrorNamingTheIteration) {
   LearnerDef def;
   def.obs_dim = 2;
