@@ -229,7 +229,7 @@ int train_command(const std::vector<std::string>& args) {
         ("env-steps", from_def(&train.total_env_steps), "training budget in env steps (each carries every live agent's sample)")
         ("steps-per-iteration", from_def(&train.env_steps_per_iteration), "env steps collected per PPO update")
         ("torch-threads", from_def(&train.torch_threads), "LibTorch threads, 0..the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")
-        ("overlap", from_def(&train.overlap), "true: collect the next rollout while a second thread updates on the last one (one iteration of policy lag, both cores in one run; checkpoint iterations update synchronously; learns slower per env step, docs/learning.md); false: synchronous (bit-reproducible with --torch-threads 1)")
+        ("overlap", from_def(&train.overlap), "true: collect the next rollout while a second thread updates on the last one (one iteration of policy lag, both cores in one run; checkpoint iterations update synchronously; PPO's clip is then centred on the learner's policy with behaviour weights, docs/learning.md); false: synchronous (bit-reproducible with --torch-threads 1)")
         ("db", from_def(&db_path), "SQLite run store")
         ("checkpoint-dir", from_def(&checkpoint_dir), "folder of the latest-<algo>.ckpt checkpoint")
         ("checkpoint-every", from_def(&train.checkpoint_every), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
