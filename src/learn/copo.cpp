@@ -67,8 +67,17 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   // CoPO's rsample), and one Adam step on the LCF parameters. Minimising lcf_loss raises the
   // first-order change of J_global caused by the PPO step that the LCF distribution weights.
   const std::int64_t lcf_mb = def.lcf.minibatch > 0 ? def.lcf.minibatch : def.ppo.minibatch;
-  const auto new_params = core.policy->parameters();
+  // The two gradients come from the taped passes (nets.hpp) like the PPO step's: g_new lands in
+  // the policy's slice of the flat gradient buffer (parameter order = old_policy->parameters()
+  // order, the same class), g_old in the old policy's own .grads.
   const auto old_params = core.old_policy->parameters();
+  for (auto p : old_params) {
+    if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+  }
+  std::int64_t old_numel = 0;
+  for (const auto& p : old_params) old_numel += p.numel();
+  if (old_numel != core.flat.policy_numel) throw SimulationError("copo: the old policy's parameters do not match the policy's");
+  MlpTape tape_new, tape_old;
   double grad_value_sum = 0.0;
   int meta_steps = 0;
   for (int it = 0; it < def.lcf.iters; ++it) {
@@ -77,16 +86,19 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       const torch::Tensor actions = b.actions.index_select(0, idx);
       const torch::Tensor g_adv = b.advantages[2].index_select(0, idx);
       const torch::Tensor adv_global = def.ppo.normalize_advantages ? normalize_advantages(g_adv) : g_adv;
-      const torch::Tensor logp_new = diag_gaussian_log_prob(core.policy->mean(obs), core.policy->log_std, actions);
+      core.flat.grads.zero_();
+      const torch::Tensor mean_new = mlp_forward_taped(*core.policy->net, obs, tape_new).set_requires_grad(true);
+      const torch::Tensor logp_new = diag_gaussian_log_prob(mean_new, core.policy->log_std, actions);
       const Surrogate j = core.surrogate(b, idx, logp_new, adv_global);
-      const auto g_new = torch::autograd::grad({-j.loss}, new_params, {}, false, false, true);
-      const torch::Tensor logp_old =
-          diag_gaussian_log_prob(core.old_policy->mean(obs), core.old_policy->log_std, actions);
-      const auto g_old = torch::autograd::grad({logp_old.mean()}, old_params, {}, false, false, true);
-      double c = 0.0;
-      for (std::size_t k = 0; k < g_new.size(); ++k) {
-        if (g_new[k].defined() && g_old[k].defined()) c += (g_new[k] * g_old[k]).sum().item<double>();
-      }
+      (-j.loss).backward();
+      mlp_backward_taped(*core.policy->net, tape_new, mean_new.grad());
+      for (auto p : old_params) p.mutable_grad().zero_();
+      const torch::Tensor mean_old = mlp_forward_taped(*core.old_policy->net, obs, tape_old).set_requires_grad(true);
+      diag_gaussian_log_prob(mean_old, core.old_policy->log_std, actions).mean().backward();
+      mlp_backward_taped(*core.old_policy->net, tape_old, mean_old.grad());
+      std::vector<torch::Tensor> g_old;
+      for (const auto& p : old_params) g_old.push_back(p.grad().reshape({-1}));
+      const double c = core.flat.grads.narrow(0, 0, core.flat.policy_numel).dot(torch::cat(g_old)).item<double>();
       if (!std::isfinite(c)) {
         throw SimulationError("non-finite LCF meta-gradient in training iteration " + std::to_string(iteration));
       }

@@ -201,10 +201,12 @@ void LearnerCore::moments_from_optimizer() {
   }
 }
 
-std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int iteration) {
+std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int iteration,
+                                            const std::function<void()>& manual) {
   require_finite(loss, "loss", iteration);
   flat.grads.zero_();
   loss.backward();
+  if (manual) manual();
   // Backward accumulated into the flat gradient buffer (the grads are views of it, and autograd
   // adds into a defined gradient in place).
   float* g = flat.grads.data_ptr<float>();
@@ -281,20 +283,31 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
     for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
       const torch::Tensor a = advantage.index_select(0, idx);
       const torch::Tensor adv = def.ppo.normalize_advantages ? normalize_advantages(a) : a;
-      const torch::Tensor logp = diag_gaussian_log_prob(policy->mean(b.obs.index_select(0, idx)),
-                                                        policy->log_std, b.actions.index_select(0, idx));
+      // The networks run taped, outside autograd; the losses differentiate from their outputs
+      // (leaves) and log_std, and step() adds the networks' own gradients by hand.
+      const torch::Tensor mean = mlp_forward_taped(*policy->net, b.obs.index_select(0, idx), policy_tape)
+                                     .set_requires_grad(true);
+      const torch::Tensor logp = diag_gaussian_log_prob(mean, policy->log_std, b.actions.index_select(0, idx));
       const Surrogate s = surrogate(b, idx, logp, adv);
       const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
       torch::Tensor vloss;
+      value_outs.resize(static_cast<std::size_t>(heads));
+      value_tapes.resize(static_cast<std::size_t>(heads));
       for (int h = 0; h < heads; ++h) {
         const auto k = static_cast<std::size_t>(h);
-        const torch::Tensor head_loss = clipped_value_loss(value_nets[k]->forward(cobs), b.values[k].index_select(0, idx),
+        value_outs[k] = mlp_forward_taped(*value_nets[k]->net, cobs, value_tapes[k]).set_requires_grad(true);
+        const torch::Tensor head_loss = clipped_value_loss(value_outs[k].squeeze(-1), b.values[k].index_select(0, idx),
                                                            b.returns[k].index_select(0, idx), def.ppo.vf_clip);
         vloss = h == 0 ? head_loss : vloss + head_loss;
       }
       const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
       const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
-      const auto [pg, vg] = step(loss, iteration);
+      const auto [pg, vg] = step(loss, iteration, [&] {
+        if (mean.grad().defined()) mlp_backward_taped(*policy->net, policy_tape, mean.grad());
+        for (std::size_t k = 0; k < value_outs.size(); ++k) {
+          if (value_outs[k].grad().defined()) mlp_backward_taped(*value_nets[k]->net, value_tapes[k], value_outs[k].grad());
+        }
+      });
       meter.add(s, vloss, entropy, pg, vg);
     }
   }

@@ -7,6 +7,7 @@
 #include "learn/nets.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,9 @@ struct LearnerCore {
   std::vector<ValueNet> value_nets;    // [heads]
   std::unique_ptr<torch::optim::Adam> optimizer;  // checkpoint format of the moments (FlatParams)
   FlatParams flat;
+  MlpTape policy_tape;                 // ppo_epochs' scratch: the taped passes of one minibatch
+  std::vector<MlpTape> value_tapes;
+  std::vector<torch::Tensor> value_outs;
   torch::Tensor lcf_params;            // [tanh^-1(mean), log std] (trained when uses_lcf)
   std::unique_ptr<torch::optim::Adam> lcf_optimizer;
   RunningNorm norm;
@@ -72,8 +76,11 @@ struct LearnerCore {
                       const torch::Tensor& advantages) const;
 
   // One optimiser step on a minibatch loss: finiteness checks, separate gradient-norm clips of
-  // the policy and of the value nets. Returns the two norms before clipping.
-  std::pair<double, double> step(const torch::Tensor& loss, int iteration);
+  // the policy and of the value nets. Returns the two norms before clipping. `manual` runs after
+  // loss.backward() (which filled the gradients of whatever the loss reached through autograd)
+  // and adds the rest by hand (ppo_epochs: the MLPs' taped backward).
+  std::pair<double, double> step(const torch::Tensor& loss, int iteration,
+                                 const std::function<void()>& manual = {});
 
   // PpoDef::epochs passes over shuffled minibatches: the clipped surrogate on `advantage` (one
   // entry per sample, normalised per minibatch when PpoDef::normalize_advantages) plus vf_coef

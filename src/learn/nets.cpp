@@ -115,6 +115,31 @@ std::pair<torch::Tensor, torch::Tensor> MlpImpl::hidden_params(std::size_t layer
   return {c.w, c.b};
 }
 
+torch::Tensor mlp_forward_taped(MlpImpl& m, const torch::Tensor& x, MlpTape& tape) {
+  torch::NoGradGuard no_grad;
+  tape.acts.clear();
+  tape.acts.push_back(x.to(m.compute));
+  for (auto& layer : m.fc) {
+    const torch::Tensor z = torch::addmm(layer->bias.to(m.compute), tape.acts.back(), layer->weight.to(m.compute).t());
+    tape.acts.push_back(fast_tanh(z));
+  }
+  return torch::addmm(m.head->bias, tape.acts.back().to(torch::kFloat32), m.head->weight.t());
+}
+
+void mlp_backward_taped(MlpImpl& m, const MlpTape& tape, const torch::Tensor& d_out) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor last = tape.acts.back().to(torch::kFloat32);
+  m.head->weight.mutable_grad().add_(torch::mm(d_out.t(), last));
+  m.head->bias.mutable_grad().add_(d_out.sum(0));
+  torch::Tensor d_act = torch::mm(d_out, m.head->weight).to(m.compute);  // d loss / d (last tanh output)
+  for (std::size_t l = m.fc.size(); l-- > 0;) {
+    const torch::Tensor dz = at::tanh_backward(d_act, tape.acts[l + 1]);
+    m.fc[l]->weight.mutable_grad().add_(torch::mm(dz.t(), tape.acts[l]));
+    m.fc[l]->bias.mutable_grad().add_(dz.sum(0));
+    if (l > 0) d_act = torch::mm(dz, m.fc[l]->weight.to(m.compute));
+  }
+}
+
 GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std,
                                        torch::Generator& gen, int layers)
     : net(register_module("net", Mlp(obs_dim, hidden, action_dim, 0.01, gen, layers))),
@@ -288,6 +313,36 @@ AdamComparison compare_adam(int n, int steps, double lr, double eps, std::uint64
   const torch::Tensor mine = torch::from_blob(q.data(), {n}, torch::kFloat32);
   r.max_diff = (mine - p.detach()).abs().max().item<double>();
   r.max_change = (p.detach() - start).abs().max().item<double>();
+  return r;
+}
+
+TapeComparison compare_taped_mlp(int in, int hidden, int layers, int out, int rows, bool bf16, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  Mlp net(in, hidden, out, 1.0, gen, layers);
+  if (bf16) net->compute = torch::kBFloat16;
+  const torch::Tensor x = torch::randn({rows, in}, gen, torch::kFloat32);
+  const torch::Tensor c = torch::randn({rows, out}, gen, torch::kFloat32);
+  auto grads = [&] {
+    std::vector<torch::Tensor> g;
+    for (auto& p : net->parameters()) g.push_back(p.grad().clone());
+    return g;
+  };
+  for (auto& p : net->parameters()) p.mutable_grad() = torch::zeros_like(p);
+  const torch::Tensor y_auto = net->forward(x);
+  (y_auto * c).sum().backward();
+  const std::vector<torch::Tensor> g_auto = grads();
+  for (auto& p : net->parameters()) p.mutable_grad().zero_();
+  MlpTape tape;
+  const torch::Tensor y_tape = mlp_forward_taped(*net, x, tape);
+  mlp_backward_taped(*net, tape, c);  // d sum(c * y) / d y = c
+  const std::vector<torch::Tensor> g_tape = grads();
+  TapeComparison r;
+  r.output_diff = (y_tape - y_auto.detach()).abs().max().item<double>();
+  r.output_scale = y_auto.detach().abs().max().item<double>();
+  for (std::size_t i = 0; i < g_auto.size(); ++i) {
+    r.grad_diff = std::max(r.grad_diff, (g_tape[i] - g_auto[i]).abs().max().item<double>());
+    r.grad_scale = std::max(r.grad_scale, g_auto[i].abs().max().item<double>());
+  }
   return r;
 }
 

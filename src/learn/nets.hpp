@@ -45,6 +45,17 @@ struct MlpImpl : torch::nn::Module {
 };
 TORCH_MODULE(Mlp);
 
+// The update's MLP passes without autograd (fewer, larger kernels than autograd's graph): a
+// forward that keeps each hidden layer's tanh output, and the backward that adds d loss / d
+// parameter into the parameters' .grad (defined tensors, e.g. views of the learner's flat
+// buffer) given d loss / d output. Same arithmetic as MlpImpl::forward and autograd through it:
+// hidden layers in `compute` dtype, the head in float32.
+struct MlpTape {
+  std::vector<torch::Tensor> acts;  // acts[0] = the input in `compute` dtype, acts[l + 1] = tanh of layer l
+};
+torch::Tensor mlp_forward_taped(MlpImpl& m, const torch::Tensor& x, MlpTape& tape);  // [B, out], float32
+void mlp_backward_taped(MlpImpl& m, const MlpTape& tape, const torch::Tensor& d_out);
+
 // Diagonal Gaussian policy: mean = MLP(obs) (head gain 0.01, so initial means are ~0), and a
 // state-independent log-std parameter vector (SPEC 5), initialised to init_log_std.
 struct GaussianPolicyImpl : torch::nn::Module {

@@ -1,0 +1,33 @@
+// The update's taped MLP passes (learn/nets.hpp mlp_forward_taped / mlp_backward_taped, the
+// hand-written backward ppo_epochs trains with) against autograd through MlpImpl::forward:
+// outputs and every parameter's gradient, for 1-3 hidden layers, in float32 and bfloat16.
+#include "learn/probe.hpp"
+
+#include <gtest/gtest.h>
+
+namespace starling::learn {
+namespace {
+
+TEST(TapedMlp, Float32EqualsAutograd) {
+  for (int layers : {1, 2, 3}) {
+    for (int out : {1, 2}) {
+      const probe::TapeComparison r = probe::compare_taped_mlp(13, 24, layers, out, 40, false, 10 + layers);
+      ASSERT_GT(r.output_scale, 0.1);
+      ASSERT_GT(r.grad_scale, 0.1);
+      EXPECT_LT(r.output_diff, 1e-5 * r.output_scale) << layers << " layers, " << out << " outputs";
+      EXPECT_LT(r.grad_diff, 1e-5 * r.grad_scale) << layers << " layers, " << out << " outputs";
+    }
+  }
+}
+
+TEST(TapedMlp, Bfloat16EqualsAutogradToItsRounding) {
+  const probe::TapeComparison r = probe::compare_taped_mlp(91, 64, 2, 2, 64, true, 21);
+  ASSERT_GT(r.output_scale, 0.1);
+  ASSERT_GT(r.grad_scale, 0.1);
+  // The same bf16 GEMMs and casts in another grouping: within bf16's 8-bit mantissa.
+  EXPECT_LT(r.output_diff, 1e-2 * r.output_scale);
+  EXPECT_LT(r.grad_diff, 2e-2 * r.grad_scale);
+}
+
+}  // namespace
+}  // namespace starling::learn
