@@ -58,46 +58,35 @@ typedef std::uint16_t H __attribute__((vector_size(2 * kLanes)));
   return __builtin_convertvector(out, H);
 }
 
-}  // namespace
-
-__attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_f32(const float* in, float* out,
-                                                                            std::size_t n) {
+// out = f(in) over n elements of T, kLanes at a time; the tail through a zero-padded block.
+template <typename T, typename Lanes, typename F>
+[[gnu::always_inline]] inline void map_lanes(const T* in, T* out, std::size_t n, F f) {
+  auto one = [&](const T* src, T* dst) __attribute__((always_inline)) {
+    Lanes a;
+    std::memcpy(&a, src, sizeof a);
+    const Lanes y = f(a);
+    std::memcpy(dst, &y, sizeof y);
+  };
   std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
-    F a;
-    std::memcpy(&a, in + i, sizeof a);
-    const F y = tanh_lanes(a);
-    std::memcpy(out + i, &y, sizeof y);
-  }
-  if (i < n) {  // the tail, through a zero-padded block
-    float block[kLanes] = {};
+  for (; i + kLanes <= n; i += kLanes) one(in + i, out + i);
+  if (i < n) {
+    T block[kLanes] = {};
     std::copy(in + i, in + n, block);
-    F a;
-    std::memcpy(&a, block, sizeof a);
-    const F y = tanh_lanes(a);
-    std::memcpy(block, &y, sizeof y);
+    one(block, block);
     std::copy(block, block + (n - i), out + i);
   }
 }
 
+}  // namespace
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_f32(const float* in, float* out,
+                                                                            std::size_t n) {
+  map_lanes<float, F>(in, out, n, [](F a) __attribute__((always_inline)) { return tanh_lanes(a); });
+}
+
 __attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_bf16(const std::uint16_t* in,
                                                                              std::uint16_t* out, std::size_t n) {
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
-    H a;
-    std::memcpy(&a, in + i, sizeof a);
-    const H y = narrow(tanh_lanes(widen(a)));
-    std::memcpy(out + i, &y, sizeof y);
-  }
-  if (i < n) {
-    std::uint16_t block[kLanes] = {};
-    std::copy(in + i, in + n, block);
-    H a;
-    std::memcpy(&a, block, sizeof a);
-    const H y = narrow(tanh_lanes(widen(a)));
-    std::memcpy(block, &y, sizeof y);
-    std::copy(block, block + (n - i), out + i);
-  }
+  map_lanes<std::uint16_t, H>(in, out, n, [](H a) __attribute__((always_inline)) { return narrow(tanh_lanes(widen(a))); });
 }
 
 }  // namespace starling::learn

@@ -285,7 +285,7 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       const torch::Tensor adv = def.ppo.normalize_advantages ? normalize_advantages(a) : a;
       // The networks run taped, outside autograd; the losses differentiate from their outputs
       // (leaves) and log_std, and step() adds the networks' own gradients by hand.
-      const torch::Tensor mean = mlp_forward_taped(*policy->net, b.obs.index_select(0, idx), policy_tape)
+      const torch::Tensor mean = policy->net->forward(b.obs.index_select(0, idx), &policy_tape)
                                      .set_requires_grad(true);
       const torch::Tensor logp = diag_gaussian_log_prob(mean, policy->log_std, b.actions.index_select(0, idx));
       const Surrogate s = surrogate(b, idx, logp, adv);
@@ -295,7 +295,7 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       value_tapes.resize(static_cast<std::size_t>(heads));
       for (int h = 0; h < heads; ++h) {
         const auto k = static_cast<std::size_t>(h);
-        value_outs[k] = mlp_forward_taped(*value_nets[k]->net, cobs, value_tapes[k]).set_requires_grad(true);
+        value_outs[k] = value_nets[k]->net->forward(cobs, &value_tapes[k]).set_requires_grad(true);
         const torch::Tensor head_loss = clipped_value_loss(value_outs[k].squeeze(-1), b.values[k].index_select(0, idx),
                                                            b.returns[k].index_select(0, idx), def.ppo.vf_clip);
         vloss = h == 0 ? head_loss : vloss + head_loss;
@@ -303,9 +303,9 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
       const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
       const auto [pg, vg] = step(loss, iteration, [&] {
-        if (mean.grad().defined()) mlp_backward_taped(*policy->net, policy_tape, mean.grad());
+        if (mean.grad().defined()) policy->net->backward_taped(policy_tape, mean.grad());
         for (std::size_t k = 0; k < value_outs.size(); ++k) {
-          if (value_outs[k].grad().defined()) mlp_backward_taped(*value_nets[k]->net, value_tapes[k], value_outs[k].grad());
+          if (value_outs[k].grad().defined()) value_nets[k]->net->backward_taped(value_tapes[k], value_outs[k].grad());
         }
       });
       meter.add(s, vloss, entropy, pg, vg);

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstring>
 #include <cmath>
+#include <optional>
 #include <numbers>
 #include <string>
 
@@ -83,23 +84,40 @@ MlpImpl::MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator
   head->bias.zero_();
 }
 
-torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
-  torch::Tensor h = x;
-  if (compute == torch::kFloat32) {
-    for (auto& layer : fc) h = fast_tanh(layer->forward(h));
-    return head->forward(h);
+torch::Tensor MlpImpl::forward(const torch::Tensor& x, MlpTape* tape) {
+  std::optional<torch::NoGradGuard> no_grad;
+  if (tape) {
+    no_grad.emplace();
+    tape->acts.clear();
   }
-  h = h.to(compute);
+  torch::Tensor h = x.to(compute);
+  if (tape) tape->acts.push_back(h);
   for (std::size_t l = 0; l < fc.size(); ++l) {
     const auto [w, b] = hidden_params(l);
     h = fast_tanh(torch::linear(h, w, b));
+    if (tape) tape->acts.push_back(h);
   }
   return head->forward(h.to(torch::kFloat32));
+}
+
+void MlpImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_out) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor last = tape.acts.back().to(torch::kFloat32);
+  head->weight.mutable_grad().add_(torch::mm(d_out.t(), last));
+  head->bias.mutable_grad().add_(d_out.sum(0));
+  torch::Tensor d_act = torch::mm(d_out, head->weight).to(compute);  // d loss / d (last tanh output)
+  for (std::size_t l = fc.size(); l-- > 0;) {
+    const torch::Tensor dz = at::tanh_backward(d_act, tape.acts[l + 1]);
+    fc[l]->weight.mutable_grad().add_(torch::mm(dz.t(), tape.acts[l]));
+    fc[l]->bias.mutable_grad().add_(dz.sum(0));
+    if (l > 0) d_act = torch::mm(dz, hidden_params(l).first);  // the forward's cast, from the cache
+  }
 }
 
 std::pair<torch::Tensor, torch::Tensor> MlpImpl::hidden_params(std::size_t layer) {
   const torch::Tensor& w = fc[layer]->weight;
   const torch::Tensor& b = fc[layer]->bias;
+  if (compute == torch::kFloat32) return {w, b};
   if (torch::GradMode::is_enabled()) return {w.to(compute), b.to(compute)};  // differentiable casts
   if (cast_cache_.size() != fc.size()) cast_cache_.assign(fc.size(), CastCache{});
   CastCache& c = cast_cache_[layer];
@@ -113,31 +131,6 @@ std::pair<torch::Tensor, torch::Tensor> MlpImpl::hidden_params(std::size_t layer
     c.bv = b._version();
   }
   return {c.w, c.b};
-}
-
-torch::Tensor mlp_forward_taped(MlpImpl& m, const torch::Tensor& x, MlpTape& tape) {
-  torch::NoGradGuard no_grad;
-  tape.acts.clear();
-  tape.acts.push_back(x.to(m.compute));
-  for (auto& layer : m.fc) {
-    const torch::Tensor z = torch::addmm(layer->bias.to(m.compute), tape.acts.back(), layer->weight.to(m.compute).t());
-    tape.acts.push_back(fast_tanh(z));
-  }
-  return torch::addmm(m.head->bias, tape.acts.back().to(torch::kFloat32), m.head->weight.t());
-}
-
-void mlp_backward_taped(MlpImpl& m, const MlpTape& tape, const torch::Tensor& d_out) {
-  torch::NoGradGuard no_grad;
-  const torch::Tensor last = tape.acts.back().to(torch::kFloat32);
-  m.head->weight.mutable_grad().add_(torch::mm(d_out.t(), last));
-  m.head->bias.mutable_grad().add_(d_out.sum(0));
-  torch::Tensor d_act = torch::mm(d_out, m.head->weight).to(m.compute);  // d loss / d (last tanh output)
-  for (std::size_t l = m.fc.size(); l-- > 0;) {
-    const torch::Tensor dz = at::tanh_backward(d_act, tape.acts[l + 1]);
-    m.fc[l]->weight.mutable_grad().add_(torch::mm(dz.t(), tape.acts[l]));
-    m.fc[l]->bias.mutable_grad().add_(dz.sum(0));
-    if (l > 0) d_act = torch::mm(dz, m.fc[l]->weight.to(m.compute));
-  }
 }
 
 GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std,
@@ -333,8 +326,8 @@ TapeComparison compare_taped_mlp(int in, int hidden, int layers, int out, int ro
   const std::vector<torch::Tensor> g_auto = grads();
   for (auto& p : net->parameters()) p.mutable_grad().zero_();
   MlpTape tape;
-  const torch::Tensor y_tape = mlp_forward_taped(*net, x, tape);
-  mlp_backward_taped(*net, tape, c);  // d sum(c * y) / d y = c
+  const torch::Tensor y_tape = net->forward(x, &tape);
+  net->backward_taped(tape, c);  // d sum(c * y) / d y = c
   const std::vector<torch::Tensor> g_tape = grads();
   TapeComparison r;
   r.output_diff = (y_tape - y_auto.detach()).abs().max().item<double>();

@@ -19,11 +19,24 @@ void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen);
 // differentiable (dy/dx = 1 - y^2) when grad mode is on and x requires grad.
 torch::Tensor fast_tanh(const torch::Tensor& x);
 
+// The taped passes of the update (ppo_epochs, CoPO's meta step): fewer, larger kernels than
+// autograd's graph through the MLP. acts[0] = the input in `compute` dtype, acts[l + 1] = the
+// tanh output of hidden layer l.
+struct MlpTape {
+  std::vector<torch::Tensor> acts;
+};
+
 // tanh MLP in -> hidden (x layers) -> out, orthogonal init: hidden layers gain sqrt(2), output
 // layer `head_gain`, biases 0 (the "PPO implementation details" recipe). Modules fc1..fcN, head.
 struct MlpImpl : torch::nn::Module {
   MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen, int layers = 2);
-  torch::Tensor forward(const torch::Tensor& x);
+  // Hidden layers in `compute` dtype, the head in float32. With a tape it runs without autograd
+  // and keeps what backward_taped needs.
+  torch::Tensor forward(const torch::Tensor& x, MlpTape* tape = nullptr);
+  // The backward of a taped forward by hand: adds d loss / d parameter into the parameters'
+  // .grad (defined tensors, e.g. views of the learner's flat buffer) given d loss / d output,
+  // the same arithmetic as autograd through forward().
+  void backward_taped(const MlpTape& tape, const torch::Tensor& d_out);
   std::vector<torch::nn::Linear> fc;  // the hidden layers, fc[0] = fc1
   torch::nn::Linear head{nullptr};
   // Dtype of the hidden layers' GEMMs and tanh (kBFloat16: Precision::Bf16). The parameters stay
@@ -44,17 +57,6 @@ struct MlpImpl : torch::nn::Module {
   std::pair<torch::Tensor, torch::Tensor> hidden_params(std::size_t layer);
 };
 TORCH_MODULE(Mlp);
-
-// The update's MLP passes without autograd (fewer, larger kernels than autograd's graph): a
-// forward that keeps each hidden layer's tanh output, and the backward that adds d loss / d
-// parameter into the parameters' .grad (defined tensors, e.g. views of the learner's flat
-// buffer) given d loss / d output. Same arithmetic as MlpImpl::forward and autograd through it:
-// hidden layers in `compute` dtype, the head in float32.
-struct MlpTape {
-  std::vector<torch::Tensor> acts;  // acts[0] = the input in `compute` dtype, acts[l + 1] = tanh of layer l
-};
-torch::Tensor mlp_forward_taped(MlpImpl& m, const torch::Tensor& x, MlpTape& tape);  // [B, out], float32
-void mlp_backward_taped(MlpImpl& m, const MlpTape& tape, const torch::Tensor& d_out);
 
 // Diagonal Gaussian policy: mean = MLP(obs) (head gain 0.01, so initial means are ~0), and a
 // state-independent log-std parameter vector (SPEC 5), initialised to init_log_std.

@@ -44,7 +44,7 @@ AdamComparison compare_adam(int n, int steps, double lr, double eps, std::uint64
 
 // A seeded MLP (in -> hidden x layers -> out) on `rows` seeded inputs, differentiated twice for
 // sum(c * output) (seeded c): by autograd through MlpImpl::forward, and by the update's taped
-// forward and hand-written backward (nets.hpp mlp_forward_taped / mlp_backward_taped). Returns the
+// forward and hand-written backward (nets.hpp MlpImpl::forward with a tape, MlpImpl::backward_taped). Returns the
 // largest differences of the outputs and of every parameter's gradient, and their magnitudes.
 struct TapeComparison {
   double output_diff = 0, grad_diff = 0, output_scale = 0, grad_scale = 0;

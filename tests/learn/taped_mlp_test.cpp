@@ -1,4 +1,4 @@
-// The update's taped MLP passes (learn/nets.hpp mlp_forward_taped / mlp_backward_taped, the
+// The update's taped MLP passes (learn/nets.hpp MlpImpl::forward with a tape and MlpImpl::backward_taped, the
 // hand-written backward ppo_epochs trains with) against autograd through MlpImpl::forward:
 // outputs and every parameter's gradient, for 1-3 hidden layers, in float32 and bfloat16.
 #include "learn/probe.hpp"
