@@ -84,6 +84,8 @@ if(STARLING_WITH_TORCH)
   # The tanh kernels pass vectors between always-inlined helpers (no call crosses an ABI, so
   # GCC's note that AVX vector arguments changed ABI does not apply).
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/learn/fast_tanh.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+  # The flat optimiser loops vectorise only without errno; no contraction keeps every clone equal.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/learn/flat_adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
 endif()
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -9,6 +9,7 @@
 // docs/learning.md section 3 states every formula and where it differs from CoPO.
 #include "learn/algorithm.hpp"
 #include "learn/learner_core.hpp"
+#include "learn/loss_grad.hpp"
 #include "learn/ppo_math.hpp"
 
 #include "core/errors.hpp"
@@ -67,9 +68,9 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   // CoPO's rsample), and one Adam step on the LCF parameters. Minimising lcf_loss raises the
   // first-order change of J_global caused by the PPO step that the LCF distribution weights.
   const std::int64_t lcf_mb = def.lcf.minibatch > 0 ? def.lcf.minibatch : def.ppo.minibatch;
-  // The two gradients come from the taped passes (nets.hpp) like the PPO step's: g_new lands in
-  // the policy's slice of the flat gradient buffer (parameter order = old_policy->parameters()
-  // order, the same class), g_old in the old policy's own .grads.
+  // The two gradients come from the taped passes (nets.hpp) and loss_grad.hpp like the PPO
+  // step's: g_new lands in the policy's slice of the flat gradient buffer (parameter order =
+  // old_policy->parameters() order, the same class), g_old in the old policy's own .grads.
   const auto old_params = core.old_policy->parameters();
   for (auto p : old_params) {
     if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
@@ -78,24 +79,44 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   for (const auto& p : old_params) old_numel += p.numel();
   if (old_numel != core.flat.policy_numel) throw SimulationError("copo: the old policy's parameters do not match the policy's");
   MlpTape tape_new, tape_old;
+  std::vector<float> adv_global, actions;
   double grad_value_sum = 0.0;
   int meta_steps = 0;
   for (int it = 0; it < def.lcf.iters; ++it) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, core.gen)) {
+      const std::span<const std::int64_t> rows(idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel()));
       const torch::Tensor obs = b.obs.index_select(0, idx);
-      const torch::Tensor actions = b.actions.index_select(0, idx);
-      const torch::Tensor g_adv = b.advantages[2].index_select(0, idx);
-      const torch::Tensor adv_global = def.ppo.normalize_advantages ? normalize_advantages(g_adv) : g_adv;
+      const float* g_adv = b.advantages[2].data_ptr<float>();
+      adv_global.resize(rows.size());
+      for (std::size_t r = 0; r < rows.size(); ++r) adv_global[r] = g_adv[rows[r]];
+      if (def.ppo.normalize_advantages) normalize(adv_global, adv_global);
+      // g_new = grad J_global: the surrogate's gradient with coef +1, through the new policy.
       core.flat.grads.zero_();
-      const torch::Tensor mean_new = core.policy->net->forward(obs, &tape_new).set_requires_grad(true);
-      const torch::Tensor logp_new = diag_gaussian_log_prob(mean_new, core.policy->log_std, actions);
-      const Surrogate j = core.surrogate(b, idx, logp_new, adv_global);
-      (-j.loss).backward();
-      core.policy->net->backward_taped(tape_new, mean_new.grad());
+      const torch::Tensor mean_new = core.policy->net->forward(obs, &tape_new);
+      double d_ls_new[kActionDim] = {};
+      torch::Tensor d_mean_new;
+      core.surrogate(b, rows, mean_new, adv_global, 1.0, d_mean_new, d_ls_new);
+      core.policy->net->backward_taped(tape_new, d_mean_new);
+      float* g_ls_new = core.policy->log_std.grad().data_ptr<float>();
+      for (int j = 0; j < kActionDim; ++j) g_ls_new[j] += static_cast<float>(d_ls_new[j]);
+      // g_old = grad mean(log pi_old(a|s)) through the policy that collected the data.
       for (auto p : old_params) p.mutable_grad().zero_();
-      const torch::Tensor mean_old = core.old_policy->net->forward(obs, &tape_old).set_requires_grad(true);
-      diag_gaussian_log_prob(mean_old, core.old_policy->log_std, actions).mean().backward();
-      core.old_policy->net->backward_taped(tape_old, mean_old.grad());
+      const torch::Tensor mean_old = core.old_policy->net->forward(obs, &tape_old).contiguous();
+      actions.resize(rows.size() * kActionDim);
+      const float* all_actions = b.actions.data_ptr<float>();
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        for (int j = 0; j < kActionDim; ++j) actions[r * kActionDim + j] = all_actions[rows[r] * kActionDim + j];
+      }
+      torch::Tensor d_mean_old = torch::empty_like(mean_old);
+      double d_ls_old[kActionDim] = {};
+      const torch::Tensor old_log_std = core.old_policy->log_std.detach();
+      const std::vector<float> d_logp_old(rows.size(), 1.0f / static_cast<float>(rows.size()));  // d mean / d logp_r
+      gaussian_log_prob_backward({mean_old.data_ptr<float>(), static_cast<std::size_t>(mean_old.numel())}, actions,
+                                 {old_log_std.data_ptr<float>(), kActionDim}, d_logp_old,
+                                 {d_mean_old.data_ptr<float>(), static_cast<std::size_t>(d_mean_old.numel())}, d_ls_old);
+      core.old_policy->net->backward_taped(tape_old, d_mean_old);
+      float* g_ls_old = core.old_policy->log_std.grad().data_ptr<float>();
+      for (int j = 0; j < kActionDim; ++j) g_ls_old[j] += static_cast<float>(d_ls_old[j]);
       std::vector<torch::Tensor> g_old;
       for (const auto& p : old_params) g_old.push_back(p.grad().reshape({-1}));
       const double c = core.flat.grads.narrow(0, 0, core.flat.policy_numel).dot(torch::cat(g_old)).item<double>();

@@ -10,7 +10,7 @@
 
 namespace starling::learn {
 
-// sum_i x[i]^2, accumulated in double.
+// sum_i x[i]^2, accumulated in double in 8 partial sums (by i mod 8) combined in a fixed order.
 double sum_squares(const float* x, std::size_t n);
 
 // x[i] *= s.
@@ -20,6 +20,7 @@ void scale(float* x, std::size_t n, double s);
 // amsgrad) does it, with `step` the 1-based count after this step:
 //   m = b1 m + (1 - b1) g,  v = b2 v + (1 - b2) g^2
 //   p -= lr / (1 - b1^step) * m / (sqrt(v) / sqrt(1 - b2^step) + eps)
+// p, g, m and v must not overlap.
 void adam_step(float* p, const float* g, float* m, float* v, std::size_t n, double lr, double beta1, double beta2,
                double eps, std::int64_t step);
 

@@ -64,13 +64,12 @@ struct Meter {
   double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0;
   double policy_grad_norm = 0, value_grad_norm = 0;
   int n = 0;
-  void add(const Surrogate& s, const torch::Tensor& value_loss_t, const torch::Tensor& entropy_t,
-           double pg_norm, double vg_norm) {
-    policy_loss += s.loss.item<double>();
-    value_loss += value_loss_t.item<double>();
-    entropy += entropy_t.item<double>();
-    approx_kl += s.approx_kl.item<double>();
-    clip_fraction += s.clip_fraction.item<double>();
+  void add(const PolicyTerm& s, double value_loss_v, double entropy_v, double pg_norm, double vg_norm) {
+    policy_loss += s.loss;
+    value_loss += value_loss_v;
+    entropy += entropy_v;
+    approx_kl += s.approx_kl;
+    clip_fraction += s.clip_fraction;
     policy_grad_norm += pg_norm;
     value_grad_norm += vg_norm;
     ++n;
@@ -201,14 +200,11 @@ void LearnerCore::moments_from_optimizer() {
   }
 }
 
-std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int iteration,
-                                            const std::function<void()>& manual) {
-  require_finite(loss, "loss", iteration);
+std::pair<double, double> LearnerCore::step(int iteration, const std::function<void()>& fill) {
   flat.grads.zero_();
-  loss.backward();
-  if (manual) manual();
-  // Backward accumulated into the flat gradient buffer (the grads are views of it, and autograd
-  // adds into a defined gradient in place).
+  fill();
+  // Every gradient was added into the flat buffer (the grads are views of it); nothing may have
+  // replaced a view.
   float* g = flat.grads.data_ptr<float>();
   {
     std::int64_t at = 0;
@@ -231,8 +227,7 @@ std::pair<double, double> LearnerCore::step(const torch::Tensor& loss, int itera
   const double max_norm = def.ppo.max_grad_norm;
   if (max_norm > 0.0 && pg > max_norm) scale(g, np, max_norm / (pg + 1e-6));
   if (max_norm > 0.0 && vg > max_norm) scale(g + np, nv, max_norm / (vg + 1e-6));
-  // The parameters change in place through their buffer (every graph that saved one was consumed
-  // by the backward above).
+  // The parameters change in place through their buffer (no autograd graph holds them).
   ++flat.step;
   adam_step(flat.params.data_ptr<float>(), g, flat.exp_avg.data_ptr<float>(), flat.exp_avg_sq.data_ptr<float>(),
             static_cast<std::size_t>(flat.params.numel()), flat.lr, 0.9, 0.999, def.ppo.adam_eps, flat.step);
@@ -252,14 +247,18 @@ Batch LearnerCore::tensors(const Rollout& ro) {
   b.lcf = to_tensor(ro.lcf().data(), b.n);
   if (def.decoupled) {
     torch::NoGradGuard no_grad;
-    std::vector<torch::Tensor> parts;
+    // The same log-probability arithmetic as the update's (loss_grad.hpp), so both round alike.
+    b.logp_prox = torch::empty({b.n}, torch::kFloat32);
+    const torch::Tensor log_std = policy->log_std.detach();
     constexpr std::int64_t kChunk = 4096;
     for (std::int64_t start = 0; start < b.n; start += kChunk) {
       const std::int64_t len = std::min(kChunk, b.n - start);
-      parts.push_back(diag_gaussian_log_prob(policy->mean(b.obs.narrow(0, start, len)), policy->log_std,
-                                             b.actions.narrow(0, start, len)));
+      const torch::Tensor m = policy->mean(b.obs.narrow(0, start, len)).contiguous();
+      const auto rows = static_cast<std::size_t>(len);
+      gaussian_log_prob({m.data_ptr<float>(), rows * kActionDim},
+                        {b.actions.data_ptr<float>() + start * kActionDim, rows * kActionDim},
+                        {log_std.data_ptr<float>(), kActionDim}, {b.logp_prox.data_ptr<float>() + start, rows});
     }
-    b.logp_prox = parts.empty() ? torch::zeros({0}) : torch::cat(parts);
     b.behaviour_weight = torch::exp(b.logp_prox - b.logp_old);
   }
   for (int h = 0; h < heads; ++h) {
@@ -270,43 +269,93 @@ Batch LearnerCore::tensors(const Rollout& ro) {
   return b;
 }
 
-Surrogate LearnerCore::surrogate(const Batch& b, const torch::Tensor& idx, const torch::Tensor& logp_new,
-                                 const torch::Tensor& advantages) const {
-  if (!b.logp_prox.defined()) return clipped_surrogate(logp_new, b.logp_old.index_select(0, idx), advantages, def.ppo.clip);
-  return clipped_surrogate(logp_new, b.logp_prox.index_select(0, idx), advantages, def.ppo.clip,
-                           b.behaviour_weight.index_select(0, idx));
+namespace {
+
+// out[r] = src[idx[r] * width + k] for k < width: minibatch rows of a contiguous float tensor.
+void gather_rows(const torch::Tensor& src, std::span<const std::int64_t> idx, std::size_t width, std::vector<float>& out) {
+  const float* p = src.data_ptr<float>();
+  out.resize(idx.size() * width);
+  for (std::size_t r = 0; r < idx.size(); ++r) {
+    for (std::size_t k = 0; k < width; ++k) out[r * width + k] = p[static_cast<std::size_t>(idx[r]) * width + k];
+  }
+}
+
+std::span<const float> span_of(const torch::Tensor& t) {
+  return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())};
+}
+
+std::span<const std::int64_t> span_of_index(const torch::Tensor& idx) {
+  return {idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel())};
+}
+
+}  // namespace
+
+PolicyTerm LearnerCore::surrogate(const Batch& b, std::span<const std::int64_t> idx, const torch::Tensor& mean,
+                                  std::span<const float> advantages, double coef, torch::Tensor& d_mean,
+                                  std::span<double> d_log_std) {
+  gather_rows(b.actions, idx, kActionDim, gathered.actions);
+  gather_rows(b.logp_prox.defined() ? b.logp_prox : b.logp_old, idx, 1, gathered.logp_ref);
+  if (b.behaviour_weight.defined()) {
+    gather_rows(b.behaviour_weight, idx, 1, gathered.weights);
+  } else {
+    gathered.weights.clear();
+  }
+  const torch::Tensor m = mean.contiguous();
+  const torch::Tensor ls = policy->log_std.detach();
+  const std::span<const float> mean_v = span_of(m), log_std = span_of(ls);
+  gathered.logp.resize(idx.size());
+  gathered.d_logp.resize(idx.size());
+  gaussian_log_prob(mean_v, gathered.actions, log_std, gathered.logp);
+  const PolicyTerm term = clipped_surrogate_grad(gathered.logp, gathered.logp_ref, advantages, gathered.weights,
+                                                 def.ppo.clip, coef, gathered.d_logp);
+  d_mean = torch::empty_like(m);
+  gaussian_log_prob_backward(mean_v, gathered.actions, log_std, gathered.d_logp,
+                             {d_mean.data_ptr<float>(), static_cast<std::size_t>(d_mean.numel())}, d_log_std);
+  return term;
 }
 
 void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int iteration, UpdateStats& out) {
   Meter meter;
+  const double entropy_c = 0.5 * (1.0 + std::log(2.0 * std::numbers::pi));
+  std::vector<float> adv, d_v;
   for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
-      const torch::Tensor a = advantage.index_select(0, idx);
-      const torch::Tensor adv = def.ppo.normalize_advantages ? normalize_advantages(a) : a;
-      // The networks run taped, outside autograd; the losses differentiate from their outputs
-      // (leaves) and log_std, and step() adds the networks' own gradients by hand.
-      const torch::Tensor mean = policy->net->forward(b.obs.index_select(0, idx), &policy_tape)
-                                     .set_requires_grad(true);
-      const torch::Tensor logp = diag_gaussian_log_prob(mean, policy->log_std, b.actions.index_select(0, idx));
-      const Surrogate s = surrogate(b, idx, logp, adv);
+      const std::span<const std::int64_t> rows = span_of_index(idx);
+      gather_rows(advantage, rows, 1, adv);
+      if (def.ppo.normalize_advantages) normalize(adv, adv);
+      // The networks run taped (no autograd); the losses' gradients with respect to their
+      // outputs come from loss_grad.hpp and go back through the taped passes by hand.
+      const torch::Tensor mean = policy->net->forward(b.obs.index_select(0, idx), &policy_tape);
+      double d_log_std[kActionDim] = {};
+      torch::Tensor d_mean;
+      const PolicyTerm s = surrogate(b, rows, mean, adv, -1.0, d_mean, d_log_std);
       const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
-      torch::Tensor vloss;
-      value_outs.resize(static_cast<std::size_t>(heads));
+      double vloss = 0.0;
       value_tapes.resize(static_cast<std::size_t>(heads));
+      std::vector<torch::Tensor> d_values(static_cast<std::size_t>(heads));
       for (int h = 0; h < heads; ++h) {
         const auto k = static_cast<std::size_t>(h);
-        value_outs[k] = value_nets[k]->net->forward(cobs, &value_tapes[k]).set_requires_grad(true);
-        const torch::Tensor head_loss = clipped_value_loss(value_outs[k].squeeze(-1), b.values[k].index_select(0, idx),
-                                                           b.returns[k].index_select(0, idx), def.ppo.vf_clip);
-        vloss = h == 0 ? head_loss : vloss + head_loss;
+        const torch::Tensor v = value_nets[k]->net->forward(cobs, &value_tapes[k]).contiguous();
+        gather_rows(b.values[k], rows, 1, gathered.v_old);
+        gather_rows(b.returns[k], rows, 1, gathered.returns);
+        d_values[k] = torch::empty_like(v);
+        vloss += clipped_value_loss_grad(span_of(v), gathered.v_old, gathered.returns, def.ppo.vf_clip, def.ppo.vf_coef,
+                                         {d_values[k].data_ptr<float>(), rows.size()});
       }
-      const torch::Tensor entropy = diag_gaussian_entropy(policy->log_std);
-      const torch::Tensor loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
-      const auto [pg, vg] = step(loss, iteration, [&] {
-        if (mean.grad().defined()) policy->net->backward_taped(policy_tape, mean.grad());
-        for (std::size_t k = 0; k < value_outs.size(); ++k) {
-          if (value_outs[k].grad().defined()) value_nets[k]->net->backward_taped(value_tapes[k], value_outs[k].grad());
-        }
+      // The entropy sum_j (log_std_j + (1 + log 2 pi) / 2) enters the loss as -entropy_coef times it.
+      const float* log_std = policy->log_std.data_ptr<float>();
+      double entropy = 0.0;
+      for (int j = 0; j < kActionDim; ++j) {
+        entropy += log_std[j] + entropy_c;
+        d_log_std[j] -= def.ppo.entropy_coef;
+      }
+      const double loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
+      if (!std::isfinite(loss)) throw SimulationError("non-finite loss in training iteration " + std::to_string(iteration));
+      const auto [pg, vg] = step(iteration, [&] {
+        policy->net->backward_taped(policy_tape, d_mean);
+        float* g = policy->log_std.grad().data_ptr<float>();
+        for (int j = 0; j < kActionDim; ++j) g[j] += static_cast<float>(d_log_std[j]);
+        for (std::size_t k = 0; k < d_values.size(); ++k) value_nets[k]->net->backward_taped(value_tapes[k], d_values[k]);
       });
       meter.add(s, vloss, entropy, pg, vg);
     }

@@ -4,10 +4,12 @@
 #pragma once
 
 #include "learn/learner.hpp"
+#include "learn/loss_grad.hpp"
 #include "learn/nets.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,7 +55,9 @@ struct LearnerCore {
   FlatParams flat;
   MlpTape policy_tape;                 // ppo_epochs' scratch: the taped passes of one minibatch
   std::vector<MlpTape> value_tapes;
-  std::vector<torch::Tensor> value_outs;
+  struct Gathered {                    // the per-row inputs of one minibatch's losses
+    std::vector<float> actions, logp, d_logp, logp_ref, weights, v_old, returns;
+  } gathered;
   torch::Tensor lcf_params;            // [tanh^-1(mean), log std] (trained when uses_lcf)
   std::unique_ptr<torch::optim::Adam> lcf_optimizer;
   RunningNorm norm;
@@ -70,17 +74,19 @@ struct LearnerCore {
   void moments_from_optimizer();   // torch Adam state -> flat moments (after loading)
   Batch tensors(const Rollout& ro);  // decoupled: also the proximal log-probs (a forward pass)
 
-  // The clipped surrogate of minibatch `idx` for the new log-probs: around logp_old (plain PPO)
-  // or, decoupled, around logp_prox with each sample's min(...) weighted by its behaviour weight.
-  Surrogate surrogate(const Batch& b, const torch::Tensor& idx, const torch::Tensor& logp_new,
-                      const torch::Tensor& advantages) const;
+  // The clipped surrogate of minibatch `idx` (loss_grad.hpp) for the new policy's means [rows, 2]
+  // and advantages: around logp_old (plain PPO) or, decoupled, around logp_prox with each
+  // sample's min(...) weighted by its behaviour weight. Writes coef * dJ/dmean into d_mean
+  // (a [rows, 2] float32 tensor it allocates) and adds coef * dJ/dlog_std to d_log_std.
+  PolicyTerm surrogate(const Batch& b, std::span<const std::int64_t> idx, const torch::Tensor& mean,
+                       std::span<const float> advantages, double coef, torch::Tensor& d_mean,
+                       std::span<double> d_log_std);
 
-  // One optimiser step on a minibatch loss: finiteness checks, separate gradient-norm clips of
-  // the policy and of the value nets. Returns the two norms before clipping. `manual` runs after
-  // loss.backward() (which filled the gradients of whatever the loss reached through autograd)
-  // and adds the rest by hand (ppo_epochs: the MLPs' taped backward).
-  std::pair<double, double> step(const torch::Tensor& loss, int iteration,
-                                 const std::function<void()>& manual = {});
+  // One optimiser step: zeroes the flat gradient buffer, lets `fill` add every gradient into it
+  // (the taped backward passes and the log-std terms), then checks finiteness, clips the policy's
+  // and the value nets' gradient norms separately and takes the Adam step. Returns the two norms
+  // before clipping.
+  std::pair<double, double> step(int iteration, const std::function<void()>& fill);
 
   // PpoDef::epochs passes over shuffled minibatches: the clipped surrogate on `advantage` (one
   // entry per sample, normalised per minibatch when PpoDef::normalize_advantages) plus vf_coef

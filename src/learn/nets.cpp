@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "learn/fast_tanh.hpp"
 #include "learn/flat_adam.hpp"
+#include "learn/loss_grad.hpp"
 #include "learn/probe.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -97,13 +98,14 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x, MlpTape* tape) {
     h = fast_tanh(torch::linear(h, w, b));
     if (tape) tape->acts.push_back(h);
   }
-  return head->forward(h.to(torch::kFloat32));
+  const torch::Tensor head_in = h.to(torch::kFloat32);
+  if (tape) tape->head_in = head_in;
+  return head->forward(head_in);
 }
 
 void MlpImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_out) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor last = tape.acts.back().to(torch::kFloat32);
-  head->weight.mutable_grad().add_(torch::mm(d_out.t(), last));
+  head->weight.mutable_grad().add_(torch::mm(d_out.t(), tape.head_in));
   head->bias.mutable_grad().add_(d_out.sum(0));
   torch::Tensor d_act = torch::mm(d_out, head->weight).to(compute);  // d loss / d (last tanh output)
   for (std::size_t l = fc.size(); l-- > 0;) {
@@ -244,36 +246,98 @@ void add_layer(std::vector<Layer>& out, const torch::nn::Linear& lin) {
 
 SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
                                   std::span<const float> advantages, double clip, std::span<const float> weights) {
-  const Surrogate s = learn::clipped_surrogate(vec(logp_new), vec(logp_old), vec(advantages), clip,
-                                               weights.empty() ? torch::Tensor{} : vec(weights));
-  return {s.loss.item<double>(), s.clip_fraction.item<double>(), s.approx_kl.item<double>()};
+  std::vector<float> d_logp(logp_new.size());
+  const PolicyTerm s = clipped_surrogate_grad(logp_new, logp_old, advantages, weights, clip, 1.0, d_logp);
+  return {s.loss, s.clip_fraction, s.approx_kl};
 }
 
 double clipped_value_loss(std::span<const float> v, std::span<const float> v_old,
                           std::span<const float> returns, double vf_clip) {
-  return learn::clipped_value_loss(vec(v), vec(v_old), vec(returns), vf_clip).item<double>();
+  std::vector<float> d_v(v.size());
+  return clipped_value_loss_grad(v, v_old, returns, vf_clip, 1.0, d_v);
 }
 
 std::vector<float> normalize_advantages(std::span<const float> advantages) {
-  return out_vec(learn::normalize_advantages(vec(advantages)));
+  std::vector<float> out(advantages.size());
+  normalize(advantages, out);
+  return out;
 }
 
 std::vector<std::vector<float>> minibatch_advantages(std::span<const float> advantages, int minibatch,
                                                      std::uint64_t seed) {
   torch::Generator gen = make_gen(seed);
-  const torch::Tensor adv = vec(advantages);
   std::vector<std::vector<float>> out;
-  for (const auto& idx : minibatch_indices(adv.size(0), minibatch, gen)) {
-    out.push_back(out_vec(learn::normalize_advantages(adv.index_select(0, idx))));
+  for (const auto& idx : minibatch_indices(static_cast<std::int64_t>(advantages.size()), minibatch, gen)) {
+    std::vector<float> mb;
+    for (std::int64_t k = 0; k < idx.numel(); ++k) mb.push_back(advantages[static_cast<std::size_t>(idx[k].item<std::int64_t>())]);
+    normalize(mb, mb);
+    out.push_back(std::move(mb));
   }
   return out;
 }
 
 std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<const float> log_std,
                                      std::span<const float> action, int dim) {
-  const auto rows = static_cast<std::int64_t>(mean.size()) / dim;
-  return out_vec(diag_gaussian_log_prob(to_tensor(mean.data(), rows, dim), vec(log_std),
-                                        to_tensor(action.data(), rows, dim)));
+  if (log_std.size() != static_cast<std::size_t>(dim)) throw InputError("gaussian_log_prob: log_std needs dim entries");
+  std::vector<float> out(mean.size() / static_cast<std::size_t>(dim));
+  learn::gaussian_log_prob(mean, action, log_std, out);
+  return out;
+}
+
+LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  const torch::Tensor mean = torch::randn({rows, 2}, gen, torch::kFloat32);
+  const torch::Tensor log_std = torch::tensor({-0.3f, 0.2f});
+  const torch::Tensor actions = mean + 0.8 * torch::randn({rows, 2}, gen, torch::kFloat32);
+  // Reference log-probs 0.3 nats around the new ones: ratios on both sides of the clip range.
+  const torch::Tensor logp_ref =
+      (diag_gaussian_log_prob(mean, log_std, actions) + 0.3 * torch::randn({rows}, gen, torch::kFloat32)).contiguous();
+  torch::Tensor adv = torch::randn({rows}, gen, torch::kFloat32);
+  adv.index_put_({torch::arange(0, rows, 7)}, 0.0f);  // some zero advantages
+  const torch::Tensor w = weighted ? torch::rand({rows}, gen, torch::kFloat32) * 2.0 : torch::Tensor{};
+  const torch::Tensor v = torch::randn({rows}, gen, torch::kFloat32);
+  torch::Tensor v_old = (v + 0.4 * torch::randn({rows}, gen, torch::kFloat32)).contiguous();
+  v_old.index_put_({torch::arange(0, rows, 5)}, v.index({torch::arange(0, rows, 5)}));  // ties: v == v_old
+  const torch::Tensor ret = torch::randn({rows}, gen, torch::kFloat32);
+  const double coef = -1.3, vcoef = 0.7;
+
+  // Autograd through the tensor reference.
+  const torch::Tensor mean_a = mean.clone().set_requires_grad(true), ls_a = log_std.clone().set_requires_grad(true);
+  const Surrogate sur = learn::clipped_surrogate(diag_gaussian_log_prob(mean_a, ls_a, actions), logp_ref, adv, clip, w);
+  (-coef * sur.loss).backward();  // coef * J, J = -loss
+  const torch::Tensor v_a = v.clone().set_requires_grad(true);
+  const torch::Tensor vl = learn::clipped_value_loss(v_a, v_old, ret, vf_clip);
+  (vcoef * vl).backward();
+
+  // By hand, as the update runs them.
+  const auto sp = [](const torch::Tensor& t) { return std::span<const float>(t.data_ptr<float>(), static_cast<std::size_t>(t.numel())); };
+  const auto n = static_cast<std::size_t>(rows);
+  std::vector<float> logp(n), d_logp(n), d_mean(2 * n), d_v(n);
+  double d_ls[2] = {};
+  learn::gaussian_log_prob(sp(mean), sp(actions), sp(log_std), logp);
+  const PolicyTerm term = clipped_surrogate_grad(logp, sp(logp_ref), sp(adv), w.defined() ? sp(w) : std::span<const float>{},
+                                                 clip, coef, d_logp);
+  gaussian_log_prob_backward(sp(mean), sp(actions), sp(log_std), d_logp, d_mean, d_ls);
+  const double vloss = clipped_value_loss_grad(sp(v), sp(v_old), sp(ret), vf_clip, vcoef, d_v);
+
+  LossGradComparison r;
+  const torch::Tensor dm = torch::from_blob(d_mean.data(), {rows, 2}, torch::kFloat32);
+  const torch::Tensor dv = torch::from_blob(d_v.data(), {rows}, torch::kFloat32);
+  r.policy_loss_diff = std::abs(term.loss - sur.loss.item<double>());
+  r.clip_fraction_diff = std::abs(term.clip_fraction - sur.clip_fraction.item<double>());
+  r.approx_kl_diff = std::abs(term.approx_kl - sur.approx_kl.item<double>());
+  r.mean_grad_diff = (dm - mean_a.grad()).abs().max().item<double>();
+  r.mean_grad_scale = mean_a.grad().abs().max().item<double>();
+  for (int j = 0; j < 2; ++j) {
+    r.log_std_grad_diff = std::max(r.log_std_grad_diff, std::abs(d_ls[j] - ls_a.grad()[j].item<double>()));
+    r.log_std_grad_scale = std::max(r.log_std_grad_scale, std::abs(ls_a.grad()[j].item<double>()));
+  }
+  r.value_loss_diff = std::abs(vloss - vl.item<double>());
+  r.value_grad_diff = (dv - v_a.grad()).abs().max().item<double>();
+  r.value_grad_scale = v_a.grad().abs().max().item<double>();
+  r.clip_fraction = term.clip_fraction;
+  r.value_clip_fraction = vf_clip > 0 ? ((v - v_old).abs() > vf_clip).to(torch::kFloat32).mean().item<double>() : 0.0;
+  return r;
 }
 
 double gaussian_entropy(std::span<const float> log_std) {

@@ -21,9 +21,10 @@ torch::Tensor fast_tanh(const torch::Tensor& x);
 
 // The taped passes of the update (ppo_epochs, CoPO's meta step): fewer, larger kernels than
 // autograd's graph through the MLP. acts[0] = the input in `compute` dtype, acts[l + 1] = the
-// tanh output of hidden layer l.
+// tanh output of hidden layer l; head_in = the last one in float32 (the head's input).
 struct MlpTape {
   std::vector<torch::Tensor> acts;
+  torch::Tensor head_in;
 };
 
 // tanh MLP in -> hidden (x layers) -> out, orthogonal init: hidden layers gain sqrt(2), output

@@ -1,6 +1,7 @@
 // learn: plain-C++ entry points into the LibTorch code, for tests and benchmarks that must not
 // compile LibTorch headers. Each one runs the very function the learner uses (learn/nets.hpp),
-// converting std::vector in and out.
+// converting std::vector in and out. The losses (clipped_surrogate ... gaussian_log_prob) are the
+// update's hand-written ones (learn/loss_grad.hpp).
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,20 @@ double gaussian_entropy(std::span<const float> log_std);
 // The gradient d/dx sum(upstream * fast_tanh(x)) as autograd computes it through the learner's
 // tanh (learn/nets.hpp fast_tanh), in float32.
 std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const float> upstream);
+
+// Seeded minibatch losses (rows samples, 2 action dimensions; some advantages zero, some value
+// ties v == v_old) differentiated twice: by hand (loss_grad.hpp, as the update runs them) and by
+// autograd through their tensor reference (nets.hpp diag_gaussian_log_prob, clipped_surrogate,
+// clipped_value_loss). The largest differences of the losses, the diagnostics and the gradients
+// with respect to the means, the log-stds and the values; the gradients' magnitudes; and which
+// fractions of the rows the policy and value clips cut (so a test can see both branches ran).
+struct LossGradComparison {
+  double policy_loss_diff = 0, clip_fraction_diff = 0, approx_kl_diff = 0;
+  double mean_grad_diff = 0, mean_grad_scale = 0, log_std_grad_diff = 0, log_std_grad_scale = 0;
+  double value_loss_diff = 0, value_grad_diff = 0, value_grad_scale = 0;
+  double clip_fraction = 0, value_clip_fraction = 0;
+};
+LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed);
 
 // `steps` Adam steps on seeded parameters [n] with seeded gradients, once with flat_adam.hpp's
 // adam_step and once with torch::optim::Adam (lr, eps as given): the largest difference of the

@@ -42,5 +42,34 @@ TEST(FlatAdam, SumOfSquaresAndScale) {
   EXPECT_EQ(x, (std::vector<float>{1.5f, -2.0f, 12.0f}));
 }
 
+TEST(FlatAdam, SumOfSquaresEveryTailLength) {
+  // The partial sums run 8 wide with a scalar tail: every length 0-40 against a long double sum.
+  std::vector<float> x;
+  for (int i = 0; i < 40; ++i) x.push_back(std::sin(0.7f * static_cast<float>(i)) * static_cast<float>(i + 1));
+  for (std::size_t n = 0; n <= x.size(); ++n) {
+    long double ref = 0;
+    for (std::size_t i = 0; i < n; ++i) ref += static_cast<long double>(x[i]) * x[i];
+    EXPECT_NEAR(sum_squares(x.data(), n), static_cast<double>(ref), 1e-12 * (1.0 + static_cast<double>(ref))) << n;
+  }
+}
+
+TEST(FlatAdam, VectorLoopEqualsOneByOne) {
+  // The vectorised loop over many parameters gives, bit for bit, what one call per parameter gives.
+  const std::size_t n = 1037;
+  std::vector<float> p(n), g(n), m(n, 0.0f), v(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    p[i] = std::cos(static_cast<float>(i));
+    g[i] = std::sin(1.3f * static_cast<float>(i)) * (i % 7 == 0 ? 100.0f : 0.01f);
+  }
+  std::vector<float> p1 = p, m1 = m, v1 = v;
+  for (int step = 1; step <= 3; ++step) {
+    adam_step(p.data(), g.data(), m.data(), v.data(), n, 1e-3, 0.9, 0.999, 1e-5, step);
+    for (std::size_t i = 0; i < n; ++i) adam_step(&p1[i], &g[i], &m1[i], &v1[i], 1, 1e-3, 0.9, 0.999, 1e-5, step);
+  }
+  EXPECT_EQ(p, p1);
+  EXPECT_EQ(m, m1);
+  EXPECT_EQ(v, v1);
+}
+
 }  // namespace
 }  // namespace starling::learn

@@ -1,5 +1,5 @@
-// PPO loss terms against hand-computed values (through learn/probe.hpp, which runs the same
-// LibTorch functions the learner runs).
+// PPO loss terms against hand-computed values, through learn/probe.hpp, which runs the update's
+// hand-written losses (learn/loss_grad.hpp); and their gradients against LibTorch autograd.
 #include "learn/probe.hpp"
 
 #include <gtest/gtest.h>
@@ -102,4 +102,38 @@ TEST(PpoLoss, EachMinibatchIsNormalisedToMeanZeroStdOne) {
 }
 
 }  // namespace
+// The update's hand-written loss gradients (learn/loss_grad.hpp) against autograd through the
+// tensor reference of the same losses, on seeded minibatches where both clips cut some rows.
+void expect_gradients_match(const probe::LossGradComparison& r) {
+  EXPECT_GT(r.clip_fraction, 0.1);  // both sides of the policy clip were exercised
+  EXPECT_LT(r.clip_fraction, 0.9);
+  EXPECT_LT(r.policy_loss_diff, 1e-5);
+  EXPECT_LT(r.clip_fraction_diff, 1e-6);  // LibTorch means in float
+  EXPECT_LT(r.approx_kl_diff, 1e-6);
+  ASSERT_GT(r.mean_grad_scale, 1e-3);
+  EXPECT_LT(r.mean_grad_diff, 1e-5 * r.mean_grad_scale);
+  ASSERT_GT(r.log_std_grad_scale, 1e-3);
+  EXPECT_LT(r.log_std_grad_diff, 1e-5 * r.log_std_grad_scale);
+  EXPECT_LT(r.value_loss_diff, 1e-5);
+  ASSERT_GT(r.value_grad_scale, 1e-4);
+  EXPECT_LT(r.value_grad_diff, 1e-6 * r.value_grad_scale + 1e-9);
+}
+
+TEST(PpoLoss, HandGradientsEqualAutogradPlainPpo) {
+  const probe::LossGradComparison r = probe::compare_loss_gradients(512, 0.2, 0.2, false, 11);
+  EXPECT_GT(r.value_clip_fraction, 0.1);
+  EXPECT_LT(r.value_clip_fraction, 0.9);
+  expect_gradients_match(r);
+}
+
+TEST(PpoLoss, HandGradientsEqualAutogradDecoupledWeights) {
+  expect_gradients_match(probe::compare_loss_gradients(333, 0.3, 0.5, true, 12));
+}
+
+TEST(PpoLoss, HandGradientsEqualAutogradWithoutValueClip) {
+  const probe::LossGradComparison r = probe::compare_loss_gradients(64, 0.1, 0.0, false, 13);
+  EXPECT_EQ(r.value_clip_fraction, 0.0);
+  expect_gradients_match(r);
+}
+
 }  // namespace starling::learn

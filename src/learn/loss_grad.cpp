@@ -1,0 +1,143 @@
+// learn: the PPO losses' gradients by hand (loss_grad.hpp).
+#include "learn/loss_grad.hpp"
+
+#include "core/errors.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace starling::learn {
+namespace {
+
+void require(bool ok, const char* what) {
+  if (!ok) throw SimulationError(std::string("loss gradient: ") + what);
+}
+
+// The gradient autograd gives each operand of min(a, b) (max: swap the comparisons): all of it to
+// the smaller one, half to each at a tie.
+float min_share(float self, float other) { return self < other ? 1.0f : self == other ? 0.5f : 0.0f; }
+
+constexpr std::size_t kMaxDim = 16;
+
+// exp(-log_std) per dimension, with the shapes checked.
+std::size_t rows_of(std::span<const float> mean, std::span<const float> actions, std::span<const float> log_std,
+                    float* inv_std) {
+  const std::size_t dim = log_std.size();
+  require(dim > 0 && dim <= kMaxDim, "action dimension");
+  require(mean.size() % dim == 0 && actions.size() == mean.size(), "row counts differ");
+  for (std::size_t j = 0; j < dim; ++j) inv_std[j] = std::exp(-log_std[j]);
+  return mean.size() / dim;
+}
+
+}  // namespace
+
+void gaussian_log_prob(std::span<const float> mean, std::span<const float> actions, std::span<const float> log_std,
+                       std::span<float> logp) {
+  float inv_std[kMaxDim];
+  const std::size_t rows = rows_of(mean, actions, log_std, inv_std), dim = log_std.size();
+  require(logp.size() == rows, "row counts differ");
+  const auto half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * std::numbers::pi));
+  for (std::size_t r = 0; r < rows; ++r) {
+    float lp = 0.0f;
+    for (std::size_t j = 0; j < dim; ++j) {
+      const float z = (actions[r * dim + j] - mean[r * dim + j]) * inv_std[j];
+      lp += -0.5f * z * z - log_std[j] - half_log_2pi;
+    }
+    logp[r] = lp;
+  }
+}
+
+void gaussian_log_prob_backward(std::span<const float> mean, std::span<const float> actions,
+                                std::span<const float> log_std, std::span<const float> d_logp,
+                                std::span<float> d_mean, std::span<double> d_log_std) {
+  float inv_std[kMaxDim];
+  const std::size_t rows = rows_of(mean, actions, log_std, inv_std), dim = log_std.size();
+  require(d_logp.size() == rows && d_mean.size() == mean.size() && d_log_std.size() == dim, "row counts differ");
+  double g_ls[kMaxDim] = {};
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t j = 0; j < dim; ++j) {
+      const float z = (actions[r * dim + j] - mean[r * dim + j]) * inv_std[j];
+      d_mean[r * dim + j] = d_logp[r] * (z * inv_std[j]);
+      g_ls[j] += static_cast<double>(d_logp[r] * (z * z - 1.0f));
+    }
+  }
+  for (std::size_t j = 0; j < dim; ++j) d_log_std[j] += g_ls[j];
+}
+
+PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const float> logp_ref,
+                                  std::span<const float> advantages, std::span<const float> weights, double clip,
+                                  double coef, std::span<float> d_logp) {
+  const std::size_t rows = advantages.size();
+  require(logp.size() == rows && logp_ref.size() == rows && d_logp.size() == rows &&
+              (weights.empty() || weights.size() == rows),
+          "row counts differ");
+  PolicyTerm out;
+  if (rows == 0) return out;
+  const auto lo = static_cast<float>(1.0 - clip), hi = static_cast<float>(1.0 + clip);
+  const auto per_row = static_cast<float>(coef / static_cast<double>(rows));
+  double objective = 0.0, clipped_rows = 0.0, kl = 0.0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const float log_ratio = logp[r] - logp_ref[r];
+    const float ratio = std::exp(log_ratio);
+    const float a = advantages[r];
+    const float w = weights.empty() ? 1.0f : weights[r];
+    const float unclipped = ratio * a;
+    const bool in_range = ratio >= lo && ratio <= hi;
+    const float clipped = std::min(std::max(ratio, lo), hi) * a;
+    objective += static_cast<double>(w * std::min(unclipped, clipped));
+    clipped_rows += std::abs(ratio - 1.0f) > static_cast<float>(clip) ? 1.0 : 0.0;
+    kl += static_cast<double>((ratio - 1.0f) - log_ratio);
+    // d min / d ratio: a through the unclipped operand, a through the clipped one where clamp passes.
+    const float d_ratio = a * (min_share(unclipped, clipped) + (in_range ? min_share(clipped, unclipped) : 0.0f));
+    d_logp[r] = per_row * (w * d_ratio * ratio);  // d ratio / d logp = ratio
+  }
+  const auto n = static_cast<double>(rows);
+  out.loss = -objective / n;
+  out.clip_fraction = clipped_rows / n;
+  out.approx_kl = kl / n;
+  return out;
+}
+
+double clipped_value_loss_grad(std::span<const float> v, std::span<const float> v_old,
+                               std::span<const float> returns, double vf_clip, double coef, std::span<float> d_v) {
+  const std::size_t rows = v.size();
+  require(v_old.size() == rows && returns.size() == rows && d_v.size() == rows, "row counts differ");
+  if (rows == 0) return 0.0;
+  const double per_row = coef / static_cast<double>(rows);  // d (0.5 x^2) / dx = x
+  const auto c = static_cast<float>(vf_clip);
+  double sum = 0.0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const float err = v[r] - returns[r];
+    const float unclipped = err * err;
+    if (vf_clip <= 0.0) {
+      sum += static_cast<double>(unclipped);
+      d_v[r] = static_cast<float>(per_row * static_cast<double>(err));
+      continue;
+    }
+    const float delta = v[r] - v_old[r];
+    const bool in_range = delta >= -c && delta <= c;
+    const float err_clipped = v_old[r] + std::min(std::max(delta, -c), c) - returns[r];
+    const float clipped = err_clipped * err_clipped;
+    sum += static_cast<double>(std::max(unclipped, clipped));
+    // max: the larger operand takes the gradient (min_share with the operands swapped).
+    const float g = min_share(clipped, unclipped) * err + (in_range ? min_share(unclipped, clipped) * err_clipped : 0.0f);
+    d_v[r] = static_cast<float>(per_row * static_cast<double>(g));
+  }
+  return 0.5 * sum / static_cast<double>(rows);
+}
+
+void normalize(std::span<const float> x, std::span<float> out) {
+  require(out.size() == x.size(), "row counts differ");
+  if (x.empty()) return;
+  const auto n = static_cast<double>(x.size());
+  double sum = 0.0;
+  for (const float a : x) sum += a;
+  const double m = sum / n;
+  double ss = 0.0;
+  for (const float a : x) ss += (a - m) * (a - m);
+  const double denom = std::sqrt(ss / n) + 1e-8;
+  for (std::size_t i = 0; i < x.size(); ++i) out[i] = static_cast<float>((x[i] - m) / denom);
+}
+
+}  // namespace starling::learn

@@ -1,0 +1,56 @@
+// learn: the PPO minibatch losses and their gradients with respect to the networks' outputs,
+// written by hand over plain arrays (no LibTorch, no autograd). The update's taped passes
+// (nets.hpp) take these gradients back through the MLPs, so a minibatch step builds no autograd
+// graph and runs no small tensor ops for its losses (profiling copo: autograd's engine and the
+// losses' ~60 kernels were a fifth of the update).
+//
+// Each gradient is LibTorch autograd's of the same loss written with tensors (the reference
+// implementations in nets.hpp; loss_grad_test compares them), including autograd's conventions:
+// min and max split the gradient evenly at a tie, and clamp passes it at its bounds.
+//
+// Rows are samples of one minibatch; log_std.size() action dimensions per row, row-major.
+// Sums and means accumulate in double; the per-row arithmetic is float, as the tensors' is.
+#pragma once
+
+#include <span>
+
+namespace starling::learn {
+
+// What the clipped surrogate reports besides its gradient.
+struct PolicyTerm {
+  double loss = 0;           // -J
+  double clip_fraction = 0;  // mean_r (|ratio_r - 1| > clip)
+  double approx_kl = 0;      // mean_r ((ratio_r - 1) - log ratio_r)
+};
+
+// Diagonal Gaussian log-probabilities of the rows of `actions` under means `mean` and log
+// standard deviations `log_std` (one per action dimension):
+//   logp_r = sum_j (-z_rj^2 / 2 - log_std_j - log(2 pi) / 2),  z_rj = (a_rj - mean_rj) exp(-log_std_j)
+void gaussian_log_prob(std::span<const float> mean, std::span<const float> actions, std::span<const float> log_std,
+                       std::span<float> logp);
+// Its backward: given d_logp (d something / d logp_r), writes d/dmean = d_logp_r z_rj / sigma_j into
+// d_mean (overwritten) and adds d/dlog_std = sum_r d_logp_r (z_rj^2 - 1) to d_log_std.
+void gaussian_log_prob_backward(std::span<const float> mean, std::span<const float> actions,
+                                std::span<const float> log_std, std::span<const float> d_logp,
+                                std::span<float> d_mean, std::span<double> d_log_std);
+
+// The clipped surrogate objective of one minibatch (Schulman et al. 2017):
+//   ratio_r = exp(logp_r - logp_ref_r)
+//   J       = mean_r w_r min(ratio_r A_r, clamp(ratio_r, 1 - clip, 1 + clip) A_r)
+// with w_r = weights[r], or 1 when `weights` is empty. Writes coef * dJ/dlogp into d_logp.
+PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const float> logp_ref,
+                                  std::span<const float> advantages, std::span<const float> weights, double clip,
+                                  double coef, std::span<float> d_logp);
+
+// The clipped value loss (PPO2 / CleanRL):
+//   L = 0.5 mean_r max((v_r - R_r)^2, (v_old_r + clamp(v_r - v_old_r, -vf_clip, vf_clip) - R_r)^2)
+// or 0.5 mean_r (v_r - R_r)^2 when vf_clip <= 0. Writes coef * dL/dv into d_v (overwritten).
+// Returns L.
+double clipped_value_loss_grad(std::span<const float> v, std::span<const float> v_old,
+                               std::span<const float> returns, double vf_clip, double coef, std::span<float> d_v);
+
+// out = (x - mean(x)) / (std(x) + 1e-8) with the population standard deviation: the per-minibatch
+// advantage normalisation. out may alias x.
+void normalize(std::span<const float> x, std::span<float> out);
+
+}  // namespace starling::learn
