@@ -81,9 +81,10 @@ if(STARLING_WITH_TORCH)
   find_package(ZLIB REQUIRED)
   starling_link(learn PUBLIC starling_seam starling_store PRIVATE ${TORCH_LIBRARIES} ZLIB::ZLIB)
   target_include_directories(starling_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
-  # The tanh kernels pass vectors between always-inlined helpers (no call crosses an ABI, so
-  # GCC's note that AVX vector arguments changed ABI does not apply).
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/learn/fast_tanh.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+  # The tanh and head kernels pass vectors between always-inlined helpers (learn/lanes.hpp): no
+  # call crosses an ABI, so GCC's note that AVX vector arguments changed ABI does not apply.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/learn/fast_tanh.cpp ${CMAKE_CURRENT_SOURCE_DIR}/learn/head_kernels.cpp
+                              PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
   # The flat optimiser loops vectorise only without errno; no contraction keeps every clone equal.
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/learn/flat_adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
 endif()

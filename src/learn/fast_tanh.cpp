@@ -3,17 +3,15 @@
 // (AVX-512, AVX2, baseline SSE2) and the dynamic loader picks the best one for the CPU.
 #include "learn/fast_tanh.hpp"
 
+#include "learn/lanes.hpp"
+
 #include <algorithm>
 #include <cstring>
 
 namespace starling::learn {
 namespace {
 
-constexpr std::size_t kLanes = 16;
-typedef float F __attribute__((vector_size(4 * kLanes)));
-typedef std::uint32_t U __attribute__((vector_size(4 * kLanes)));
-typedef std::int32_t I __attribute__((vector_size(4 * kLanes)));
-typedef std::uint16_t H __attribute__((vector_size(2 * kLanes)));
+using namespace lanes;
 
 // Every operation is lane-wise and without branches; comparisons give all-ones lanes.
 [[gnu::always_inline]] inline F tanh_lanes(F a) {
@@ -38,24 +36,6 @@ typedef std::uint16_t H __attribute__((vector_size(2 * kLanes)));
   F ax;
   std::memcpy(&ax, &bits, sizeof ax);
   return ax < 4e-4f ? a : r;  // tiny inputs are their own tanh; NaN lanes keep r = NaN
-}
-
-[[gnu::always_inline]] inline F widen(H h) {
-  const U u = __builtin_convertvector(h, U) << 16;  // bfloat16 is the upper half of a float
-  F f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-// Round to nearest even, as c10::BFloat16's round_to_nearest_even; a NaN keeps its quiet bit.
-[[gnu::always_inline]] inline H narrow(F f) {
-  U u;
-  std::memcpy(&u, &f, sizeof u);
-  const U rounded = (u + 0x7FFFu + ((u >> 16) & 1u)) >> 16;
-  const I nan = (u & 0x7FFFFFFFu) > 0x7F800000u;
-  const U quiet = (u >> 16) | 0x40u;
-  const U out = nan ? quiet : rounded;
-  return __builtin_convertvector(out, H);
 }
 
 // out = f(in) over n elements of T, kLanes at a time; the tail through a zero-padded block.
@@ -87,6 +67,19 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_f32(const
 __attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_bf16(const std::uint16_t* in,
                                                                              std::uint16_t* out, std::size_t n) {
   map_lanes<std::uint16_t, H>(in, out, n, [](H a) __attribute__((always_inline)) { return narrow(tanh_lanes(widen(a))); });
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void tanh_bf16_to_f32(const std::uint16_t* in,
+                                                                                    float* out, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) store(out + i, tanh_lanes(widen(load<H>(in + i))));
+  if (i < n) {
+    std::uint16_t block[kLanes] = {};
+    std::copy(in + i, in + n, block);
+    float y[kLanes];
+    store(y, tanh_lanes(widen(load<H>(block))));
+    std::copy(y, y + (n - i), out + i);
+  }
 }
 
 }  // namespace starling::learn

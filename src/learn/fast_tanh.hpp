@@ -21,4 +21,8 @@ void tanh_f32(const float* in, float* out, std::size_t n);
 // rounded to the nearest bfloat16 (ties to even), as LibTorch rounds float to bfloat16.
 void tanh_bf16(const std::uint16_t* in, std::uint16_t* out, std::size_t n);
 
+// tanh of bfloat16 inputs kept in float (not rounded): the last hidden layer, whose output feeds
+// the float32 head.
+void tanh_bf16_to_f32(const std::uint16_t* in, float* out, std::size_t n);
+
 }  // namespace starling::learn

@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "learn/fast_tanh.hpp"
 #include "learn/flat_adam.hpp"
+#include "learn/head_kernels.hpp"
 #include "learn/loss_grad.hpp"
 #include "learn/probe.hpp"
 
@@ -92,27 +93,60 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x, MlpTape* tape) {
     tape->acts.clear();
   }
   torch::Tensor h = x.to(compute);
-  if (tape) tape->acts.push_back(h);
-  for (std::size_t l = 0; l < fc.size(); ++l) {
-    const auto [w, b] = hidden_params(l);
-    h = fast_tanh(torch::linear(h, w, b));
-    if (tape) tape->acts.push_back(h);
+  if (torch::GradMode::is_enabled()) {
+    // Differentiable (the autograd reference of the taped passes): LibTorch ops throughout.
+    for (std::size_t l = 0; l < fc.size(); ++l) {
+      const auto [w, b] = hidden_params(l);
+      h = fast_tanh(torch::linear(h, w, b));
+    }
+    return head->forward(h.to(torch::kFloat32));
   }
-  const torch::Tensor head_in = h.to(torch::kFloat32);
-  if (tape) tape->head_in = head_in;
-  return head->forward(head_in);
+  // Inference and the taped update: the last tanh writes float32 straight for the head, whose
+  // skinny product runs in head_kernels.hpp.
+  for (std::size_t l = 0; l < fc.size(); ++l) {
+    if (tape) tape->acts.push_back(h);
+    const auto [w, b] = hidden_params(l);
+    const torch::Tensor z = torch::linear(h, w, b).contiguous();
+    if (l + 1 < fc.size()) {
+      h = tanh_values(z);
+    } else if (compute == torch::kBFloat16) {
+      h = torch::empty(z.sizes(), z.options().dtype(torch::kFloat32));
+      tanh_bf16_to_f32(reinterpret_cast<const std::uint16_t*>(z.data_ptr<c10::BFloat16>()), h.data_ptr<float>(),
+                       static_cast<std::size_t>(z.numel()));
+    } else {
+      h = tanh_values(z);
+    }
+  }
+  if (tape) tape->head_in = h;
+  const std::int64_t rows = h.size(0), width = h.size(1), outs = head->weight.size(0);
+  torch::Tensor out = torch::empty({rows, outs}, h.options());
+  head_forward(h.data_ptr<float>(), head->weight.data_ptr<float>(), head->bias.data_ptr<float>(),
+               static_cast<std::size_t>(rows), static_cast<std::size_t>(width), static_cast<std::size_t>(outs),
+               out.data_ptr<float>());
+  return out;
 }
 
 void MlpImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_out) {
   torch::NoGradGuard no_grad;
-  head->weight.mutable_grad().add_(torch::mm(d_out.t(), tape.head_in));
-  head->bias.mutable_grad().add_(d_out.sum(0));
-  torch::Tensor d_act = torch::mm(d_out, head->weight).to(compute);  // d loss / d (last tanh output)
+  const torch::Tensor d = d_out.contiguous();
+  const torch::Tensor& x = tape.head_in;
+  const auto rows = static_cast<std::size_t>(x.size(0)), width = static_cast<std::size_t>(x.size(1));
+  const auto outs = static_cast<std::size_t>(head->weight.size(0));
+  torch::Tensor dz = torch::empty(x.sizes(), x.options().dtype(compute));  // d loss / d last pre-activation
+  float* dw = head->weight.mutable_grad().data_ptr<float>();
+  float* db = head->bias.mutable_grad().data_ptr<float>();
+  if (compute == torch::kBFloat16) {
+    head_tanh_backward_bf16(x.data_ptr<float>(), d.data_ptr<float>(), head->weight.data_ptr<float>(), rows, width, outs,
+                            dw, db, reinterpret_cast<std::uint16_t*>(dz.data_ptr<c10::BFloat16>()));
+  } else {
+    head_tanh_backward(x.data_ptr<float>(), d.data_ptr<float>(), head->weight.data_ptr<float>(), rows, width, outs, dw,
+                       db, dz.data_ptr<float>());
+  }
   for (std::size_t l = fc.size(); l-- > 0;) {
-    const torch::Tensor dz = at::tanh_backward(d_act, tape.acts[l + 1]);
     fc[l]->weight.mutable_grad().add_(torch::mm(dz.t(), tape.acts[l]));
     fc[l]->bias.mutable_grad().add_(dz.sum(0));
-    if (l > 0) d_act = torch::mm(dz, hidden_params(l).first);  // the forward's cast, from the cache
+    // Through layer l to the tanh output of layer l - 1 (the forward's cast of W, from the cache).
+    if (l > 0) dz = at::tanh_backward(torch::mm(dz, hidden_params(l).first), tape.acts[l]);
   }
 }
 

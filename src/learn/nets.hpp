@@ -20,8 +20,9 @@ void orthogonal_init(torch::Tensor& weight, double gain, torch::Generator& gen);
 torch::Tensor fast_tanh(const torch::Tensor& x);
 
 // The taped passes of the update (ppo_epochs, CoPO's meta step): fewer, larger kernels than
-// autograd's graph through the MLP. acts[0] = the input in `compute` dtype, acts[l + 1] = the
-// tanh output of hidden layer l; head_in = the last one in float32 (the head's input).
+// autograd's graph through the MLP. acts[l] = the input of hidden layer l in `compute` dtype (the
+// network's input, then the tanh outputs); head_in = the last tanh output, in float32, which
+// the head reads.
 struct MlpTape {
   std::vector<torch::Tensor> acts;
   torch::Tensor head_in;
@@ -31,8 +32,10 @@ struct MlpTape {
 // layer `head_gain`, biases 0 (the "PPO implementation details" recipe). Modules fc1..fcN, head.
 struct MlpImpl : torch::nn::Module {
   MlpImpl(int in, int hidden, int out, double head_gain, torch::Generator& gen, int layers = 2);
-  // Hidden layers in `compute` dtype, the head in float32. With a tape it runs without autograd
-  // and keeps what backward_taped needs.
+  // Hidden layers in `compute` dtype, the head in float32. Without autograd (inference, and
+  // always with a tape) the last tanh writes float32 (in bf16: not rounded to bfloat16) and the
+  // head runs in head_kernels.hpp; with autograd it is LibTorch ops throughout, the reference the
+  // taped passes are tested against. With a tape it keeps what backward_taped needs.
   torch::Tensor forward(const torch::Tensor& x, MlpTape* tape = nullptr);
   // The backward of a taped forward by hand: adds d loss / d parameter into the parameters'
   // .grad (defined tensors, e.g. views of the learner's flat buffer) given d loss / d output,

@@ -1,6 +1,7 @@
 // The update's taped MLP passes (learn/nets.hpp MlpImpl::forward with a tape and MlpImpl::backward_taped, the
-// hand-written backward ppo_epochs trains with) against autograd through MlpImpl::forward:
-// outputs and every parameter's gradient, for 1-3 hidden layers, in float32 and bfloat16.
+// hand-written backward ppo_epochs trains with, including the head kernels of
+// learn/head_kernels.hpp) against autograd through MlpImpl::forward: outputs and every
+// parameter's gradient, for 1-3 hidden layers and 1-2 outputs, in float32 and bfloat16.
 #include "learn/probe.hpp"
 
 #include <gtest/gtest.h>
@@ -21,12 +22,18 @@ TEST(TapedMlp, Float32EqualsAutograd) {
 }
 
 TEST(TapedMlp, Bfloat16EqualsAutogradToItsRounding) {
-  const probe::TapeComparison r = probe::compare_taped_mlp(91, 64, 2, 2, 64, true, 21);
-  ASSERT_GT(r.output_scale, 0.1);
-  ASSERT_GT(r.grad_scale, 0.1);
-  // The same bf16 GEMMs and casts in another grouping: within bf16's 8-bit mantissa.
-  EXPECT_LT(r.output_diff, 1e-2 * r.output_scale);
-  EXPECT_LT(r.grad_diff, 2e-2 * r.grad_scale);
+  // Widths 64 (whole 16-lane blocks in the head kernels) and 40 (a scalar tail too).
+  for (int hidden : {64, 40}) {
+    for (int out : {1, 2}) {
+      const probe::TapeComparison r = probe::compare_taped_mlp(91, hidden, 2, out, 64, true, 21 + out);
+      ASSERT_GT(r.output_scale, 0.1);
+      ASSERT_GT(r.grad_scale, 0.1);
+      // The same bf16 GEMMs in another grouping, and the last tanh kept in float32 rather than
+      // rounded: within bf16's 8-bit mantissa.
+      EXPECT_LT(r.output_diff, 1e-2 * r.output_scale) << hidden << " wide, " << out << " outputs";
+      EXPECT_LT(r.grad_diff, 2e-2 * r.grad_scale) << hidden << " wide, " << out << " outputs";
+    }
+  }
 }
 
 }  // namespace
