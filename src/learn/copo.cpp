@@ -8,6 +8,7 @@
 //                  the three heads' value losses summed; then the LCF meta-gradient step
 // docs/learning.md section 3 states every formula and where it differs from CoPO.
 #include "learn/algorithm.hpp"
+#include "learn/flat_adam.hpp"
 #include "learn/learner_core.hpp"
 #include "learn/loss_grad.hpp"
 #include "learn/ppo_math.hpp"
@@ -79,16 +80,20 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   for (const auto& p : old_params) old_numel += p.numel();
   if (old_numel != core.flat.policy_numel) throw SimulationError("copo: the old policy's parameters do not match the policy's");
   MlpTape tape_new, tape_old;
-  std::vector<float> adv_global, actions;
+  std::vector<float> adv_global, actions, adv_own, adv_nb;
+  // out[r] = t[rows[r]] for a [n] float tensor.
+  const auto gather = [](const torch::Tensor& t, std::span<const std::int64_t> rows, std::vector<float>& dst) {
+    const float* p = t.data_ptr<float>();
+    dst.resize(rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) dst[r] = p[rows[r]];
+  };
   double grad_value_sum = 0.0;
   int meta_steps = 0;
   for (int it = 0; it < def.lcf.iters; ++it) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, core.gen)) {
       const std::span<const std::int64_t> rows(idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel()));
       const torch::Tensor obs = b.obs.index_select(0, idx);
-      const float* g_adv = b.advantages[2].data_ptr<float>();
-      adv_global.resize(rows.size());
-      for (std::size_t r = 0; r < rows.size(); ++r) adv_global[r] = g_adv[rows[r]];
+      gather(b.advantages[2], rows, adv_global);
       if (def.ppo.normalize_advantages) normalize(adv_global, adv_global);
       // g_new = grad J_global: the surrogate's gradient with coef +1, through the new policy.
       core.flat.grads.zero_();
@@ -117,21 +122,35 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       core.old_policy->net->backward_taped(tape_old, d_mean_old);
       float* g_ls_old = core.old_policy->log_std.grad().data_ptr<float>();
       for (int j = 0; j < kActionDim; ++j) g_ls_old[j] += static_cast<float>(d_ls_old[j]);
-      std::vector<torch::Tensor> g_old;
-      for (const auto& p : old_params) g_old.push_back(p.grad().reshape({-1}));
-      const double c = core.flat.grads.narrow(0, 0, core.flat.policy_numel).dot(torch::cat(g_old)).item<double>();
+      // c = <g_new, g_old> over the policy's parameters, tensor by tensor (same order, same shapes).
+      double c = 0.0;
+      {
+        const float* g_new = core.flat.grads.data_ptr<float>();
+        std::size_t at = 0;
+        for (const auto& p : old_params) {
+          const auto k = static_cast<std::size_t>(p.numel());
+          c += dot(g_new + at, p.grad().data_ptr<float>(), k);
+          at += k;
+        }
+      }
       if (!std::isfinite(c)) {
         throw SimulationError("non-finite LCF meta-gradient in training iteration " + std::to_string(iteration));
       }
+      // The LCF step (loss_grad.hpp lcf_loss_grad): fresh reparameterisation noise per sample, as
+      // CoPO's rsample, then one Adam step on the two LCF parameters.
       const torch::Tensor eps = torch::randn({idx.size(0)}, core.gen, torch::kFloat32);
-      const torch::Tensor phi_s = (core.lcf_mean() + core.lcf_std() * eps) * (std::numbers::pi / 2.0);
-      const torch::Tensor mixed_s = torch::cos(phi_s) * b.advantages[0].index_select(0, idx) +
-                                    torch::sin(phi_s) * b.advantages[1].index_select(0, idx);
-      const torch::Tensor lcf_loss = -c * ((mixed_s - mixed_mean) / mixed_std).mean();
-      require_finite(lcf_loss, "LCF loss", iteration);
-      core.lcf_optimizer->zero_grad();
-      lcf_loss.backward();
-      require_finite(core.lcf_params.grad(), "LCF gradient", iteration);
+      gather(b.advantages[0], rows, adv_own);
+      gather(b.advantages[1], rows, adv_nb);
+      const torch::Tensor lcf_p = core.lcf_params.detach().contiguous();
+      double d_lcf[2] = {};
+      const double lcf_loss =
+          lcf_loss_grad(std::span<const float, 2>(lcf_p.data_ptr<float>(), 2),
+                        {eps.data_ptr<float>(), rows.size()}, adv_own, adv_nb, mixed_mean, mixed_std, c, d_lcf);
+      if (!std::isfinite(lcf_loss)) throw SimulationError("non-finite LCF loss in training iteration " + std::to_string(iteration));
+      if (!std::isfinite(d_lcf[0]) || !std::isfinite(d_lcf[1])) {
+        throw SimulationError("non-finite LCF gradient in training iteration " + std::to_string(iteration));
+      }
+      core.lcf_params.mutable_grad() = torch::tensor({static_cast<float>(d_lcf[0]), static_cast<float>(d_lcf[1])});
       core.lcf_optimizer->step();
       grad_value_sum += c;
       ++meta_steps;

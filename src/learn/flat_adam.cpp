@@ -11,20 +11,22 @@
 namespace starling::learn {
 
 namespace {
-constexpr std::size_t kLanes = 8;  // sum_squares' independent partial sums
+constexpr std::size_t kLanes = 8;  // dot's independent partial sums
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) double sum_squares(const float* x, std::size_t n) {
+__attribute__((target_clones("avx512f", "avx2", "default"))) double dot(const float* x, const float* y, std::size_t n) {
   // Partial sums by i mod 8 (independent, so they vectorise without reassociation), combined
   // pairwise in a fixed order.
   double acc[kLanes] = {};
   std::size_t i = 0;
   for (; i + kLanes <= n; i += kLanes) {
-    for (std::size_t k = 0; k < kLanes; ++k) acc[k] += static_cast<double>(x[i + k]) * static_cast<double>(x[i + k]);
+    for (std::size_t k = 0; k < kLanes; ++k) acc[k] += static_cast<double>(x[i + k]) * static_cast<double>(y[i + k]);
   }
-  for (std::size_t k = 0; i < n; ++i, ++k) acc[k] += static_cast<double>(x[i]) * static_cast<double>(x[i]);
+  for (std::size_t k = 0; i < n; ++i, ++k) acc[k] += static_cast<double>(x[i]) * static_cast<double>(y[i]);
   return ((acc[0] + acc[4]) + (acc[2] + acc[6])) + ((acc[1] + acc[5]) + (acc[3] + acc[7]));
 }
+
+double sum_squares(const float* x, std::size_t n) { return dot(x, x, n); }
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) void scale(float* x, std::size_t n, double s) {
   const auto f = static_cast<float>(s);

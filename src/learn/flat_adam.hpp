@@ -10,7 +10,10 @@
 
 namespace starling::learn {
 
-// sum_i x[i]^2, accumulated in double in 8 partial sums (by i mod 8) combined in a fixed order.
+// sum_i x[i] y[i], accumulated in double in 8 partial sums (by i mod 8) combined in a fixed order.
+double dot(const float* x, const float* y, std::size_t n);
+
+// sum_i x[i]^2 = dot(x, x, n).
 double sum_squares(const float* x, std::size_t n);
 
 // x[i] *= s.

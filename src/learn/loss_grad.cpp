@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -125,6 +126,33 @@ double clipped_value_loss_grad(std::span<const float> v, std::span<const float> 
     d_v[r] = static_cast<float>(per_row * static_cast<double>(g));
   }
   return 0.5 * sum / static_cast<double>(rows);
+}
+
+double lcf_loss_grad(std::span<const float, 2> params, std::span<const float> eps, std::span<const float> adv_own,
+                     std::span<const float> adv_nb, double mixed_mean, double mixed_std, double c,
+                     std::span<double, 2> d_params) {
+  const std::size_t rows = eps.size();
+  require(adv_own.size() == rows && adv_nb.size() == rows, "row counts differ");
+  d_params[0] = d_params[1] = 0.0;
+  if (rows == 0) return 0.0;
+  const double bound = 1.0 - 1e-6, t = std::tanh(static_cast<double>(params[0]));
+  const double mean = std::clamp(t, -bound, bound);
+  const double log_std = static_cast<double>(params[1]);
+  const double sd = std::exp(std::clamp(log_std, -20.0, 2.0));
+  const double half_pi = std::numbers::pi / 2.0, per_row = -c / (static_cast<double>(rows) * mixed_std);
+  double sum = 0.0, d_mean = 0.0, d_std = 0.0;
+  for (std::size_t s = 0; s < rows; ++s) {
+    const double phi = (mean + sd * eps[s]) * half_pi;
+    const double cs = std::cos(phi), sn = std::sin(phi);
+    sum += (cs * adv_own[s] + sn * adv_nb[s] - mixed_mean) / mixed_std;
+    const double d_phi = per_row * (-sn * adv_own[s] + cs * adv_nb[s]);  // dL / dphi_s
+    d_mean += d_phi * half_pi;
+    d_std += d_phi * half_pi * eps[s];
+  }
+  // Through the clamps (they pass the gradient at their bounds), tanh and exp.
+  d_params[0] = (t >= -bound && t <= bound) ? d_mean * (1.0 - t * t) : 0.0;
+  d_params[1] = (log_std >= -20.0 && log_std <= 2.0) ? d_std * sd : 0.0;
+  return -c * sum / static_cast<double>(rows);
 }
 
 void normalize(std::span<const float> x, std::span<float> out) {

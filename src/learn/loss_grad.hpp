@@ -49,6 +49,16 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
 double clipped_value_loss_grad(std::span<const float> v, std::span<const float> v_old,
                                std::span<const float> returns, double vf_clip, double coef, std::span<float> d_v);
 
+// CoPO's LCF meta-gradient loss of one minibatch (docs/learning.md section 3, CoPO facts 2.6)
+// for the LCF parameters p = [atanh(mean), log std]:
+//   mean  = clamp(tanh(p0), -(1 - 1e-6), 1 - 1e-6),  std = exp(clamp(p1, -20, 2))
+//   phi_s = (mean + std eps_s) pi / 2
+//   L     = -c mean_s ((cos(phi_s) A_own_s + sin(phi_s) A_nb_s - mixed_mean) / mixed_std)
+// Writes dL/dp into d_params (overwritten). Returns L.
+double lcf_loss_grad(std::span<const float, 2> params, std::span<const float> eps, std::span<const float> adv_own,
+                     std::span<const float> adv_nb, double mixed_mean, double mixed_std, double c,
+                     std::span<double, 2> d_params);
+
 // out = (x - mean(x)) / (std(x) + 1e-8) with the population standard deviation: the per-minibatch
 // advantage normalisation. out may alias x.
 void normalize(std::span<const float> x, std::span<float> out);

@@ -385,6 +385,29 @@ std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const 
   return out_vec(xt.grad());
 }
 
+LcfGradComparison compare_lcf_gradient(int rows, double p0, double p1, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  const torch::Tensor eps = torch::randn({rows}, gen, torch::kFloat32);
+  const torch::Tensor own = torch::randn({rows}, gen, torch::kFloat32);
+  const torch::Tensor nb = torch::randn({rows}, gen, torch::kFloat32);
+  const double mixed_mean = 0.1, mixed_std = 1.7, c = 0.7;
+  const torch::Tensor p = torch::tensor({static_cast<float>(p0), static_cast<float>(p1)}).set_requires_grad(true);
+  const torch::Tensor mean = torch::clamp(torch::tanh(p[0]), -1 + 1e-6, 1 - 1e-6);
+  const torch::Tensor sd = torch::exp(torch::clamp(p[1], -20.0, 2.0));
+  const torch::Tensor phi = (mean + sd * eps) * (std::numbers::pi / 2.0);
+  const torch::Tensor loss = -c * ((torch::cos(phi) * own + torch::sin(phi) * nb - mixed_mean) / mixed_std).mean();
+  loss.backward();
+  LcfGradComparison r;
+  r.loss_autograd = loss.item<double>();
+  r.grad_autograd[0] = p.grad()[0].item<double>();
+  r.grad_autograd[1] = p.grad()[1].item<double>();
+  const torch::Tensor pd = p.detach().contiguous();
+  const auto sp = [](const torch::Tensor& t) { return std::span<const float>(t.data_ptr<float>(), static_cast<std::size_t>(t.numel())); };
+  r.loss_hand = lcf_loss_grad(std::span<const float, 2>(pd.data_ptr<float>(), 2), sp(eps), sp(own), sp(nb), mixed_mean,
+                              mixed_std, c, r.grad_hand);
+  return r;
+}
+
 AdamComparison compare_adam(int n, int steps, double lr, double eps, std::uint64_t seed) {
   torch::Generator gen = make_gen(seed);
   const torch::Tensor start = torch::randn({n}, gen, torch::kFloat32);

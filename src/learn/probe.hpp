@@ -49,6 +49,16 @@ struct LossGradComparison {
 };
 LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed);
 
+// CoPO's LCF loss of `rows` seeded samples (noise, own and neighbourhood advantages, c = 0.7)
+// at LCF parameters (p0, p1): by hand (loss_grad.hpp lcf_loss_grad, as the meta step runs it)
+// and by autograd through the same expression written with LibTorch tensors. The losses and the
+// gradient with respect to p, both ways.
+struct LcfGradComparison {
+  double loss_hand = 0, loss_autograd = 0;
+  double grad_hand[2] = {}, grad_autograd[2] = {};
+};
+LcfGradComparison compare_lcf_gradient(int rows, double p0, double p1, std::uint64_t seed);
+
 // `steps` Adam steps on seeded parameters [n] with seeded gradients, once with flat_adam.hpp's
 // adam_step and once with torch::optim::Adam (lr, eps as given): the largest difference of the
 // parameters afterwards, and their largest change from the start.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace starling::learn {
@@ -134,6 +135,24 @@ TEST(PpoLoss, HandGradientsEqualAutogradWithoutValueClip) {
   const probe::LossGradComparison r = probe::compare_loss_gradients(64, 0.1, 0.0, false, 13);
   EXPECT_EQ(r.value_clip_fraction, 0.0);
   expect_gradients_match(r);
+}
+
+// CoPO's LCF step by hand against autograd: inside both clamps, and with log std beyond the upper
+// clamp (2), where no gradient reaches p1.
+TEST(PpoLoss, LcfGradientEqualsAutograd) {
+  for (const auto& [p0, p1] : {std::pair{0.3, -0.5}, std::pair{-1.2, 0.4}, std::pair{0.8, 2.5}}) {
+    const probe::LcfGradComparison r = probe::compare_lcf_gradient(257, p0, p1, 5);
+    EXPECT_NEAR(r.loss_hand, r.loss_autograd, 1e-5) << p0 << ", " << p1;
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(r.grad_hand[k], r.grad_autograd[k], 1e-5 * (1.0 + std::abs(r.grad_autograd[k]))) << p0 << ", " << p1 << " k " << k;
+    }
+    ASSERT_GT(std::abs(r.grad_autograd[0]), 1e-4);
+    if (p1 > 2.0) {
+      EXPECT_EQ(r.grad_hand[1], 0.0);
+    } else {
+      ASSERT_GT(std::abs(r.grad_autograd[1]), 1e-4);
+    }
+  }
 }
 
 }  // namespace starling::learn
