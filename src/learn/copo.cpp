@@ -81,19 +81,13 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   if (old_numel != core.flat.policy_numel) throw SimulationError("copo: the old policy's parameters do not match the policy's");
   MlpTape tape_new, tape_old;
   std::vector<float> adv_global, actions, adv_own, adv_nb;
-  // out[r] = t[rows[r]] for a [n] float tensor.
-  const auto gather = [](const torch::Tensor& t, std::span<const std::int64_t> rows, std::vector<float>& dst) {
-    const float* p = t.data_ptr<float>();
-    dst.resize(rows.size());
-    for (std::size_t r = 0; r < rows.size(); ++r) dst[r] = p[rows[r]];
-  };
   double grad_value_sum = 0.0;
   int meta_steps = 0;
   for (int it = 0; it < def.lcf.iters; ++it) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, core.gen)) {
       const std::span<const std::int64_t> rows(idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel()));
       const torch::Tensor obs = b.obs.index_select(0, idx);
-      gather(b.advantages[2], rows, adv_global);
+      gather_rows(b.advantages[2], rows, 1, adv_global);
       if (def.ppo.normalize_advantages) normalize(adv_global, adv_global);
       // g_new = grad J_global: the surrogate's gradient with coef +1, through the new policy.
       core.flat.grads.zero_();
@@ -107,11 +101,7 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       // g_old = grad mean(log pi_old(a|s)) through the policy that collected the data.
       for (auto p : old_params) p.mutable_grad().zero_();
       const torch::Tensor mean_old = core.old_policy->net->forward(obs, &tape_old).contiguous();
-      actions.resize(rows.size() * kActionDim);
-      const float* all_actions = b.actions.data_ptr<float>();
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        for (int j = 0; j < kActionDim; ++j) actions[r * kActionDim + j] = all_actions[rows[r] * kActionDim + j];
-      }
+      gather_rows(b.actions, rows, kActionDim, actions);
       torch::Tensor d_mean_old = torch::empty_like(mean_old);
       double d_ls_old[kActionDim] = {};
       const torch::Tensor old_log_std = core.old_policy->log_std.detach();
@@ -139,8 +129,8 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       // The LCF step (loss_grad.hpp lcf_loss_grad): fresh reparameterisation noise per sample, as
       // CoPO's rsample, then one Adam step on the two LCF parameters.
       const torch::Tensor eps = torch::randn({idx.size(0)}, core.gen, torch::kFloat32);
-      gather(b.advantages[0], rows, adv_own);
-      gather(b.advantages[1], rows, adv_nb);
+      gather_rows(b.advantages[0], rows, 1, adv_own);
+      gather_rows(b.advantages[1], rows, 1, adv_nb);
       const torch::Tensor lcf_p = core.lcf_params.detach().contiguous();
       double d_lcf[2] = {};
       const double lcf_loss =

@@ -269,9 +269,6 @@ Batch LearnerCore::tensors(const Rollout& ro) {
   return b;
 }
 
-namespace {
-
-// out[r] = src[idx[r] * width + k] for k < width: minibatch rows of a contiguous float tensor.
 void gather_rows(const torch::Tensor& src, std::span<const std::int64_t> idx, std::size_t width, std::vector<float>& out) {
   const float* p = src.data_ptr<float>();
   out.resize(idx.size() * width);
@@ -279,6 +276,8 @@ void gather_rows(const torch::Tensor& src, std::span<const std::int64_t> idx, st
     for (std::size_t k = 0; k < width; ++k) out[r * width + k] = p[static_cast<std::size_t>(idx[r]) * width + k];
   }
 }
+
+namespace {
 
 std::span<const float> span_of(const torch::Tensor& t) {
   return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())};
@@ -317,7 +316,7 @@ PolicyTerm LearnerCore::surrogate(const Batch& b, std::span<const std::int64_t> 
 void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int iteration, UpdateStats& out) {
   Meter meter;
   const double entropy_c = 0.5 * (1.0 + std::log(2.0 * std::numbers::pi));
-  std::vector<float> adv, d_v;
+  std::vector<float> adv;
   for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
       const std::span<const std::int64_t> rows = span_of_index(idx);

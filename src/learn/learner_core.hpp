@@ -21,6 +21,10 @@ constexpr int kActionDim = 2;
 // Throws SimulationError("non-finite <what> in training iteration N") unless every entry is finite.
 void require_finite(const torch::Tensor& t, const std::string& what, int iteration);
 
+// out[r * width + k] = src[idx[r] * width + k] for k < width: a minibatch's rows of a contiguous
+// float32 tensor [n] (width 1) or [n, width].
+void gather_rows(const torch::Tensor& src, std::span<const std::int64_t> idx, std::size_t width, std::vector<float>& out);
+
 // A finished rollout as tensors (copies).
 struct Batch {
   torch::Tensor obs, critic_obs, actions, logp_old, lcf;
