@@ -315,7 +315,6 @@ PolicyTerm LearnerCore::surrogate(const Batch& b, std::span<const std::int64_t> 
 
 void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int iteration, UpdateStats& out) {
   Meter meter;
-  const double entropy_c = 0.5 * (1.0 + std::log(2.0 * std::numbers::pi));
   std::vector<float> adv;
   for (int epoch = 0; epoch < def.ppo.epochs; ++epoch) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, def.ppo.minibatch, gen)) {
@@ -341,13 +340,9 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
         vloss += clipped_value_loss_grad(span_of(v), gathered.v_old, gathered.returns, def.ppo.vf_clip, def.ppo.vf_coef,
                                          {d_values[k].data_ptr<float>(), rows.size()});
       }
-      // The entropy sum_j (log_std_j + (1 + log 2 pi) / 2) enters the loss as -entropy_coef times it.
-      const float* log_std = policy->log_std.data_ptr<float>();
-      double entropy = 0.0;
-      for (int j = 0; j < kActionDim; ++j) {
-        entropy += log_std[j] + entropy_c;
-        d_log_std[j] -= def.ppo.entropy_coef;
-      }
+      // The entropy enters the loss as -entropy_coef times it; d entropy / d log_std_j = 1.
+      const double entropy = gaussian_entropy(span_of(policy->log_std.detach()));
+      for (int j = 0; j < kActionDim; ++j) d_log_std[j] -= def.ppo.entropy_coef;
       const double loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
       if (!std::isfinite(loss)) throw SimulationError("non-finite loss in training iteration " + std::to_string(iteration));
       const auto [pg, vg] = step(iteration, [&] {

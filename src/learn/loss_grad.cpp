@@ -66,6 +66,13 @@ void gaussian_log_prob_backward(std::span<const float> mean, std::span<const flo
   for (std::size_t j = 0; j < dim; ++j) d_log_std[j] += g_ls[j];
 }
 
+double gaussian_entropy(std::span<const float> log_std) {
+  const double c = 0.5 * (1.0 + std::log(2.0 * std::numbers::pi));
+  double h = 0.0;
+  for (const float ls : log_std) h += ls + c;
+  return h;
+}
+
 PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const float> logp_ref,
                                   std::span<const float> advantages, std::span<const float> weights, double clip,
                                   double coef, std::span<float> d_logp) {

@@ -5,7 +5,7 @@
 // losses' ~60 kernels were a fifth of the update).
 //
 // Each gradient is LibTorch autograd's of the same loss written with tensors (the reference
-// implementations in nets.hpp; loss_grad_test compares them), including autograd's conventions:
+// implementations in nets.hpp; ppo_loss_test compares them), including autograd's conventions:
 // min and max split the gradient evenly at a tie, and clamp passes it at its bounds.
 //
 // Rows are samples of one minibatch; log_std.size() action dimensions per row, row-major.
@@ -33,6 +33,10 @@ void gaussian_log_prob(std::span<const float> mean, std::span<const float> actio
 void gaussian_log_prob_backward(std::span<const float> mean, std::span<const float> actions,
                                 std::span<const float> log_std, std::span<const float> d_logp,
                                 std::span<float> d_mean, std::span<double> d_log_std);
+
+// The Gaussian's entropy, sum_j (log_std_j + (1 + log(2 pi)) / 2); its gradient with respect to
+// each log_std_j is 1.
+double gaussian_entropy(std::span<const float> log_std);
 
 // The clipped surrogate objective of one minibatch (Schulman et al. 2017):
 //   ratio_r = exp(logp_r - logp_ref_r)

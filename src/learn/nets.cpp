@@ -184,11 +184,6 @@ torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Ten
   return (-0.5 * z * z - log_std - half_log_2pi).sum(-1);
 }
 
-torch::Tensor diag_gaussian_entropy(const torch::Tensor& log_std) {
-  const double c = 0.5 * (1.0 + std::log(2.0 * std::numbers::pi));
-  return (log_std + c).sum();
-}
-
 Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
                             const torch::Tensor& advantages, double clip, const torch::Tensor& weights) {
   const torch::Tensor log_ratio = logp_new - logp_old;
@@ -375,7 +370,7 @@ LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip,
 }
 
 double gaussian_entropy(std::span<const float> log_std) {
-  return diag_gaussian_entropy(vec(log_std)).item<double>();
+  return learn::gaussian_entropy(log_std);
 }
 
 std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const float> upstream) {

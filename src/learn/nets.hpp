@@ -81,12 +81,14 @@ struct ValueNetImpl : torch::nn::Module {
 };
 TORCH_MODULE(ValueNet);
 
+// The PPO losses as LibTorch tensor expressions. The update runs their hand-written twins with
+// gradients (loss_grad.hpp); these stay as the autograd reference ppo_loss_test differentiates
+// (and Learner::log_prob uses the log-prob).
+//
 // log N(a; mean, diag(exp(log_std))^2) summed over action dimensions: [batch].
 //   sum_j [ -(a_j - mu_j)^2 / (2 sigma_j^2) - log sigma_j - log(2 pi) / 2 ]
 torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Tensor& log_std,
                                      const torch::Tensor& action);
-// Entropy of the diagonal Gaussian: sum_j [ log sigma_j + (1 + log(2 pi)) / 2 ] (scalar).
-torch::Tensor diag_gaussian_entropy(const torch::Tensor& log_std);
 
 // PPO clipped surrogate (Schulman et al. 2017), as a loss to minimise:
 //   ratio = exp(logp_new - logp_old),  loss = -mean(min(ratio A, clip(ratio, 1-c, 1+c) A))
