@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to the main job: set up, build, then the reduced study
 # (configs/reduced.ini): the study's intersection, victims IPPO-local and CoPO, all four target
-# actions, 3 seeds, 24 runs of 32 iterations two at a time (about an hour on 2 cores), each final
+# actions, 3 seeds, 24 runs of 32 iterations two at a time (about 25 minutes on 2 cores), each final
 # checkpoint evaluated; then the report (tables with intervals, plots, one HTML page). Resumable:
 # run it again after a stop and it continues where it was.
 set -euo pipefail
