@@ -80,12 +80,12 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   for (const auto& p : old_params) old_numel += p.numel();
   if (old_numel != core.flat.policy_numel) throw SimulationError("copo: the old policy's parameters do not match the policy's");
   MlpTape tape_new, tape_old;
-  std::vector<float> adv_global, actions, adv_own, adv_nb;
+  std::vector<float> adv_global, adv_own, adv_nb, d_logp_old;
   double grad_value_sum = 0.0;
   int meta_steps = 0;
   for (int it = 0; it < def.lcf.iters; ++it) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, core.gen)) {
-      const std::span<const std::int64_t> rows(idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel()));
+      const std::span<const std::int64_t> rows = span_of_index(idx);
       const torch::Tensor obs = b.obs.index_select(0, idx);
       gather_rows(b.advantages[2], rows, 1, adv_global);
       if (def.ppo.normalize_advantages) normalize(adv_global, adv_global);
@@ -95,23 +95,17 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       double d_ls_new[kActionDim] = {};
       torch::Tensor d_mean_new;
       core.surrogate(b, rows, mean_new, adv_global, 1.0, d_mean_new, d_ls_new);
-      core.policy->net->backward_taped(tape_new, d_mean_new);
-      float* g_ls_new = core.policy->log_std.grad().data_ptr<float>();
-      for (int j = 0; j < kActionDim; ++j) g_ls_new[j] += static_cast<float>(d_ls_new[j]);
+      core.policy->backward_taped(tape_new, d_mean_new, d_ls_new);
       // g_old = grad mean(log pi_old(a|s)) through the policy that collected the data.
       for (auto p : old_params) p.mutable_grad().zero_();
       const torch::Tensor mean_old = core.old_policy->net->forward(obs, &tape_old).contiguous();
-      gather_rows(b.actions, rows, kActionDim, actions);
       torch::Tensor d_mean_old = torch::empty_like(mean_old);
       double d_ls_old[kActionDim] = {};
-      const torch::Tensor old_log_std = core.old_policy->log_std.detach();
-      const std::vector<float> d_logp_old(rows.size(), 1.0f / static_cast<float>(rows.size()));  // d mean / d logp_r
-      gaussian_log_prob_backward({mean_old.data_ptr<float>(), static_cast<std::size_t>(mean_old.numel())}, actions,
-                                 {old_log_std.data_ptr<float>(), kActionDim}, d_logp_old,
-                                 {d_mean_old.data_ptr<float>(), static_cast<std::size_t>(d_mean_old.numel())}, d_ls_old);
-      core.old_policy->net->backward_taped(tape_old, d_mean_old);
-      float* g_ls_old = core.old_policy->log_std.grad().data_ptr<float>();
-      for (int j = 0; j < kActionDim; ++j) g_ls_old[j] += static_cast<float>(d_ls_old[j]);
+      d_logp_old.assign(rows.size(), 1.0f / static_cast<float>(rows.size()));  // d mean / d logp_r
+      // The minibatch's actions as surrogate() gathered them.
+      gaussian_log_prob_backward(span_of(mean_old), core.gathered.actions, span_of(core.old_policy->log_std.detach()),
+                                 d_logp_old, mutable_span_of(d_mean_old), d_ls_old);
+      core.old_policy->backward_taped(tape_old, d_mean_old, d_ls_old);
       // c = <g_new, g_old> over the policy's parameters, tensor by tensor (same order, same shapes).
       double c = 0.0;
       {
@@ -133,9 +127,8 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       gather_rows(b.advantages[1], rows, 1, adv_nb);
       const torch::Tensor lcf_p = core.lcf_params.detach().contiguous();
       double d_lcf[2] = {};
-      const double lcf_loss =
-          lcf_loss_grad(std::span<const float, 2>(lcf_p.data_ptr<float>(), 2),
-                        {eps.data_ptr<float>(), rows.size()}, adv_own, adv_nb, mixed_mean, mixed_std, c, d_lcf);
+      const double lcf_loss = lcf_loss_grad(span_of(lcf_p).first<2>(), span_of(eps), adv_own, adv_nb, mixed_mean,
+                                            mixed_std, c, d_lcf);
       if (!std::isfinite(lcf_loss)) throw SimulationError("non-finite LCF loss in training iteration " + std::to_string(iteration));
       if (!std::isfinite(d_lcf[0]) || !std::isfinite(d_lcf[1])) {
         throw SimulationError("non-finite LCF gradient in training iteration " + std::to_string(iteration));

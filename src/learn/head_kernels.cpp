@@ -3,8 +3,6 @@
 
 #include "learn/lanes.hpp"
 
-#include <type_traits>
-
 namespace starling::learn {
 namespace {
 
@@ -20,10 +18,15 @@ using namespace lanes;
   return s[0];
 }
 
-template <typename StoreDz>
+// dz in float32 or, rounded to nearest even, bfloat16: 16 lanes, and one value for the tail.
+[[gnu::always_inline]] inline void put(float* dz, F v) { store(dz, v); }
+[[gnu::always_inline]] inline void put(std::uint16_t* dz, F v) { store(dz, narrow(v)); }
+[[gnu::always_inline]] inline void put1(float* dz, float v) { *dz = v; }
+[[gnu::always_inline]] inline void put1(std::uint16_t* dz, float v) { *dz = narrow(F{} + v)[0]; }
+
+template <typename Dz>
 [[gnu::always_inline]] inline void head_backward(const float* x, const float* d, const float* w, std::size_t rows,
-                                                 std::size_t width, std::size_t outs, float* dw, float* db,
-                                                 StoreDz store_dz) {
+                                                 std::size_t width, std::size_t outs, float* dw, float* db, Dz* dz) {
   const std::size_t vec = width - width % kLanes;
   for (std::size_t r = 0; r < rows; ++r) {
     const float* xr = x + r * width;
@@ -38,12 +41,12 @@ template <typename StoreDz>
       F g = F{};
       for (std::size_t o = 0; o < outs; ++o) g += dr[o] * load<F>(w + o * width + k);
       const F xv = load<F>(xr + k);
-      store_dz(r * width + k, (1.0f - xv * xv) * g);
+      put(dz + r * width + k, (1.0f - xv * xv) * g);
     }
     for (std::size_t k = vec; k < width; ++k) {
       float g = 0.0f;
       for (std::size_t o = 0; o < outs; ++o) g += dr[o] * w[o * width + k];
-      store_dz(r * width + k, (1.0f - xr[k] * xr[k]) * g);
+      put1(dz + r * width + k, (1.0f - xr[k] * xr[k]) * g);
     }
   }
 }
@@ -69,25 +72,13 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void head_forward(
 __attribute__((target_clones("avx512f", "avx2", "default"))) void head_tanh_backward(
     const float* x, const float* d, const float* w, std::size_t rows, std::size_t width, std::size_t outs, float* dw,
     float* db, float* dz) {
-  head_backward(x, d, w, rows, width, outs, dw, db, [&](std::size_t at, auto v) __attribute__((always_inline)) {
-    if constexpr (std::is_same_v<decltype(v), F>) {
-      store(dz + at, v);
-    } else {
-      dz[at] = v;
-    }
-  });
+  head_backward(x, d, w, rows, width, outs, dw, db, dz);
 }
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) void head_tanh_backward_bf16(
     const float* x, const float* d, const float* w, std::size_t rows, std::size_t width, std::size_t outs, float* dw,
     float* db, std::uint16_t* dz) {
-  head_backward(x, d, w, rows, width, outs, dw, db, [&](std::size_t at, auto v) __attribute__((always_inline)) {
-    if constexpr (std::is_same_v<decltype(v), F>) {
-      store(dz + at, narrow(v));
-    } else {
-      dz[at] = narrow1(v);
-    }
-  });
+  head_backward(x, d, w, rows, width, outs, dw, db, dz);
 }
 
 }  // namespace starling::learn

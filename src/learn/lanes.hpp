@@ -35,20 +35,6 @@ typedef std::uint16_t H __attribute__((vector_size(2 * kLanes)));
   return __builtin_convertvector(out, H);
 }
 
-// One bfloat16 to float, and one float to bfloat16 (as narrow), for scalar tails.
-[[gnu::always_inline]] inline float widen1(std::uint16_t h) {
-  const std::uint32_t u = static_cast<std::uint32_t>(h) << 16;
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-[[gnu::always_inline]] inline std::uint16_t narrow1(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  if ((u & 0x7FFFFFFFu) > 0x7F800000u) return static_cast<std::uint16_t>((u >> 16) | 0x40u);
-  return static_cast<std::uint16_t>((u + 0x7FFFu + ((u >> 16) & 1u)) >> 16);
-}
-
 template <typename V, typename T>
 [[gnu::always_inline]] inline V load(const T* p) {
   V v;

@@ -255,9 +255,8 @@ Batch LearnerCore::tensors(const Rollout& ro) {
       const std::int64_t len = std::min(kChunk, b.n - start);
       const torch::Tensor m = policy->mean(b.obs.narrow(0, start, len)).contiguous();
       const auto rows = static_cast<std::size_t>(len);
-      gaussian_log_prob({m.data_ptr<float>(), rows * kActionDim},
-                        {b.actions.data_ptr<float>() + start * kActionDim, rows * kActionDim},
-                        {log_std.data_ptr<float>(), kActionDim}, {b.logp_prox.data_ptr<float>() + start, rows});
+      gaussian_log_prob(span_of(m), span_of(b.actions).subspan(start * kActionDim, rows * kActionDim), span_of(log_std),
+                        mutable_span_of(b.logp_prox).subspan(start, rows));
     }
     b.behaviour_weight = torch::exp(b.logp_prox - b.logp_old);
   }
@@ -276,18 +275,6 @@ void gather_rows(const torch::Tensor& src, std::span<const std::int64_t> idx, st
     for (std::size_t k = 0; k < width; ++k) out[r * width + k] = p[static_cast<std::size_t>(idx[r]) * width + k];
   }
 }
-
-namespace {
-
-std::span<const float> span_of(const torch::Tensor& t) {
-  return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())};
-}
-
-std::span<const std::int64_t> span_of_index(const torch::Tensor& idx) {
-  return {idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel())};
-}
-
-}  // namespace
 
 PolicyTerm LearnerCore::surrogate(const Batch& b, std::span<const std::int64_t> idx, const torch::Tensor& mean,
                                   std::span<const float> advantages, double coef, torch::Tensor& d_mean,
@@ -308,8 +295,7 @@ PolicyTerm LearnerCore::surrogate(const Batch& b, std::span<const std::int64_t> 
   const PolicyTerm term = clipped_surrogate_grad(gathered.logp, gathered.logp_ref, advantages, gathered.weights,
                                                  def.ppo.clip, coef, gathered.d_logp);
   d_mean = torch::empty_like(m);
-  gaussian_log_prob_backward(mean_v, gathered.actions, log_std, gathered.d_logp,
-                             {d_mean.data_ptr<float>(), static_cast<std::size_t>(d_mean.numel())}, d_log_std);
+  gaussian_log_prob_backward(mean_v, gathered.actions, log_std, gathered.d_logp, mutable_span_of(d_mean), d_log_std);
   return term;
 }
 
@@ -338,7 +324,7 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
         gather_rows(b.returns[k], rows, 1, gathered.returns);
         d_values[k] = torch::empty_like(v);
         vloss += clipped_value_loss_grad(span_of(v), gathered.v_old, gathered.returns, def.ppo.vf_clip, def.ppo.vf_coef,
-                                         {d_values[k].data_ptr<float>(), rows.size()});
+                                         mutable_span_of(d_values[k]));
       }
       // The entropy enters the loss as -entropy_coef times it; d entropy / d log_std_j = 1.
       const double entropy = gaussian_entropy(span_of(policy->log_std.detach()));
@@ -346,9 +332,7 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       const double loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
       if (!std::isfinite(loss)) throw SimulationError("non-finite loss in training iteration " + std::to_string(iteration));
       const auto [pg, vg] = step(iteration, [&] {
-        policy->net->backward_taped(policy_tape, d_mean);
-        float* g = policy->log_std.grad().data_ptr<float>();
-        for (int j = 0; j < kActionDim; ++j) g[j] += static_cast<float>(d_log_std[j]);
+        policy->backward_taped(policy_tape, d_mean, d_log_std);
         for (std::size_t k = 0; k < d_values.size(); ++k) value_nets[k]->net->backward_taped(value_tapes[k], d_values[k]);
       });
       meter.add(s, vloss, entropy, pg, vg);

@@ -25,6 +25,17 @@ void require_finite(const torch::Tensor& t, const std::string& what, int iterati
 // float32 tensor [n] (width 1) or [n, width].
 void gather_rows(const torch::Tensor& src, std::span<const std::int64_t> idx, std::size_t width, std::vector<float>& out);
 
+// A contiguous float32 tensor's elements, and a minibatch index tensor's, as spans.
+inline std::span<const float> span_of(const torch::Tensor& t) {
+  return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())};
+}
+inline std::span<float> mutable_span_of(torch::Tensor& t) {
+  return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())};
+}
+inline std::span<const std::int64_t> span_of_index(const torch::Tensor& idx) {
+  return {idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(idx.numel())};
+}
+
 // A finished rollout as tensors (copies).
 struct Batch {
   torch::Tensor obs, critic_obs, actions, logp_old, lcf;
@@ -82,6 +93,7 @@ struct LearnerCore {
   // and advantages: around logp_old (plain PPO) or, decoupled, around logp_prox with each
   // sample's min(...) weighted by its behaviour weight. Writes coef * dJ/dmean into d_mean
   // (a [rows, 2] float32 tensor it allocates) and adds coef * dJ/dlog_std to d_log_std.
+  // Leaves the minibatch's actions in gathered.actions.
   PolicyTerm surrogate(const Batch& b, std::span<const std::int64_t> idx, const torch::Tensor& mean,
                        std::span<const float> advantages, double coef, torch::Tensor& d_mean,
                        std::span<double> d_log_std);

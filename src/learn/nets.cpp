@@ -107,9 +107,7 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x, MlpTape* tape) {
     if (tape) tape->acts.push_back(h);
     const auto [w, b] = hidden_params(l);
     const torch::Tensor z = torch::linear(h, w, b).contiguous();
-    if (l + 1 < fc.size()) {
-      h = tanh_values(z);
-    } else if (compute == torch::kBFloat16) {
+    if (l + 1 == fc.size() && compute == torch::kBFloat16) {
       h = torch::empty(z.sizes(), z.options().dtype(torch::kFloat32));
       tanh_bf16_to_f32(reinterpret_cast<const std::uint16_t*>(z.data_ptr<c10::BFloat16>()), h.data_ptr<float>(),
                        static_cast<std::size_t>(z.numel()));
@@ -173,6 +171,13 @@ GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, 
                                        torch::Generator& gen, int layers)
     : net(register_module("net", Mlp(obs_dim, hidden, action_dim, 0.01, gen, layers))),
       log_std(register_parameter("log_std", torch::full({action_dim}, init_log_std))) {}
+
+void GaussianPolicyImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_mean,
+                                        std::span<const double> d_log_std) {
+  net->backward_taped(tape, d_mean);
+  float* g = log_std.mutable_grad().data_ptr<float>();
+  for (std::size_t j = 0; j < d_log_std.size(); ++j) g[j] += static_cast<float>(d_log_std[j]);
+}
 
 ValueNetImpl::ValueNetImpl(int in, int hidden, torch::Generator& gen, int layers)
     : net(register_module("net", Mlp(in, hidden, 1, 1.0, gen, layers))) {}

@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace starling::learn {
@@ -68,6 +69,9 @@ struct GaussianPolicyImpl : torch::nn::Module {
   GaussianPolicyImpl(int obs_dim, int hidden, int action_dim, double init_log_std, torch::Generator& gen,
                      int layers = 2);
   torch::Tensor mean(const torch::Tensor& obs) { return net->forward(obs); }
+  // The backward of a taped forward of net: adds d/dparameter into the .grads given d loss /
+  // d mean [rows, action_dim] and d loss / d log_std (one per action dimension).
+  void backward_taped(const MlpTape& tape, const torch::Tensor& d_mean, std::span<const double> d_log_std);
   Mlp net{nullptr};
   torch::Tensor log_std;
 };
