@@ -255,7 +255,7 @@ int guarded(const std::string& command, const std::function<int()>& body) {
     std::cerr << "starling " << command << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "starling " << command << ": failed: " << e.what() << "\n";
+    std::cerr << "starling " << command << ": failed: " << exception_text(e) << "\n";
     return 1;
   }
 }

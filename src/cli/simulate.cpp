@@ -103,7 +103,7 @@ int simulate_command(const std::vector<std::string>& args) {
                 << "\n";
       return 128 + e.signal();
     } catch (const std::exception& e) {
-      store.end_run(RunStatus::Failed, e.what());
+      store.end_run(RunStatus::Failed, exception_text(e));
       throw;
     }
     std::cout << "run " << run_id << " (" << info.scenario << ", driver " << driver_name << ", attack " << attack.action

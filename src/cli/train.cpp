@@ -149,6 +149,8 @@ void add_learning_options(po::options_description& desc, TrainDef& t) {
       ("minibatch", from_def(&p.minibatch), "agent transitions per minibatch (>= 2)")
       ("epochs", from_def(&p.epochs), "passes over each rollout (1..1000)")
       ("clip", from_def(&p.clip), "PPO surrogate ratio clip, in (0, 10] (RLlib's TF default, which CoPO used: 0.3)")
+      ("dual-clip", from_def(&p.dual_clip), "dual clip (Ye et al. 2020): a negative-advantage sample's surrogate term is held at >= dual-clip x A, so a ratio past it moves nothing; 0 = off, else above 1 + --clip")
+      ("max-behaviour-weight", from_def(&p.max_behaviour_weight), "with --overlap: cap of each sample's decoupled weight pi_prox / pi_behaviour (truncated importance weight), finite, >= 1")
       ("vf-clip", from_def(&p.vf_clip), "value clip around the old prediction, finite; <= 0 = unclipped")
       ("vf-coef", from_def(&p.vf_coef), "weight of each value head's loss, finite, >= 0")
       ("entropy-coef", from_def(&p.entropy_coef), "entropy bonus weight, finite, >= 0")
@@ -189,6 +191,8 @@ void check_train_flags(const TrainDef& t) {
   if (p.epochs < 1 || p.epochs > 1000) bad("--epochs", "in 1..1000", std::to_string(p.epochs));
   in("--clip", p.clip, 0, true, 10, false, "a ratio clip in (0, 10]");
   in("--vf-clip", p.vf_clip, -inf, true, inf, true, "a finite number (<= 0 = unclipped)");
+  if (p.dual_clip != 0.0) in("--dual-clip", p.dual_clip, 1.0 + p.clip, true, inf, true, "0 (off) or a finite number above 1 + --clip");
+  in("--max-behaviour-weight", p.max_behaviour_weight, 1, false, inf, true, "a finite weight >= 1");
   in("--vf-coef", p.vf_coef, 0, false, inf, true, "a finite weight >= 0");
   in("--entropy-coef", p.entropy_coef, 0, false, inf, true, "a finite weight >= 0");
   in("--max-grad-norm", p.max_grad_norm, 0, false, inf, true, "a finite norm >= 0 (0 = off)");
@@ -351,7 +355,7 @@ int train_command(const std::vector<std::string>& args) {
       return 128 + e.signal();
     } catch (const std::exception& e) {
       if (tty) std::cerr << "\n";
-      store.end_run(RunStatus::Failed, e.what());
+      store.end_run(RunStatus::Failed, exception_text(e));
       throw;
     }
     std::cout << "run " << run_id << " trained " << algo << " on " << info.scenario << " (attack " << attack.action
@@ -439,7 +443,7 @@ int eval_command(const std::vector<std::string>& args) {
       std::cerr << "starling eval: " << e.what() << "; run " << run_id << " recorded as interrupted in " << db_path << "\n";
       return 128 + e.signal();
     } catch (const std::exception& e) {
-      store.end_run(RunStatus::Failed, e.what());
+      store.end_run(RunStatus::Failed, exception_text(e));
       throw;
     }
     std::cout << "run " << run_id << " evaluated " << checkpoint << " on " << info.scenario << " (attack " << attack.action << ")\n";

@@ -363,12 +363,21 @@ void Environment::step(std::span<const Action> actions, StepBatch& out) {
   finished_.clear();
   std::fill(row_busy_.begin(), row_busy_.end(), std::uint8_t{0});
   ++step_;
-  advance(actions);
-  decide_outcomes(out);
-  build_neighbourhoods(out);
-  assign_rewards(out);
-  retire();
-  observe_and_respawn(out);
+  // A library's exception (std::bad_alloc, std::length_error, ...) leaves naming the stage, the
+  // step and the episode; the stages' own SimulationErrors pass as they are.
+  const auto at = [this](const char* stage) {
+    return [this, stage] {
+      return "env: " + std::string(stage) + " of env step " + std::to_string(step_) + " of env episode " +
+             std::to_string(episode_) + " (" + std::to_string(cars_.size()) + " active agents, " +
+             std::to_string(wrecks_.size()) + " wrecks)";
+    };
+  };
+  with_context(at("advance (dynamics, SUMO)"), [&] { advance(actions); });
+  with_context(at("decide_outcomes"), [&] { decide_outcomes(out); });
+  with_context(at("build_neighbourhoods"), [&] { build_neighbourhoods(out); });
+  with_context(at("assign_rewards"), [&] { assign_rewards(out); });
+  with_context(at("retire"), [&] { retire(); });
+  with_context(at("observe_and_respawn"), [&] { observe_and_respawn(out); });
 }
 
 // Stage 1: the dynamics of every live agent, mirrored into SUMO; wrecks age and leave; background

@@ -27,6 +27,16 @@ void VehicleDef::validate() const {
     got << friction_mu;
     throw InputError("vehicle.friction_mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " + got.str());
   }
+  if (!(brake_knee > 0 && brake_knee <= 1)) {
+    std::ostringstream got;
+    got << brake_knee;
+    throw InputError("vehicle.brake_knee must be in (0, 1] (1 = a brake linear in |a1|), got " + got.str());
+  }
+  if (!(coast_decel_mps2 >= 0) || !std::isfinite(coast_decel_mps2)) {
+    std::ostringstream got;
+    got << coast_decel_mps2;
+    throw InputError("vehicle.coast_decel_mps2 must be a finite number >= 0 (0 = no coast-down), got " + got.str());
+  }
   if (wheelbase_m >= length_m) throw InputError("vehicle.wheelbase_m must be shorter than vehicle.length_m");
   if (max_steer_rad >= kPi / 2) throw InputError("vehicle.max_steer_rad must be below pi/2");
 }
@@ -46,7 +56,14 @@ Vec2 rear_from_centre(const Vec2& centre_m, double heading_rad, const VehicleDef
 VehicleState step_vehicle(const VehicleState& s, const Action& action, const VehicleDef& def) {
   const double steer_cmd = std::clamp(action.steering, -1.0, 1.0);
   const double accel_cmd = std::clamp(action.acceleration, -1.0, 1.0);
-  double accel = accel_cmd >= 0 ? accel_cmd * def.max_accel_mps2 : accel_cmd * def.max_brake_mps2;
+  double accel = 0.0;
+  if (accel_cmd > 0) {
+    accel = accel_cmd * def.max_accel_mps2;
+  } else if (accel_cmd < 0) {
+    accel = -def.max_brake_mps2 * std::min(1.0, -accel_cmd / def.brake_knee);
+  } else {
+    accel = -def.coast_decel_mps2;  // no engine force: rolling friction (the speed clip stops it at 0)
+  }
   const bool friction = def.friction_mu > 0;
   const double grip_mps2 = def.friction_mu * def.gravity_mps2;  // tyre limit, only used with friction
   if (friction) accel = std::clamp(accel, -grip_mps2, grip_mps2);
@@ -117,12 +134,22 @@ DriveFeel measure_drive_feel(const VehicleDef& def) {
     }
     f.top_speed_mps = s.speed_mps;
   }
-  // Full brake from 50 km/h on a straight: the distance travelled until the car rests.
+  // Full and half brake from 50 km/h on a straight: the distance travelled until the car rests.
+  const auto stop_from_50 = [&](double a1) {
+    VehicleState s;
+    s.speed_mps = k50kmh;
+    for (int k = 0; k < kMaxSteps && s.speed_mps > 0; ++k) s = step_vehicle(s, Action{0.0, a1}, def);
+    return (s.rear_m - VehicleState{}.rear_m).norm();
+  };
+  f.stop_from_50_m = stop_from_50(-1.0);
+  f.stop_from_50_half_m = stop_from_50(-0.5);
+  // Coasting (a1 = 0) from 50 km/h for 10 s.
   {
     VehicleState s;
     s.speed_mps = k50kmh;
-    for (int k = 0; k < kMaxSteps && s.speed_mps > 0; ++k) s = step_vehicle(s, Action{0.0, -1.0}, def);
-    f.stop_from_50_m = (s.rear_m - VehicleState{}.rear_m).norm();
+    const int steps = static_cast<int>(std::lround(10.0 / def.dt_s));
+    for (int k = 0; k < steps; ++k) s = step_vehicle(s, Action{0.0, 0.0}, def);
+    f.coast_10s_from_50_mps = s.speed_mps;
   }
   f.turn_radius_20_m = measure_turn_radius(def, 20.0 / 3.6, 1.0);
   f.turn_radius_40_m = measure_turn_radius(def, 40.0 / 3.6, 1.0);

@@ -18,7 +18,15 @@ struct VehicleDef {
   double wheelbase_m = 2.47;       // m, rear axle to front axle (MetaDrive front 1.052 + rear 1.417)
   double max_steer_rad = 40.0 * kPi / 180.0;  // rad, front-wheel angle at steering = +-1 (40 deg)
   double max_accel_mps2 = 3.0;     // m/s^2, acceleration at acceleration = +1 (throttle), linear in it
-  double max_brake_mps2 = 6.0;     // m/s^2, deceleration at acceleration = -1 (brake), linear in it
+  // Brake: deceleration max_brake_mps2 x min(1, |a1| / brake_knee) for a1 < 0, linear in |a1| up
+  // to the knee and saturated beyond it. brake_knee = 1 is linear throughout (Starling's first
+  // model: 6 m/s^2 at full brake); MetaDrive's Bullet brake is ~17.7 m/s^2 saturated from |a1| ~ 0.65
+  // (docs/observation.md, "Vehicle dynamics compared with MetaDrive"). Knee in (0, 1].
+  double max_brake_mps2 = 6.0;     // m/s^2, deceleration at full (saturated) brake
+  double brake_knee = 1.0;         // |a1| from which the brake is saturated; 1 = linear in |a1|
+  // Coast-down when the command gives no engine force (a1 = 0 exactly), as MetaDrive's rolling
+  // friction (brake value 2.0 with no engine force: 0.36 m/s^2); 0 = the car holds its speed.
+  double coast_decel_mps2 = 0.0;   // m/s^2, >= 0
   double max_speed_mps = 80.0 / 3.6;  // m/s, speed limit (22.2 m/s = 80 km/h); no reverse
   double dt_s = 0.1;               // s, control step (SUMO --step-length)
   // Optional tyre-friction limit, dimensionless; 0 = off (the pure kinematic model). When > 0
@@ -60,6 +68,8 @@ struct DriveFeel {
   double zero_to_50_s = 0;     // time from rest to 50 km/h at full throttle, interpolated within the
                                // step that crosses it (infinity if never reached)
   double stop_from_50_m = 0;   // distance the rear axle travels from 50 km/h at full brake to rest
+  double stop_from_50_half_m = 0;  // the same at half brake (a1 = -0.5): shows the brake's curve
+  double coast_10s_from_50_mps = 0;  // speed after 10 s at a1 = 0 from 50 km/h (13.89 = no coast-down)
   double turn_radius_20_m = 0; // radius of the footprint centre's circle at full left steering and
   double turn_radius_40_m = 0; // constant 20 / 40 km/h (zero acceleration), after one step to settle
 };

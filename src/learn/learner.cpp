@@ -26,6 +26,12 @@ void PpoDef::validate() const {
   if (!(adam_eps > 0)) fail("adam_eps must be > 0");
   if (!(clip > 0) || !std::isfinite(clip)) fail("clip must be a finite number > 0");
   if (!std::isfinite(vf_clip)) fail("vf_clip must be finite");
+  if (!(dual_clip == 0.0 || (dual_clip > 1.0 + clip && std::isfinite(dual_clip)))) {
+    fail("dual_clip must be 0 (off) or a finite number above 1 + clip");
+  }
+  if (!(max_behaviour_weight >= 1.0) || !std::isfinite(max_behaviour_weight)) {
+    fail("max_behaviour_weight must be a finite number >= 1");
+  }
   if (!(vf_coef >= 0) || !(entropy_coef >= 0)) fail("vf_coef and entropy_coef must be >= 0");
   if (!std::isfinite(max_grad_norm)) fail("max_grad_norm must be finite");
   if (epochs < 1) fail("epochs must be >= 1");
@@ -61,7 +67,7 @@ std::vector<torch::Tensor> params_of(const torch::nn::Module& m) { return m.para
 
 // Running means of the per-minibatch diagnostics.
 struct Meter {
-  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0;
+  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0, dual_clip_fraction = 0;
   double policy_grad_norm = 0, value_grad_norm = 0;
   int n = 0;
   void add(const PolicyTerm& s, double value_loss_v, double entropy_v, double pg_norm, double vg_norm) {
@@ -70,6 +76,7 @@ struct Meter {
     entropy += entropy_v;
     approx_kl += s.approx_kl;
     clip_fraction += s.clip_fraction;
+    dual_clip_fraction += s.dual_clip_fraction;
     policy_grad_norm += pg_norm;
     value_grad_norm += vg_norm;
     ++n;
@@ -81,6 +88,7 @@ struct Meter {
     out.entropy = entropy * k;
     out.approx_kl = approx_kl * k;
     out.clip_fraction = clip_fraction * k;
+    out.dual_clip_fraction = dual_clip_fraction * k;
     out.policy_grad_norm = policy_grad_norm * k;
     out.value_grad_norm = value_grad_norm * k;
     out.minibatches = n;
@@ -258,7 +266,9 @@ Batch LearnerCore::tensors(const Rollout& ro) {
       gaussian_log_prob(span_of(m), span_of(b.actions).subspan(start * kActionDim, rows * kActionDim), span_of(log_std),
                         mutable_span_of(b.logp_prox).subspan(start, rows));
     }
-    b.behaviour_weight = torch::exp(b.logp_prox - b.logp_old);
+    // Truncated at max_behaviour_weight: a sample the behaviour policy found far less likely than
+    // the proximal one (a poisoned car's recorded action deep in the tail) weighs no more than it.
+    b.behaviour_weight = torch::exp(torch::clamp_max(b.logp_prox - b.logp_old, std::log(def.ppo.max_behaviour_weight)));
   }
   for (int h = 0; h < heads; ++h) {
     b.values.push_back(to_tensor(ro.values(h).data(), b.n));
@@ -293,7 +303,7 @@ PolicyTerm LearnerCore::surrogate(const Batch& b, std::span<const std::int64_t> 
   gathered.d_logp.resize(idx.size());
   gaussian_log_prob(mean_v, gathered.actions, log_std, gathered.logp);
   const PolicyTerm term = clipped_surrogate_grad(gathered.logp, gathered.logp_ref, advantages, gathered.weights,
-                                                 def.ppo.clip, coef, gathered.d_logp);
+                                                 def.ppo.clip, def.ppo.dual_clip, coef, gathered.d_logp);
   d_mean = torch::empty_like(m);
   gaussian_log_prob_backward(mean_v, gathered.actions, log_std, gathered.d_logp, mutable_span_of(d_mean), d_log_std);
   return term;

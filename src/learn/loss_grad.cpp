@@ -75,7 +75,7 @@ double gaussian_entropy(std::span<const float> log_std) {
 
 PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const float> logp_ref,
                                   std::span<const float> advantages, std::span<const float> weights, double clip,
-                                  double coef, std::span<float> d_logp) {
+                                  double dual_clip, double coef, std::span<float> d_logp) {
   const std::size_t rows = advantages.size();
   require(logp.size() == rows && logp_ref.size() == rows && d_logp.size() == rows &&
               (weights.empty() || weights.size() == rows),
@@ -83,8 +83,10 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
   PolicyTerm out;
   if (rows == 0) return out;
   const auto lo = static_cast<float>(1.0 - clip), hi = static_cast<float>(1.0 + clip);
+  require(dual_clip <= 0.0 || dual_clip > 1.0 + clip, "the dual clip must exceed 1 + clip");
   const auto per_row = static_cast<float>(coef / static_cast<double>(rows));
-  double objective = 0.0, clipped_rows = 0.0, kl = 0.0;
+  const auto dual = static_cast<float>(dual_clip);
+  double objective = 0.0, clipped_rows = 0.0, kl = 0.0, dual_rows = 0.0;
   for (std::size_t r = 0; r < rows; ++r) {
     const float log_ratio = logp[r] - logp_ref[r];
     const float ratio = std::exp(log_ratio);
@@ -93,17 +95,27 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
     const float unclipped = ratio * a;
     const bool in_range = ratio >= lo && ratio <= hi;
     const float clipped = std::min(std::max(ratio, lo), hi) * a;
-    objective += static_cast<double>(w * std::min(unclipped, clipped));
+    const float o = std::min(unclipped, clipped);
     clipped_rows += std::abs(ratio - 1.0f) > static_cast<float>(clip) ? 1.0 : 0.0;
     kl += static_cast<double>((ratio - 1.0f) - log_ratio);
     // d min / d ratio: a through the unclipped operand, a through the clipped one where clamp passes.
-    const float d_ratio = a * (min_share(unclipped, clipped) + (in_range ? min_share(clipped, unclipped) : 0.0f));
+    float d_ratio = a * (min_share(unclipped, clipped) + (in_range ? min_share(clipped, unclipped) : 0.0f));
+    if (dual > 0.0f && a < 0.0f) {
+      // max(o, dual a): the constant takes the gradient where it is larger, half of it at a tie.
+      const float floor = dual * a;
+      d_ratio *= min_share(floor, o);  // = max's share of o
+      if (floor > o) dual_rows += 1.0;
+      objective += static_cast<double>(w * std::max(o, floor));
+    } else {
+      objective += static_cast<double>(w * o);
+    }
     d_logp[r] = per_row * (w * d_ratio * ratio);  // d ratio / d logp = ratio
   }
   const auto n = static_cast<double>(rows);
   out.loss = -objective / n;
   out.clip_fraction = clipped_rows / n;
   out.approx_kl = kl / n;
+  out.dual_clip_fraction = dual_rows / n;
   return out;
 }
 

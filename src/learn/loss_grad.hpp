@@ -21,6 +21,7 @@ struct PolicyTerm {
   double loss = 0;           // -J
   double clip_fraction = 0;  // mean_r (|ratio_r - 1| > clip)
   double approx_kl = 0;      // mean_r ((ratio_r - 1) - log ratio_r)
+  double dual_clip_fraction = 0;  // mean_r (A_r < 0 and the dual clip held the term at dual_clip A_r)
 };
 
 // Diagonal Gaussian log-probabilities of the rows of `actions` under means `mean` and log
@@ -38,13 +39,18 @@ void gaussian_log_prob_backward(std::span<const float> mean, std::span<const flo
 // each log_std_j is 1.
 double gaussian_entropy(std::span<const float> log_std);
 
-// The clipped surrogate objective of one minibatch (Schulman et al. 2017):
+// The clipped surrogate objective of one minibatch (Schulman et al. 2017), dual-clipped (Ye et
+// al. 2020, "Mastering complex control in MOBA games with deep RL"):
 //   ratio_r = exp(logp_r - logp_ref_r)
-//   J       = mean_r w_r min(ratio_r A_r, clamp(ratio_r, 1 - clip, 1 + clip) A_r)
-// with w_r = weights[r], or 1 when `weights` is empty. Writes coef * dJ/dlogp into d_logp.
+//   o_r     = min(ratio_r A_r, clamp(ratio_r, 1 - clip, 1 + clip) A_r)
+//   J       = mean_r w_r (A_r < 0 and dual_clip > 0 ? max(o_r, dual_clip A_r) : o_r)
+// with w_r = weights[r], or 1 when `weights` is empty. The dual clip bounds what a sample with a
+// negative advantage and a ratio past dual_clip (> 1) can do: its term is the constant
+// dual_clip A_r and its gradient 0. dual_clip <= 0 is the plain clipped surrogate. Writes
+// coef * dJ/dlogp into d_logp.
 PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const float> logp_ref,
                                   std::span<const float> advantages, std::span<const float> weights, double clip,
-                                  double coef, std::span<float> d_logp);
+                                  double dual_clip, double coef, std::span<float> d_logp);
 
 // The clipped value loss (PPO2 / CleanRL):
 //   L = 0.5 mean_r max((v_r - R_r)^2, (v_old_r + clamp(v_r - v_old_r, -vf_clip, vf_clip) - R_r)^2)

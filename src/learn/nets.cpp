@@ -190,13 +190,15 @@ torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Ten
 }
 
 Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
-                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights) {
+                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights,
+                            double dual_clip) {
   const torch::Tensor log_ratio = logp_new - logp_old;
   const torch::Tensor ratio = torch::exp(log_ratio);
   const torch::Tensor unclipped = ratio * advantages;
   const torch::Tensor clipped = torch::clamp(ratio, 1.0 - clip, 1.0 + clip) * advantages;
   Surrogate out;
-  const torch::Tensor objective = torch::min(unclipped, clipped);
+  torch::Tensor objective = torch::min(unclipped, clipped);
+  if (dual_clip > 0.0) objective = torch::where(advantages < 0, torch::max(objective, dual_clip * advantages), objective);
   out.loss = -(weights.defined() ? weights * objective : objective).mean();
   torch::NoGradGuard no_grad;
   out.clip_fraction = ((ratio - 1.0).abs() > clip).to(torch::kFloat32).mean();
@@ -279,10 +281,11 @@ void add_layer(std::vector<Layer>& out, const torch::nn::Linear& lin) {
 }  // namespace
 
 SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
-                                  std::span<const float> advantages, double clip, std::span<const float> weights) {
+                                  std::span<const float> advantages, double clip, std::span<const float> weights,
+                                  double dual_clip) {
   std::vector<float> d_logp(logp_new.size());
-  const PolicyTerm s = clipped_surrogate_grad(logp_new, logp_old, advantages, weights, clip, 1.0, d_logp);
-  return {s.loss, s.clip_fraction, s.approx_kl};
+  const PolicyTerm s = clipped_surrogate_grad(logp_new, logp_old, advantages, weights, clip, dual_clip, 1.0, d_logp);
+  return {s.loss, s.clip_fraction, s.approx_kl, s.dual_clip_fraction};
 }
 
 double clipped_value_loss(std::span<const float> v, std::span<const float> v_old,
@@ -318,7 +321,8 @@ std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<cons
   return out;
 }
 
-LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed) {
+LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed,
+                                          double dual_clip) {
   torch::Generator gen = make_gen(seed);
   const torch::Tensor mean = torch::randn({rows, 2}, gen, torch::kFloat32);
   const torch::Tensor log_std = torch::tensor({-0.3f, 0.2f});
@@ -337,7 +341,7 @@ LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip,
 
   // Autograd through the tensor reference.
   const torch::Tensor mean_a = mean.clone().set_requires_grad(true), ls_a = log_std.clone().set_requires_grad(true);
-  const Surrogate sur = learn::clipped_surrogate(diag_gaussian_log_prob(mean_a, ls_a, actions), logp_ref, adv, clip, w);
+  const Surrogate sur = learn::clipped_surrogate(diag_gaussian_log_prob(mean_a, ls_a, actions), logp_ref, adv, clip, w, dual_clip);
   (-coef * sur.loss).backward();  // coef * J, J = -loss
   const torch::Tensor v_a = v.clone().set_requires_grad(true);
   const torch::Tensor vl = learn::clipped_value_loss(v_a, v_old, ret, vf_clip);
@@ -350,7 +354,7 @@ LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip,
   double d_ls[2] = {};
   learn::gaussian_log_prob(sp(mean), sp(actions), sp(log_std), logp);
   const PolicyTerm term = clipped_surrogate_grad(logp, sp(logp_ref), sp(adv), w.defined() ? sp(w) : std::span<const float>{},
-                                                 clip, coef, d_logp);
+                                                 clip, dual_clip, coef, d_logp);
   gaussian_log_prob_backward(sp(mean), sp(actions), sp(log_std), d_logp, d_mean, d_ls);
   const double vloss = clipped_value_loss_grad(sp(v), sp(v_old), sp(ret), vf_clip, vcoef, d_v);
 
@@ -370,6 +374,7 @@ LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip,
   r.value_grad_diff = (dv - v_a.grad()).abs().max().item<double>();
   r.value_grad_scale = v_a.grad().abs().max().item<double>();
   r.clip_fraction = term.clip_fraction;
+  r.dual_clip_fraction = term.dual_clip_fraction;
   r.value_clip_fraction = vf_clip > 0 ? ((v - v_old).abs() > vf_clip).to(torch::kFloat32).mean().item<double>() : 0.0;
   return r;
 }

@@ -102,9 +102,10 @@ struct Surrogate {
   torch::Tensor loss, clip_fraction, approx_kl;
 };
 // With `weights` (decoupled PPO), loss = -mean(w * min(ratio A, clip(ratio) A)); the diagnostics
-// stay unweighted.
+// stay unweighted. dual_clip > 0: where A < 0 the term is max(min(...), dual_clip A) (Ye et al. 2020).
 Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
-                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights = {});
+                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights = {},
+                            double dual_clip = 0.0);
 
 // Clipped value loss (PPO2 / RLlib "old_value_loss"):
 //   v_clip = v_old + clip(v - v_old, -vf_clip, vf_clip)

@@ -11,11 +11,12 @@
 namespace starling::learn::probe {
 
 struct SurrogateValues {
-  double loss = 0, clip_fraction = 0, approx_kl = 0;
+  double loss = 0, clip_fraction = 0, approx_kl = 0, dual_clip_fraction = 0;
 };
-// weights: decoupled PPO's per-sample behaviour weights (empty: plain PPO).
+// weights: decoupled PPO's per-sample behaviour weights (empty: plain PPO); dual_clip <= 0: off.
 SurrogateValues clipped_surrogate(std::span<const float> logp_new, std::span<const float> logp_old,
-                                  std::span<const float> advantages, double clip, std::span<const float> weights = {});
+                                  std::span<const float> advantages, double clip, std::span<const float> weights = {},
+                                  double dual_clip = 0.0);
 double clipped_value_loss(std::span<const float> v, std::span<const float> v_old,
                           std::span<const float> returns, double vf_clip);
 std::vector<float> normalize_advantages(std::span<const float> advantages);
@@ -45,9 +46,10 @@ struct LossGradComparison {
   double policy_loss_diff = 0, clip_fraction_diff = 0, approx_kl_diff = 0;
   double mean_grad_diff = 0, mean_grad_scale = 0, log_std_grad_diff = 0, log_std_grad_scale = 0;
   double value_loss_diff = 0, value_grad_diff = 0, value_grad_scale = 0;
-  double clip_fraction = 0, value_clip_fraction = 0;
+  double clip_fraction = 0, value_clip_fraction = 0, dual_clip_fraction = 0;
 };
-LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed);
+LossGradComparison compare_loss_gradients(int rows, double clip, double vf_clip, bool weighted, std::uint64_t seed,
+                                          double dual_clip = 0.0);
 
 // CoPO's LCF loss of `rows` seeded samples (noise, own and neighbourhood advantages, c = 0.7)
 // at LCF parameters (p0, p1): by hand (loss_grad.hpp lcf_loss_grad, as the meta step runs it)

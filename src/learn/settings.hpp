@@ -15,6 +15,11 @@ struct PpoDef {
   bool lr_anneal = false;       // linear decay of lr to 0 over the run (progress 0 -> 1)
   double adam_eps = 1e-5;       // Adam epsilon
   double clip = 0.2;            // surrogate ratio clip (RLlib TF default 0.3)
+  double dual_clip = 3.0;       // dual clip (Ye et al. 2020): a negative-advantage sample's term is
+                                // at least dual_clip x A, so a ratio past it moves nothing; 0 = off,
+                                // else > 1 + clip (docs/learning.md, "Samples the policy did not choose")
+  double max_behaviour_weight = 2.0;  // --overlap: cap of the decoupled weight pi_prox / pi_behaviour
+                                      // (a truncated importance weight, as V-trace's); >= 1
   double vf_clip = 10.0;        // value clip around the old prediction; <= 0 = unclipped
   double vf_coef = 1.0;         // weight of each value loss (value nets are separate)
   double entropy_coef = 0.0;    // entropy bonus
@@ -48,6 +53,7 @@ struct LcfDef {
 struct UpdateStats {
   double policy_loss = 0, value_loss = 0, entropy = 0;  // value_loss: sum over heads
   double approx_kl = 0, clip_fraction = 0;
+  double dual_clip_fraction = 0;  // share of samples whose term the dual clip held (PpoDef::dual_clip)
   double explained_variance = 0;  // own (copo) / central (mfpo) head, before the update
   double policy_grad_norm = 0, value_grad_norm = 0;   // before clipping
   int minibatches = 0;            // PPO gradient steps taken

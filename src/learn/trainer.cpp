@@ -12,8 +12,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
 #include <future>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <random>
 #include <tuple>
 #include <utility>
@@ -70,6 +74,61 @@ struct Tally {
   double rate(int k) const { return n > 0 ? static_cast<double>(k) / n : 0.0; }
 };
 
+// The overlap's update thread: one thread for the whole run, started with the trainer, so every
+// update runs on the same thread (and every LibTorch / oneDNN object an update creates lives in
+// that thread's state) whatever the iteration, the checkpoint iterations' updates included. A new
+// std::async thread per iteration (the first --overlap) created and tore down that state 977
+// times in a 1M-env-step run.
+class UpdateThread {
+ public:
+  using Result = std::pair<learn::UpdateStats, double>;
+  UpdateThread() : thread_([this] { loop(); }) {}
+  ~UpdateThread() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  UpdateThread(const UpdateThread&) = delete;
+  UpdateThread& operator=(const UpdateThread&) = delete;
+
+  // Runs f on the thread; one task at a time (the caller waits on the future before the next).
+  std::future<Result> submit(std::function<Result()> f) {
+    std::packaged_task<Result()> task(std::move(f));
+    std::future<Result> done = task.get_future();
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (has_task_) throw SimulationError("trainer: an update was submitted while another was running");
+      task_ = std::move(task);
+      has_task_ = true;
+    }
+    wake_.notify_all();
+    return done;
+  }
+
+ private:
+  void loop() {
+    for (;;) {
+      std::packaged_task<Result()> task;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [this] { return stop_ || has_task_; });
+        if (!has_task_) return;  // stop_
+        task = std::move(task_);
+        has_task_ = false;
+      }
+      task();  // an exception lands in the future
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::packaged_task<Result()> task_;
+  bool has_task_ = false, stop_ = false;
+  std::thread thread_;  // last: started once the members above exist
+};
+
 }  // namespace
 
 struct Trainer::Impl {
@@ -108,6 +167,7 @@ struct Trainer::Impl {
   std::int64_t iter_agent_steps = 0;
   double iter_active_sum = 0, iter_wreck_sum = 0;  // live agents / wrecks after each env step
   std::future<std::pair<learn::UpdateStats, double>> job;  // overlap: the update running meanwhile
+  std::unique_ptr<UpdateThread> worker;                     // overlap: where every update runs
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
@@ -146,6 +206,7 @@ struct Trainer::Impl {
       actor_copy = std::make_unique<learn::Learner>(def.learner_def(d));
       actor_copy->copy_weights_from(learner);
       actor = actor_copy.get();
+      worker = std::make_unique<UpdateThread>();
     }
     if (!def.resume_path.empty()) load(def.resume_path);
   }
@@ -310,10 +371,9 @@ struct Trainer::Impl {
     // Overlap: the previous rollout's update runs on a worker thread during this collection.
     if (have_pending) {
       const double lagged = static_cast<double>(prog.iteration - 1) / std::max(1, total_iterations);
-      job = std::async(std::launch::async, [this, iteration, lagged] {
+      job = worker->submit([this, iteration, lagged] {
         const auto t = Clock::now();
-        learner.complete(pending);
-        learn::UpdateStats u = learner.update(pending, iteration - 1, lagged);
+        learn::UpdateStats u = update_in_context(pending, iteration - 1, lagged, " (on the overlap worker)");
         return std::make_pair(u, seconds_since(t));
       });
       have_pending = false;
@@ -325,7 +385,10 @@ struct Trainer::Impl {
           throw Interrupted(sig, "in training iteration " + std::to_string(iteration) + " (" +
                                      std::to_string(iteration - 1) + " whole iterations recorded)");
         }
-        collect_step(iteration, s + 1 == def.env_steps_per_iteration);
+        with_context([&] { return "training iteration " + std::to_string(iteration) + ", env episode " +
+                                  std::to_string(prog.env_episode) + ", env step " + std::to_string(env.step_count()) +
+                                  " (collection step " + std::to_string(s + 1) + " of the iteration)"; },
+                     [&] { collect_step(iteration, s + 1 == def.env_steps_per_iteration); });
       }
     } catch (...) {
       if (job.valid()) job.wait();
@@ -350,8 +413,7 @@ struct Trainer::Impl {
     learn::UpdateStats u;
     double update_s = 0.0;
     if (!def.overlap) {
-      learner.complete(rollout);
-      u = learner.update(rollout, iteration, progress);
+      u = update_in_context(rollout, iteration, progress, "");
       update_s = seconds_since(t);
     } else {
       // The update that ran during this collection (none in a run's first iteration, or after a
@@ -359,10 +421,14 @@ struct Trainer::Impl {
       // the checkpoint holds every update), else during the next collection.
       if (job.valid()) std::tie(u, update_s) = job.get();
       if (checkpoint_iteration(iteration)) {
-        t = Clock::now();
-        learner.complete(rollout);
-        u = learner.update(rollout, iteration, progress);
-        update_s += seconds_since(t);
+        // The pipeline drains: this rollout's update, on the worker as every other, waited for.
+        double s = 0.0;
+        std::tie(u, s) = worker->submit([this, iteration, progress] {
+                                 const auto t1 = Clock::now();
+                                 learn::UpdateStats v = update_in_context(rollout, iteration, progress, " (on the overlap worker)");
+                                 return std::make_pair(v, seconds_since(t1));
+                               }).get();
+        update_s += s;
       } else {
         std::swap(rollout, pending);
         have_pending = true;
@@ -411,8 +477,23 @@ struct Trainer::Impl {
     prog.iteration = iteration;
     prog.env_steps = it.env_steps;
     prog.agent_steps = it.agent_steps;
-    if (!def.checkpoint_path.empty() && checkpoint_iteration(iteration)) save(def.checkpoint_path);
+    if (!def.checkpoint_path.empty() && checkpoint_iteration(iteration)) {
+      with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path; },
+                   [&] { save(def.checkpoint_path); });
+    }
     return it;
+  }
+
+  // The learner's part of an iteration: values of the rollout, then the update; a library's
+  // exception names the iteration and the rollout's size.
+  learn::UpdateStats update_in_context(learn::Rollout& ro, int iteration, double progress, const char* on) {
+    return with_context(
+        [&] { return "learner update of training iteration " + std::to_string(iteration) + on + " (" +
+                     std::to_string(ro.size()) + " agent transitions)"; },
+        [&] {
+          learner.complete(ro);
+          return learner.update(ro, iteration, progress);
+        });
   }
 
   // Every checkpoint_every-th iteration and the last one, whether or not checkpoint_path is set:

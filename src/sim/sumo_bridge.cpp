@@ -153,14 +153,20 @@ void SumoBridge::place_car(const std::string& id, const Vec2& centre_m, double h
   // SUMO positions a vehicle by the centre of its front bumper.
   const Vec2 front = centre_m + 0.5 * length_m * Vec2(std::cos(heading_rad), std::sin(heading_rad));
   const double angle = sumo_angle_from_heading(heading_rad);
-  try {
-    libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
-  } catch (const libsumo::TraCIException&) {
-    const auto it = controlled_.find(id);
-    if (it == controlled_.end()) throw;
-    insert_car(id, it->second);  // SUMO let it arrive and removed it: put it back
-    libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
-  }
+  const auto where = [&] {
+    return "SUMO bridge: moveToXY of vehicle '" + id + "' to (" + std::to_string(front.x()) + ", " +
+           std::to_string(front.y()) + ") at angle " + std::to_string(angle);
+  };
+  with_context(where, [&] {
+    try {
+      libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
+    } catch (const libsumo::TraCIException&) {
+      const auto it = controlled_.find(id);
+      if (it == controlled_.end()) throw;
+      insert_car(id, it->second);  // SUMO let it arrive and removed it: put it back
+      libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
+    }
+  });
   try {
     libsumo::Vehicle::setSpeed(id, speed_mps);
   } catch (const libsumo::TraCIException& e) {

@@ -176,7 +176,11 @@ TEST(DriveFeel, DefaultModelMatchesClosedForms) {
   const DriveFeel f = measure_drive_feel(def);
   EXPECT_NEAR(f.top_speed_mps, 80.0 / 3.6, 1e-9);
   EXPECT_NEAR(f.zero_to_50_s, kV50 / 3.0, def.dt_s);  // v / a, within one step
-  EXPECT_NEAR(f.stop_from_50_m, kV50 * kV50 / (2 * 6.0), kV50 * def.dt_s);  // v^2 / 2b, within a step's travel
+  // v^2 / 2b at the saturated brake, within a step's travel; half brake: b x min(1, 0.5 / knee).
+  EXPECT_NEAR(f.stop_from_50_m, kV50 * kV50 / (2 * def.max_brake_mps2), kV50 * def.dt_s);
+  const double half = def.max_brake_mps2 * std::min(1.0, 0.5 / def.brake_knee);
+  EXPECT_NEAR(f.stop_from_50_half_m, kV50 * kV50 / (2 * half), kV50 * def.dt_s);
+  EXPECT_NEAR(f.coast_10s_from_50_mps, std::max(0.0, kV50 - 10.0 * def.coast_decel_mps2), 1e-9);
   const double geometric = centre_radius(2.47 / std::tan(40.0 * kPi / 180.0), 2.47);  // 3.19 m
   EXPECT_NEAR(f.turn_radius_20_m, geometric, 1e-6);
   EXPECT_NEAR(f.turn_radius_40_m, geometric, 1e-6);
@@ -185,6 +189,8 @@ TEST(DriveFeel, DefaultModelMatchesClosedForms) {
 TEST(DriveFeel, FrictionWidensTheTurnsButNotThePedals) {
   VehicleDef def;
   def.friction_mu = 0.9;
+  def.max_brake_mps2 = 6.0;
+  def.brake_knee = 1.0;
   const DriveFeel f = measure_drive_feel(def);
   // 3 and 6 m/s^2 are both below 0.9 g = 8.83 m/s^2: the pedals are untouched.
   EXPECT_NEAR(f.top_speed_mps, 80.0 / 3.6, 1e-9);
@@ -200,6 +206,66 @@ TEST(DriveFeel, FrictionWidensTheTurnsButNotThePedals) {
   // A brake stronger than the tyres stops in v^2 / (2 mu g).
   def.max_brake_mps2 = 20.0;
   EXPECT_NEAR(measure_drive_feel(def).stop_from_50_m, kV50 * kV50 / (2 * 0.9 * kG), kV50 * def.dt_s);
+}
+
+// MetaDrive's brake (docs/observation.md): 17.7 m/s^2 saturated from |a1| = 0.65, linear below it.
+TEST(Vehicle, BrakeIsLinearUpToTheKneeThenSaturated) {
+  VehicleDef def;
+  def.max_brake_mps2 = 17.7;
+  def.brake_knee = 0.65;
+  def.coast_decel_mps2 = 0.36;
+  for (const double a1 : {-0.05, -0.3, -0.6, -0.65, -0.8, -1.0, -3.0}) {
+    VehicleState s;
+    s.speed_mps = 20.0;
+    const double decel = std::abs(a1) < 0.65 ? 17.7 * std::abs(a1) / 0.65 : 17.7;  // by hand
+    EXPECT_NEAR(step_vehicle(s, Action{0.0, a1}, def).speed_mps, 20.0 - decel * 0.1, 1e-12) << a1;
+  }
+  // No reverse: a brake that would overshoot rests at 0.
+  VehicleState slow;
+  slow.speed_mps = 0.5;
+  EXPECT_EQ(step_vehicle(slow, Action{0.0, -1.0}, def).speed_mps, 0.0);
+  // Stopping from 50 km/h: v^2 / 2b with b = 17.7 (5.45 m) and at half brake b = 17.7 x 0.5 / 0.65.
+  const DriveFeel f = measure_drive_feel(def);
+  EXPECT_NEAR(f.stop_from_50_m, kV50 * kV50 / (2 * 17.7), kV50 * def.dt_s);
+  EXPECT_NEAR(f.stop_from_50_half_m, kV50 * kV50 / (2 * 17.7 * 0.5 / 0.65), kV50 * def.dt_s);
+  EXPECT_LT(f.stop_from_50_m, 6.0);
+}
+
+// The coast-down acts only when the command gives no engine force (a1 = 0), as MetaDrive's
+// rolling friction; any throttle replaces it, and it stops at rest.
+TEST(Vehicle, CoastDownOnlyAtZeroAcceleration) {
+  VehicleDef def;
+  def.coast_decel_mps2 = 0.36;
+  VehicleState s;
+  s.speed_mps = 10.0;
+  EXPECT_NEAR(step_vehicle(s, Action{0.0, 0.0}, def).speed_mps, 10.0 - 0.036, 1e-12);
+  EXPECT_NEAR(step_vehicle(s, Action{0.0, 1e-6}, def).speed_mps, 10.0 + 1e-6 * def.max_accel_mps2 * 0.1, 1e-12);
+  // 10 s of coasting from 50 km/h loses 3.6 m/s; from 2 m/s it rests after 5.6 s and stays at 0.
+  EXPECT_NEAR(measure_drive_feel(def).coast_10s_from_50_mps, kV50 - 3.6, 1e-9);
+  VehicleState t;
+  t.speed_mps = 2.0;
+  for (int k = 0; k < 100; ++k) t = step_vehicle(t, Action{0.0, 0.0}, def);
+  EXPECT_EQ(t.speed_mps, 0.0);
+  // Off: the speed is held.
+  def.coast_decel_mps2 = 0.0;
+  EXPECT_EQ(step_vehicle(s, Action{0.0, 0.0}, def).speed_mps, 10.0);
+}
+
+TEST(Vehicle, BrakeKneeAndCoastAreRangeChecked) {
+  for (const double knee : {0.0, -0.5, 1.0001, std::nan("")}) {
+    VehicleDef def;
+    def.brake_knee = knee;
+    EXPECT_THROW(def.validate(), InputError) << knee;
+  }
+  for (const double coast : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    VehicleDef def;
+    def.coast_decel_mps2 = coast;
+    EXPECT_THROW(def.validate(), InputError) << coast;
+  }
+  VehicleDef ok;
+  ok.brake_knee = 1.0;
+  ok.coast_decel_mps2 = 0.0;
+  EXPECT_NO_THROW(ok.validate());
 }
 
 TEST(DriveFeel, ASlowCarNeverReachesFifty) {

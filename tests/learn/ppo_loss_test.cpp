@@ -43,6 +43,22 @@ TEST(PpoLoss, DecoupledSurrogateWeightsEachSampleByItsBehaviourWeight) {
   EXPECT_NEAR(probe::clipped_surrogate(logp_new, logp_prox, adv, 0.2, ones).loss, 0.2, 1e-6);  // = plain PPO
 }
 
+// Dual clip 3 (Ye et al. 2020), clip 0.2: ratios 5, 2, 5, 0.5 with advantages -1, -1, 1, -2:
+//   A < 0, r = 5: min(-5, -1.2) = -5, max(-5, -3) = -3 (held: no gradient)
+//   A < 0, r = 2: min(-2, -1.2) = -2, max(-2, -3) = -2
+//   A > 0, r = 5: min(5, 1.2) = 1.2 (the dual clip never touches a positive advantage)
+//   A < 0, r = .5: min(-1, -1.6) = -1.6, max(-1.6, -3) = -1.6
+//   loss = -(-3 - 2 + 1.2 - 1.6) / 4 = 1.35; without the dual clip -(-5 - 2 + 1.2 - 1.6) / 4 = 1.85
+TEST(PpoLoss, DualClipHoldsNegativeAdvantageTermsAtDualClipTimesA) {
+  const std::vector<float> logp_old(4, 0.0f);
+  const std::vector<float> logp_new{std::log(5.0f), std::log(2.0f), std::log(5.0f), std::log(0.5f)};
+  const std::vector<float> adv{-1.0f, -1.0f, 1.0f, -2.0f};
+  const auto s = probe::clipped_surrogate(logp_new, logp_old, adv, 0.2, {}, 3.0);
+  EXPECT_NEAR(s.loss, 1.35, 1e-6);
+  EXPECT_NEAR(s.dual_clip_fraction, 0.25, 1e-12);
+  EXPECT_NEAR(probe::clipped_surrogate(logp_new, logp_old, adv, 0.2).loss, 1.85, 1e-6);
+}
+
 TEST(PpoLoss, SurrogateAtRatioOneIsMinusTheMeanAdvantage) {
   const std::vector<float> lp{0.3f, -1.0f, 2.0f};
   const std::vector<float> adv{1.0f, 2.0f, 6.0f};
@@ -135,6 +151,15 @@ TEST(PpoLoss, HandGradientsEqualAutogradWithoutValueClip) {
   const probe::LossGradComparison r = probe::compare_loss_gradients(64, 0.1, 0.0, false, 13);
   EXPECT_EQ(r.value_clip_fraction, 0.0);
   expect_gradients_match(r);
+}
+
+TEST(PpoLoss, HandGradientsEqualAutogradWithTheDualClip) {
+  // Ratios 0.3 nats around 1: dual clip 1.3 (> 1 + 0.2) holds some negative-advantage rows.
+  const probe::LossGradComparison r = probe::compare_loss_gradients(512, 0.2, 0.2, false, 14, 1.3);
+  EXPECT_GT(r.dual_clip_fraction, 0.03);
+  EXPECT_LT(r.dual_clip_fraction, 0.5);
+  expect_gradients_match(r);
+  expect_gradients_match(probe::compare_loss_gradients(333, 0.2, 0.5, true, 15, 1.3));
 }
 
 // CoPO's LCF step by hand against autograd: inside both clamps, and with log std beyond the upper

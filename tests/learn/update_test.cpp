@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -176,6 +177,108 @@ TEST(Update, NonFiniteLossIsASimulationErrorNamingTheIteration) {
   }
   learner.policy_mean(obs, 1, after);
   EXPECT_EQ(before, after);  // nothing was applied
+}
+
+// Samples the policy did not choose (issue 18, item 0): a bandit rollout in which every 20th
+// transition holds an action 10 standard deviations from the behaviour policy's mean along
+// steering, on the side the optimum (0.5, -0.3) pulls the mean towards, scored by the behaviour
+// policy as the trainer scores a poisoned car's recorded action. Its reward is that of the mean
+// action less 0.5: a mildly bad sample (negative advantage), as a poisoned car's own progress
+// reward is. As the learner's mean moves right, such a sample grows more likely under it than
+// under the policy that scored it, by about exp(10 x the shift / std): its ratio, and with
+// --overlap's decoupled weight pi_prox / pi_behaviour, grow without limit unless bounded.
+struct PoisonedRun {
+  double max_loss = -1e300, min_loss = 1e300, max_dual_fraction = 0, mean_step = 0;
+  bool finite = true;
+};
+PoisonedRun poisoned_bandit(double dual_clip, bool decoupled, double max_weight, int updates, double lr = 3e-3) {
+  LearnerDef def;
+  def.obs_dim = 2;
+  def.ppo.hidden = 32;
+  def.ppo.lr = lr;
+  def.ppo.dual_clip = dual_clip;
+  def.ppo.max_behaviour_weight = max_weight;
+  def.ppo.max_grad_norm = 0.0;  // nothing else bounds the step
+  def.decoupled = decoupled;
+  def.seed = 21;
+  Learner learner(def), behaviour(def);  // same seed: the same initial weights
+  Learner& actor = decoupled ? behaviour : learner;  // decoupled: a behaviour policy that never learns
+  const std::vector<float> obs{0.5f, 0.5f};
+  std::vector<float> mean(2);
+  learner.policy_mean(obs, 1, mean);
+  const double first = std::hypot(mean[0] - 0.5, mean[1] + 0.3);
+  PoisonedRun out;
+  const int n = 1024, pd = learner.policy_dim();
+  for (int it = 0; it < updates; ++it) {
+    Rollout ro(pd, learner.critic_dim(), learner.heads());
+    std::vector<float> o(static_cast<std::size_t>(n * pd), 0.5f), a(static_cast<std::size_t>(n * 2)),
+        lp(static_cast<std::size_t>(n)), v(static_cast<std::size_t>(n)), m(2);
+    actor.act(o, n, a, lp);
+    actor.values(o, n, v);
+    actor.policy_mean(obs, 1, m);
+    const std::array<float, 2> ls = actor.log_std();
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      float r = static_cast<float>(bandit_reward(a[2 * k], a[2 * k + 1]));
+      if (i % 20 == 0) {
+        a[2 * k] = m[0] + 10.0f * std::exp(ls[0]);
+        a[2 * k + 1] = m[1];
+        actor.log_prob(obs, {a.data() + 2 * k, 2}, 1, {lp.data() + k, 1});
+        r = static_cast<float>(bandit_reward(m[0], m[1]) - 0.5);
+      }
+      ro.add(i, i, {o.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)},
+             {o.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)}, {a[2 * k], a[2 * k + 1]},
+             lp[k], {&v[k], 1}, {&r, 1});
+      ro.end(i, true, {});
+    }
+    const std::vector<double> g = learner.gammas();
+    ro.finish(g, 0.95);
+    try {
+      const UpdateStats s = learner.update(ro, it, 0.0);
+      out.max_loss = std::max(out.max_loss, s.policy_loss);
+      out.min_loss = std::min(out.min_loss, s.policy_loss);
+      out.max_dual_fraction = std::max(out.max_dual_fraction, s.dual_clip_fraction);
+    } catch (const SimulationError&) {
+      out.finite = false;  // a non-finite loss or gradient
+      return out;
+    }
+  }
+  learner.policy_mean(obs, 1, mean);
+  out.mean_step = std::hypot(mean[0] - 0.5, mean[1] + 0.3) / first;
+  return out;
+}
+
+// With the bounds every minibatch's loss lies within the formula's: advantages are normalised per
+// minibatch (mean 0, std 1, so mean |A| <= 1), a term is at most (1 + clip) A for A > 0 and at
+// least dual_clip x A for A < 0, so -(1 + clip) <= loss <= dual_clip; with --overlap's decoupled
+// weights capped at max_behaviour_weight (2), both bounds scale by 2. The policy still learns the
+// bandit. Without them the same rollouts drive the loss past the bound.
+TEST(Update, DualClipBoundsFarOffPolicySamples) {
+  // Plain PPO at lr 3e-2: within one update the mean moves far enough for the poisoned samples'
+  // ratios to pass 3 (exp(10 x 0.11)).
+  const PoisonedRun held = poisoned_bandit(3.0, false, 2.0, 12, 3e-2);
+  ASSERT_TRUE(held.finite);
+  EXPECT_LE(held.max_loss, 3.0 + 1e-4);
+  EXPECT_GE(held.min_loss, -1.2 - 1e-4);
+  EXPECT_GT(held.max_dual_fraction, 0.0);   // the dual clip held some poisoned terms
+  EXPECT_LT(held.max_dual_fraction, 0.06);  // and only those (one sample in 20 is poisoned)
+  EXPECT_LT(held.mean_step, 0.8);           // it learned despite them
+  const PoisonedRun open = poisoned_bandit(0.0, false, 2.0, 12, 3e-2);
+  EXPECT_TRUE(!open.finite || open.max_loss > 3.0) << open.max_loss;
+}
+
+TEST(Update, BehaviourWeightCapBoundsFarOffPolicySamplesUnderOverlap) {
+  // A behaviour policy that never learns (a lag that grows each update) at lr 3e-3.
+  const PoisonedRun capped = poisoned_bandit(3.0, true, 2.0, 12);
+  ASSERT_TRUE(capped.finite);
+  EXPECT_LE(capped.max_loss, 2.0 * 3.0 + 1e-4);
+  EXPECT_GE(capped.min_loss, -2.0 * 1.2 - 1e-4);
+  EXPECT_LT(capped.mean_step, 0.8);
+  // Uncapped, the poisoned samples' weights reach exp(0.5 x (10^2 - (10 - shift)^2)): the loss
+  // runs to about -1e17 and the policy leaves the optimum far behind.
+  const PoisonedRun open = poisoned_bandit(0.0, true, 1e30, 12);
+  EXPECT_TRUE(!open.finite || open.min_loss < -2.0 * 1.2 * 1e3) << open.min_loss;
+  EXPECT_TRUE(!open.finite || open.mean_step > 1.0) << open.mean_step;
 }
 
 // CoPO global coordination on a constructed case. All samples share one state; their actions lie
