@@ -6,6 +6,7 @@
 #include "cli/world.hpp"
 #include "core/errors.hpp"
 #include "drivers/drivers.hpp"
+#include "env/vehicle.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -54,6 +55,55 @@ double distance_to_polyline(const std::vector<Vec2>& line, const Vec2& p) {
   return best;
 }
 
+// The junction of an internal lane id ":J_0_0" -> "J".
+std::string junction_of(const std::string& lane_id) {
+  std::string j = lane_id.substr(1);
+  j = j.substr(0, j.rfind('_'));
+  return j.substr(0, j.rfind('_'));
+}
+
+// The smallest radius of curvature along a polyline: the circumradius of each three consecutive
+// points at least 0.5 m apart (infinity on a straight).
+double min_radius(const std::vector<Vec2>& pts) {
+  std::vector<Vec2> p;
+  for (const Vec2& q : pts) {
+    if (p.empty() || (q - p.back()).norm() >= 0.5) p.push_back(q);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 2 < p.size(); ++i) {
+    const Vec2 u = p[i + 1] - p[i], w = p[i + 2] - p[i];
+    const double twice_area = std::abs(u.x() * w.y() - u.y() * w.x());
+    if (twice_area < 1e-9) continue;
+    best = std::min(best, u.norm() * (p[i + 2] - p[i + 1]).norm() * w.norm() / (2.0 * twice_area));
+  }
+  return best;
+}
+
+// For a route a lone lane-keeper could not drive: its tightest turn through a junction, when that
+// is tighter than 1.5 x the car's tightest turn (3.2 m at full lock): the usual cause is
+// netconvert's default junction radius (4 m), and the fix is the node's radius attribute.
+std::string junction_radius_hint(const Scenario& s, const RouteLine& route, const VehicleDef& car, const std::string& nodes) {
+  const double tightest = measure_turn_radius(car, 2.0, 1.0);
+  double worst = std::numeric_limits<double>::infinity();
+  std::string lane_id;
+  for (const int l : route.lanes) {
+    const LaneGeometry& lane = s.lanes()[static_cast<std::size_t>(l)];
+    if (!lane.internal) continue;
+    const double r = min_radius(lane.shape);
+    if (r < worst) {
+      worst = r;
+      lane_id = lane.id;
+    }
+  }
+  if (!(worst < 1.5 * tightest)) return "";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << "; its turn through junction " << junction_of(lane_id) << " (lane " << lane_id
+    << ") has a radius of " << worst << " m, tighter than 1.5 x the car's tightest turn (" << tightest
+    << " m): give node '" << junction_of(lane_id) << "' a larger turning radius in " << nodes
+    << " (radius=\"10\", MetaDrive's junction radius) and rebuild the net with netconvert";
+  return o.str();
+}
+
 // "on lane L", "in junction J (lane :J_..)" or "off every lane (nearest L, d m away)".
 std::string where(const Scenario& s, const Vec2& p) {
   int best = -1;
@@ -71,10 +121,7 @@ std::string where(const Scenario& s, const Vec2& p) {
   const LaneGeometry& lane = s.lanes()[static_cast<std::size_t>(best)];
   if (best_d <= 0.0) {
     if (lane.internal) {
-      std::string j = lane.id.substr(1);
-      j = j.substr(0, j.rfind('_'));
-      j = j.substr(0, j.rfind('_'));
-      o << "in junction " << j << " (lane " << lane.id << ")";
+      o << "in junction " << junction_of(lane.id) << " (lane " << lane.id << ")";
     } else {
       o << "on lane " << lane.id;
     }
@@ -127,14 +174,14 @@ std::vector<RouteFailure> drive_every_route(World& world, int& driven) {
           std::ostringstream o;
           o << "stuck (speed < 0.1 m/s for 10 s) " << where(s, last) << " after " << std::lround(progress) << " m of "
             << std::lround(routes[r].length_m()) << " m";
-          failures.push_back({name, o.str()});
+          failures.push_back({name, o.str() + junction_radius_hint(s, routes[r], env.def().vehicle, "the net's plain-XML nodes file (.nod.xml)")});
           break;
         }
         if (++steps > step_limit) {
           std::ostringstream o;
           o << "too slow (" << std::lround(progress) << " m of " << std::lround(routes[r].length_m()) << " m in "
             << std::lround(step_limit * dt) << " s) " << where(s, last);
-          failures.push_back({name, o.str()});
+          failures.push_back({name, o.str() + junction_radius_hint(s, routes[r], env.def().vehicle, "the net's plain-XML nodes file (.nod.xml)")});
           break;
         }
         driver.act(env, batch, actions);
@@ -145,7 +192,7 @@ std::vector<RouteFailure> drive_every_route(World& world, int& driven) {
           std::ostringstream o;
           o << to_string(rec.outcome) << " " << where(s, last) << " after " << std::lround(rec.route_progress_m) << " m of "
             << std::lround(routes[r].length_m()) << " m (" << rec.length_steps << " steps)";
-          failures.push_back({name, o.str()});
+          failures.push_back({name, o.str() + junction_radius_hint(s, routes[r], env.def().vehicle, "the net's plain-XML nodes file (.nod.xml)")});
         }
       }
       if (!env.episode_done()) env.truncate_episode();

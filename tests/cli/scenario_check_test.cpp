@@ -215,10 +215,11 @@ TEST_F(Cli, CheckWrongArgumentCount) {
 // east the road runs straight through B; with C back beside A, the only connection at B is a
 // hairpin of radius ~1.75 m, tighter than the car's minimum turning radius (2.47 m wheelbase /
 // tan 40 deg = 2.9 m), so a lane-keeper cannot follow it.
-fs::path build_three_node_net(const fs::path& dir, double c_x, double c_y, const std::string& b_type) {
+fs::path build_three_node_net(const fs::path& dir, double c_x, double c_y, const std::string& b_type,
+                              const std::string& b_attrs = "") {
   fs::create_directories(dir);
   write_text(dir / "t.nod.xml", "<nodes>\n  <node id=\"A\" x=\"0\" y=\"0\" type=\"dead_end\"/>\n  <node id=\"B\" x=\"100\" y=\"0\" type=\"" +
-                                    b_type + "\"/>\n  <node id=\"C\" x=\"" + std::to_string(c_x) + "\" y=\"" + std::to_string(c_y) +
+                                    b_type + "\"" + b_attrs + "/>\n  <node id=\"C\" x=\"" + std::to_string(c_x) + "\" y=\"" + std::to_string(c_y) +
                                     "\" type=\"dead_end\"/>\n</nodes>\n");
   write_text(dir / "t.edg.xml",
              "<edges>\n  <edge id=\"in\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
@@ -255,6 +256,44 @@ TEST_F(Cli, CheckNamesRouteALaneKeeperCannotDrive) {
   ASSERT_TRUE(std::regex_search(r.err, m, failure)) << r;
   EXPECT_NEAR(std::stod(m[2]), 100.0, 5.0) << r;
   EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r;
+}
+
+// A T-junction built here: in (A -> B) continues straight on to D or turns left at B onto out (B
+// -> C, due north); the route in -> out is a right-angle left turn through B. Node B's turning
+// radius is the given one.
+fs::path build_t_net(const fs::path& dir, double b_radius) {
+  fs::create_directories(dir);
+  write_text(dir / "t.nod.xml", "<nodes>\n  <node id=\"A\" x=\"0\" y=\"0\" type=\"dead_end\"/>\n"
+                                "  <node id=\"B\" x=\"100\" y=\"0\" type=\"unregulated\" radius=\"" + std::to_string(b_radius) + "\"/>\n"
+                                "  <node id=\"C\" x=\"100\" y=\"100\" type=\"dead_end\"/>\n"
+                                "  <node id=\"D\" x=\"200\" y=\"0\" type=\"dead_end\"/>\n</nodes>\n");
+  write_text(dir / "t.edg.xml",
+             "<edges>\n  <edge id=\"in\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
+             "  <edge id=\"out\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
+             "  <edge id=\"on\" from=\"B\" to=\"D\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n</edges>\n");
+  const std::string cmd = "cd '" + dir.string() +
+                          "' && netconvert --node-files t.nod.xml --edge-files t.edg.xml"
+                          " --output-file t.net.xml --offset.disable-normalization true --tls.guess false --no-turnarounds true"
+                          " >netconvert.log 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "netconvert.log");
+  write_text(dir / "t.sumocfg",
+             "<configuration><input><net-file value=\"t.net.xml\"/></input><time><step-length value=\"0.1\"/></time></configuration>\n");
+  write_text(dir / "scenario.ini",
+             "name = " + dir.filename().string() +
+                 "\nnet = t.net.xml\nsumocfg = t.sumocfg\nagents = 1\nhorizon = 1000\n[spawn]\nlanes = in_0\nslots_per_lane = 6\n"
+                 "slot_spacing_m = 8\nfirst_slot_m = 4\n[exits]\nedges = out\n");
+  return dir;
+}
+
+// With B's turning radius at 1.5 m the lane-keeper leaves the road in the turn, and the fix names
+// the node's radius attribute; with radius 10 the same net passes.
+TEST_F(Cli, CheckNamesTheNodeRadiusForATurnTooTightForTheCar) {
+  const Result r = check_broken(*this, build_t_net(data.path() / "tight", 1.5));
+  EXPECT_NE(r.err.find("its turn through junction B"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("give node 'B' a larger turning radius"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("radius=\"10\""), std::string::npos) << r;
+  const Result ok = run_starling({"scenario", "check", build_t_net(data.path() / "wide", 10).string()}, work.path());
+  EXPECT_EQ(ok.exit_code, 0) << ok;
 }
 
 TEST_F(Cli, CheckRejectsPriorityJunctionAndToolFixesIt) {
