@@ -13,5 +13,7 @@ int eval_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int replay_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
+int export_command(const std::vector<std::string>& args);
+int merge_command(const std::vector<std::string>& args);
 
 }  // namespace starling::cli

@@ -21,7 +21,9 @@ constexpr const char* kUsage =
     "                   resumably, or emit it as a Slurm job array\n"
     "  replay           play a recorded episode in sumo-gui (on the display, or PNG frames / MP4 headless)\n"
     "  report           report a run store: rates per (scenario, algorithm, attack) over seeds with intervals,\n"
-    "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n\n"
+    "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n"
+    "  export           write a compact store of a store's completed runs, small enough to commit\n"
+    "  merge            combine run stores (a sweep's parts, other machines' exports) into one\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -44,7 +46,9 @@ int main(int argc, char** argv) {
   if (command == "sweep") return starling::cli::sweep_command(args);
   if (command == "replay") return starling::cli::replay_command(args);
   if (command == "report") return starling::cli::report_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, report "
+  if (command == "export") return starling::cli::export_command(args);
+  if (command == "merge") return starling::cli::merge_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, report, export, merge "
             << "(see `starling --help`)\n";
   return 2;
 }

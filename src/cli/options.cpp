@@ -260,4 +260,10 @@ int guarded(const std::string& command, const std::function<int()>& body) {
   }
 }
 
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 }  // namespace starling::cli

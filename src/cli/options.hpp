@@ -57,6 +57,8 @@ po::typed_value<T>* from_def(T* field) {
 // The integer value of `key = N` in a stored configuration (config_ini text); nullopt when the
 // key is absent or its value is not an integer.
 std::optional<long long> config_integer(const std::string& ini, const std::string& key);
+// A double as an error message shows it: the shortest text that rereads as it ("0.5", "inf", "nan").
+std::string number_text(double v);
 
 // Runs body, turning InputError into "starling <command>: error: ..." + exit 2 and other
 // failures into exit 1.

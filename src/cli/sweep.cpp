@@ -10,6 +10,9 @@
 #include "store/run_store.hpp"
 #include "sweep/grid.hpp"
 #include "sweep/pool.hpp"
+#ifdef STARLING_WITH_TORCH
+#include "learn/trainer.hpp"
+#endif
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -17,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +31,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -248,23 +253,107 @@ double seconds_left(const std::string& log) {
   }
 }
 
+// "0-11", "0,4,8-9": task indices, each in 0..n-1, each once, ascending as given.
+std::vector<int> parse_tasks(const std::string& text, int n) {
+  std::vector<int> out;
+  std::set<int> seen;
+  std::stringstream in(text);
+  std::string item;
+  const auto bad = [&](const std::string& why) {
+    throw InputError("--tasks '" + text + "': " + why + "; give task indices 0.." + std::to_string(n - 1) +
+                     " and ranges, e.g. 0-11 or 0,4,8-9");
+  };
+  while (std::getline(in, item, ',')) {
+    const auto dash = item.find('-');
+    int lo = 0, hi = 0;
+    try {
+      std::size_t used = 0;
+      lo = std::stoi(item.substr(0, dash), &used);
+      if (used != item.substr(0, dash).size()) bad("'" + item + "' is not a task or a range");
+      hi = lo;
+      if (dash != std::string::npos) {
+        hi = std::stoi(item.substr(dash + 1), &used);
+        if (used != item.substr(dash + 1).size()) bad("'" + item + "' is not a task or a range");
+      }
+    } catch (const std::logic_error&) {
+      bad("'" + item + "' is not a task or a range");
+    }
+    if (lo < 0 || hi >= n || lo > hi) bad("'" + item + "' is outside 0.." + std::to_string(n - 1) + " or runs backwards");
+    for (int t = lo; t <= hi; ++t) {
+      if (!seen.insert(t).second) bad("task " + std::to_string(t) + " is listed twice");
+      out.push_back(t);
+    }
+  }
+  if (out.empty()) bad("no task given");
+  return out;
+}
+
 struct Running {
   int task;
   Action action;
   std::chrono::steady_clock::time_point started;
 };
 
+// --deadline: a run starts only when its estimated duration fits before the deadline.
+struct Deadline {
+  std::chrono::steady_clock::time_point at;
+  double throughput = 0;  // --throughput: env steps per second where nothing was measured (0 = none)
+};
+
+// `starling train`'s budget when a grid gives no env-steps (TrainDef's default where the build
+// has the learning layer).
+#ifdef STARLING_WITH_TORCH
+const long long kTrainDefaultEnvSteps = TrainDef{}.total_env_steps;
+#else
+const long long kTrainDefaultEnvSteps = 1'000'000;
+#endif
+
+long long setting_integer(const GridRun& r, const std::string& key, long long fallback) {
+  for (const auto& [k, v] : r.settings) {
+    if (k == key) return std::stoll(v);  // checked by train --dry-run before the sweep starts
+  }
+  return fallback;
+}
+
+// Env steps per second of each (scenario, algorithm), measured over the store's completed train
+// runs: their env steps over their wall time.
+std::map<std::pair<std::string, std::string>, double> measured_rates(const std::vector<GridRun>& runs,
+                                                                    const std::vector<SweepTaskState>& states) {
+  std::map<std::pair<std::string, std::string>, std::pair<double, double>> sums;
+  for (const GridRun& r : runs) {
+    const SweepTaskState& s = states.at(static_cast<std::size_t>(r.task));
+    if (s.train_status != "completed" || s.train_seconds <= 0 || s.train_env_steps <= 0) continue;
+    auto& [steps, secs] = sums[{r.scenario, r.algorithm}];
+    steps += static_cast<double>(s.train_env_steps);
+    secs += s.train_seconds;
+  }
+  std::map<std::pair<std::string, std::string>, double> out;
+  for (const auto& [key, v] : sums) out[key] = v.first / v.second;
+  return out;
+}
+
+// The seconds a run still needs at `rate` env steps per second: a train its whole budget, a
+// resume what is left of it, an eval its episodes at 1100 env steps each (an episode lasts the
+// horizon, 1000 steps, and the last cars' time after it) at the training rate.
+double estimate_seconds(const Grid& g, const GridRun& r, Action a, const SweepTaskState& s, double rate) {
+  const double total = static_cast<double>(setting_integer(r, "env-steps", kTrainDefaultEnvSteps));
+  double steps = total;
+  if (a == Action::Resume) steps = std::max(0.0, total - static_cast<double>(s.train_env_steps));
+  if (a == Action::Eval) steps = 1100.0 * g.eval_episodes;
+  return steps / rate;
+}
+
 // Runs the tasks in `wanted` (all, or the one of --task) until each is done, gave up or is busy
 // elsewhere. Returns the exit status.
 int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<int>& wanted, int jobs, RunStore& store,
-             bool forward_signals) {
+             bool forward_signals, const Deadline* deadline) {
   const std::string self = sweep::self_executable();
   std::map<pid_t, Running> running;
   std::vector<double> durations;  // of the train runs finished by this process
   auto last_report = std::chrono::steady_clock::now();
   const auto t0 = last_report;
   int failed_now = 0, done = 0, pending = 0;
-  std::set<int> gave_up, busy;
+  std::set<int> gave_up, busy, deferred;
   bool decided = false, slot_freed = false;
   auto last_decision = t0;
   for (;;) {
@@ -289,6 +378,8 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
       const std::vector<SweepTaskState> states = store.sweep_state(g.name);
       gave_up.clear();
       busy.clear();
+      deferred.clear();
+      const auto rates = deadline ? measured_rates(runs, states) : std::map<std::pair<std::string, std::string>, double>{};
       done = 0;
       pending = 0;
       for (int task : wanted) {
@@ -311,6 +402,16 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
         if (static_cast<int>(running.size()) >= jobs) {
           ++pending;
           continue;
+        }
+        if (deadline) {
+          const auto it = rates.find({r.scenario, r.algorithm});
+          const double rate = it != rates.end() ? it->second : deadline->throughput;
+          // 10% margin; with several jobs at once each run's measured rate already includes sharing the cores.
+          const double need = 1.1 * estimate_seconds(g, r, a, states.at(static_cast<std::size_t>(task)), rate);
+          if (std::chrono::steady_clock::now() + std::chrono::duration<double>(need) > deadline->at) {
+            deferred.insert(task);
+            continue;
+          }
         }
         std::vector<std::string> args;
         if (a == Action::Eval) {
@@ -344,6 +445,7 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
       std::cerr << "[" << clock_text() << "] sweep " << g.name << ": " << done << " done";
       if (!gave_up.empty()) std::cerr << ", " << gave_up.size() << " gave up after " << g.retries + 1 << " failed attempts";
       if (!busy.empty()) std::cerr << ", " << busy.size() << " running in another process";
+      if (!deferred.empty()) std::cerr << ", " << deferred.size() << " left for a later part (they would not finish before the --deadline)";
       std::cerr << " (" << duration_text(std::chrono::duration<double>(now - t0).count()) << "); `starling sweep " << g.file
                 << " --status` lists them\n";
       for (int task : gave_up) {
@@ -403,6 +505,8 @@ int sweep_command(const std::vector<std::string>& args) {
     std::string grid_file, emit_dir, out_dir;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int jobs = cores, task = -1, parallel = 32;
+    std::string tasks_text;
+    double deadline_min = 0, throughput = 0;
     bool status = false;
     std::vector<std::string> slurm_options;
     po::options_description desc("Options");
@@ -413,6 +517,9 @@ int sweep_command(const std::vector<std::string>& args) {
         ("out", po::value(&out_dir), "the sweep's folder, instead of the grid's [sweep] out (and its db, unless [sweep] db names one)")
         ("status", po::bool_switch(&status), "list every run's state (done, pending, running, killed, interrupted, failed, gave-up, eval-pending) and exit")
         ("task", po::value(&task), "run only task I of the expanded grid (a Slurm array task: --task \"$SLURM_ARRAY_TASK_ID\")")
+        ("tasks", po::value(&tasks_text), "run only these tasks, e.g. 0-11 or 0,4,8-9: one part of the grid, with --out giving the part its own store (merge the parts with `starling merge`)")
+        ("deadline", po::value(&deadline_min), "start no run that cannot finish within MINUTES from now (estimated from the store's completed runs of the same scenario and algorithm, else --throughput); the part then ends cleanly, the rest left pending")
+        ("throughput", po::value(&throughput), "with --deadline: env steps per second to assume where the store has no completed train run of a scenario and algorithm yet")
         ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run) and DIR/tasks.tsv, and exit")
         ("slurm-parallel", from_def(&parallel), "with --emit-slurm: array tasks running at once (--array=0-N%K)")
         ("slurm-option", po::value(&slurm_options)->composing(), "with --emit-slurm: an #SBATCH line, repeatable, e.g. --slurm-option=--partition=cpu --slurm-option=--time=24:00:00");
@@ -444,6 +551,18 @@ int sweep_command(const std::vector<std::string>& args) {
                        " runs (tasks 0.." + std::to_string(runs.size() - 1) + ")");
     }
     if (vm.count("task") && task < 0) throw InputError("--task must be a task index >= 0, got " + std::to_string(task));
+    std::vector<int> part;
+    if (vm.count("tasks")) {
+      if (vm.count("task")) throw InputError("--task and --tasks both choose tasks; give one of them");
+      part = parse_tasks(tasks_text, static_cast<int>(runs.size()));
+    }
+    if (vm.count("deadline") && !(deadline_min > 0 && deadline_min <= 525600)) {
+      throw InputError("--deadline must be a number of minutes in (0, 525600] (a year), got " + number_text(deadline_min));
+    }
+    if (vm.count("throughput") && !(throughput > 0 && std::isfinite(throughput))) {
+      throw InputError("--throughput must be a positive number of env steps per second, got " + number_text(throughput));
+    }
+    if (vm.count("throughput") && !vm.count("deadline")) throw InputError("--throughput only matters with --deadline; add --deadline MINUTES or drop it");
     if (!emit_dir.empty() && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
     check_runs(g, runs);
     if (!emit_dir.empty()) {
@@ -465,22 +584,48 @@ int sweep_command(const std::vector<std::string>& args) {
       print_status(g, runs, store.sweep_state(g.name));
       return 0;
     }
+    if (vm.count("deadline") && throughput <= 0 && !fs::exists(g.db)) {
+      throw InputError("--deadline needs a throughput: " + g.db + " holds no completed train run to measure yet; pass "
+                       "--throughput ENV_STEPS_PER_S (e.g. 1000 for ippo-local on the intersection on 2 cores)");
+    }
     fs::create_directories(g.out);
     if (!fs::path(g.db).parent_path().empty()) fs::create_directories(fs::path(g.db).parent_path());
     RunStore store(g.db);
     store.register_sweep(def);
+    std::vector<int> wanted = task >= 0 ? std::vector<int>{task} : part;
+    if (wanted.empty()) {
+      for (const GridRun& r : runs) wanted.push_back(r.task);
+    }
+    std::optional<Deadline> deadline;
+    if (vm.count("deadline")) {
+      deadline = Deadline{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                 std::chrono::duration<double>(60.0 * deadline_min)),
+                          throughput};
+      // Every (scenario, algorithm) with work left needs a rate before anything starts.
+      const std::vector<SweepTaskState> states = store.sweep_state(g.name);
+      const auto rates = measured_rates(runs, states);
+      for (int t : wanted) {
+        const GridRun& r = runs.at(static_cast<std::size_t>(t));
+        if (states.at(static_cast<std::size_t>(t)).train_status == "completed" || rates.count({r.scenario, r.algorithm}) || throughput > 0) continue;
+        throw InputError("--deadline needs a throughput for " + r.scenario + " " + r.algorithm +
+                         ": the store holds no completed train run of it yet; pass --throughput ENV_STEPS_PER_S "
+                         "(e.g. 1000 for ippo-local on the intersection on 2 cores)");
+      }
+    }
     install_interrupt_handlers();
-    std::vector<int> wanted;
     int lock = -1;
     if (task >= 0) {
-      wanted = {task};
+      // one task: its checkpoint lock is the guard
+    } else if (!part.empty()) {
+      lock = take_sweep_lock(g);
+      std::cerr << "sweep " << g.name << ": " << part.size() << " of " << runs.size() << " runs (--tasks " << tasks_text << "), "
+                << jobs << " at a time; records in " << g.db << "\n";
     } else {
       lock = take_sweep_lock(g);
-      for (const GridRun& r : runs) wanted.push_back(r.task);
       std::cerr << "sweep " << g.name << ": " << runs.size() << " runs, " << jobs << " at a time; records in " << g.db << "\n";
     }
     const bool forward = std::getenv("SLURM_JOB_ID") == nullptr;
-    const int rc = run_pool(g, runs, wanted, task >= 0 ? 1 : jobs, store, forward);
+    const int rc = run_pool(g, runs, wanted, task >= 0 ? 1 : jobs, store, forward, deadline ? &*deadline : nullptr);
     if (lock >= 0) ::close(lock);
     return rc;
   });

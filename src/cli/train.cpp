@@ -119,12 +119,6 @@ std::string check_resume_matches(const StoredRun& run, std::int64_t run_id, cons
   throw InputError(msg);
 }
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 // The network's shape: train sets it, eval must name the checkpoint's.
 void add_network_options(po::options_description& desc, learn::PpoDef& ppo, std::string& precision) {
   desc.add_options()

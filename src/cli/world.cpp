@@ -10,13 +10,6 @@
 #endif
 
 namespace starling::cli {
-namespace {
-std::string shortest(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 void add_environment_options(po::options_description& desc, EnvDef& def, std::string& scenario_dir,
                              std::vector<std::string>& sumo_options) {
@@ -37,13 +30,13 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
          }
        }), "tyre friction coefficient: caps braking, throttle and cornering at mu x 9.81 m/s^2, so a car steering harder than its tyres hold follows a wider arc (0 = off, the pure kinematic model; 0.9 = MetaDrive's wheel_friction)")
       ("max-brake", from_def(&def.vehicle.max_brake_mps2)->notifier([](double b) {
-         if (!(b > 0 && b <= 100)) throw InputError("--max-brake must be a deceleration in (0, 100] m/s^2, got " + shortest(b));
+         if (!(b > 0 && b <= 100)) throw InputError("--max-brake must be a deceleration in (0, 100] m/s^2, got " + number_text(b));
        }), "deceleration at full brake, m/s^2 (reached at |acceleration| >= --brake-knee); MetaDrive's car brakes at ~17.7")
       ("brake-knee", from_def(&def.vehicle.brake_knee)->notifier([](double k) {
-         if (!(k > 0 && k <= 1)) throw InputError("--brake-knee must be in (0, 1] (1 = a brake linear in |acceleration|), got " + shortest(k));
+         if (!(k > 0 && k <= 1)) throw InputError("--brake-knee must be in (0, 1] (1 = a brake linear in |acceleration|), got " + number_text(k));
        }), "|acceleration| action from which the brake is saturated: deceleration = max-brake x min(1, |a| / knee); 1 = linear, MetaDrive ~0.65")
       ("coast-decel", from_def(&def.vehicle.coast_decel_mps2)->notifier([](double c) {
-         if (!(c >= 0 && c <= 10)) throw InputError("--coast-decel must be a deceleration in [0, 10] m/s^2 (0 = the car holds its speed), got " + shortest(c));
+         if (!(c >= 0 && c <= 10)) throw InputError("--coast-decel must be a deceleration in [0, 10] m/s^2 (0 = the car holds its speed), got " + number_text(c));
        }), "deceleration at acceleration = 0 exactly (no engine force), m/s^2: MetaDrive's rolling friction is 0.36; 0 = the car holds its speed")
       ("background-vph", from_def(&def.background_vph), "SUMO-driven background traffic in vehicles per hour per spawn lane (0 = off)")
       ("sumo-option", po::value(&sumo_options)->composing(), "an option passed to SUMO verbatim, repeatable, e.g. --sumo-option=--fcd-output=fcd.xml; options the testbed owns are refused: "

@@ -9,9 +9,9 @@
 namespace starling {
 
 // Every constant of the dynamics. Defaults port MetaDrive 0.2.5's `static_default` car where it has
-// a counterpart (footprint, wheelbase, steering lock, speed limit); the two accelerations are
-// Starling's own (MetaDrive's come out of Bullet, see docs/observation.md, "Vehicle dynamics
-// compared with MetaDrive").
+// a counterpart (footprint, wheelbase, steering lock, speed limit, the brake's curve and the coast-
+// down, both worked out from Bullet's raycast vehicle: docs/observation.md, "Vehicle dynamics
+// compared with MetaDrive"); the throttle's 3 m/s^2 matches MetaDrive's 2.91 within 3%.
 struct VehicleDef {
   double length_m = 4.51;          // m, footprint length (MetaDrive static_default)
   double width_m = 1.852;          // m, footprint width
@@ -19,14 +19,15 @@ struct VehicleDef {
   double max_steer_rad = 40.0 * kPi / 180.0;  // rad, front-wheel angle at steering = +-1 (40 deg)
   double max_accel_mps2 = 3.0;     // m/s^2, acceleration at acceleration = +1 (throttle), linear in it
   // Brake: deceleration max_brake_mps2 x min(1, |a1| / brake_knee) for a1 < 0, linear in |a1| up
-  // to the knee and saturated beyond it. brake_knee = 1 is linear throughout (Starling's first
-  // model: 6 m/s^2 at full brake); MetaDrive's Bullet brake is ~17.7 m/s^2 saturated from |a1| ~ 0.65
-  // (docs/observation.md, "Vehicle dynamics compared with MetaDrive"). Knee in (0, 1].
-  double max_brake_mps2 = 6.0;     // m/s^2, deceleration at full (saturated) brake
-  double brake_knee = 1.0;         // |a1| from which the brake is saturated; 1 = linear in |a1|
+  // to the knee and saturated beyond it. The defaults are MetaDrive's Bullet brake, ~17.7 m/s^2
+  // saturated from |a1| ~ 0.65 (docs/observation.md, "Vehicle dynamics compared with MetaDrive",
+  // and the A/B that adopted it); brake_knee = 1 is linear throughout (Starling's first model:
+  // max_brake_mps2 = 6). Knee in (0, 1].
+  double max_brake_mps2 = 17.7;    // m/s^2, deceleration at full (saturated) brake
+  double brake_knee = 0.65;        // |a1| from which the brake is saturated; 1 = linear in |a1|
   // Coast-down when the command gives no engine force (a1 = 0 exactly), as MetaDrive's rolling
   // friction (brake value 2.0 with no engine force: 0.36 m/s^2); 0 = the car holds its speed.
-  double coast_decel_mps2 = 0.0;   // m/s^2, >= 0
+  double coast_decel_mps2 = 0.36;  // m/s^2, >= 0
   double max_speed_mps = 80.0 / 3.6;  // m/s, speed limit (22.2 m/s = 80 km/h); no reverse
   double dt_s = 0.1;               // s, control step (SUMO --step-length)
   // Optional tyre-friction limit, dimensionless; 0 = off (the pure kinematic model). When > 0

@@ -139,11 +139,16 @@ RunOutcomes ReportReader::outcomes(std::int64_t run_id, int first_iteration) {
 RunExposure ReportReader::exposure(std::int64_t run_id) {
   Query q(impl_->db,
           "SELECT (SELECT COUNT(*) FROM attack_steps WHERE run_id = ?1),"
-          " (SELECT COALESCE(SUM(length_steps), 0) FROM agent_episodes WHERE run_id = ?1 AND is_target = 1),"
+          " COALESCE((SELECT target_steps FROM compacted_runs WHERE run_id = ?1),"
+          "          (SELECT COALESCE(SUM(length_steps), 0) FROM agent_episodes WHERE run_id = ?1 AND is_target = 1)),"
           " COALESCE((SELECT MAX(agent_steps) FROM iterations WHERE run_id = ?1),"
           "          (SELECT COALESCE(SUM(length_steps), 0) FROM agent_episodes WHERE run_id = ?1)),"
-          " (SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?1 AND is_target = 0),"
-          " (SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?1 AND is_target = 0 AND steps_near_attacker > 0)");
+          // A compact export (store_merge.cpp) kept the window's agent-episodes only, and the
+          // whole run's victim counts in compacted_runs.
+          " COALESCE((SELECT victim_episodes FROM compacted_runs WHERE run_id = ?1),"
+          "          (SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?1 AND is_target = 0)),"
+          " COALESCE((SELECT victims_near_attacker FROM compacted_runs WHERE run_id = ?1),"
+          "          (SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?1 AND is_target = 0 AND steps_near_attacker > 0))");
   q.bind(1, run_id);
   RunExposure e;
   if (q.next()) {

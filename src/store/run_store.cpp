@@ -25,6 +25,23 @@ namespace {
 
 // Indexes and views (after the tables, which are built from their column lists below).
 constexpr const char* kSchemaTail = R"sql(
+-- Written by `starling merge` and `starling export` only (store_merge.cpp).
+-- Where a merged run came from: the store it was first recorded in and its run_id there.
+CREATE TABLE run_origins (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (run_id) ON DELETE CASCADE,
+  origin_store TEXT    NOT NULL,
+  origin_run_id INTEGER NOT NULL
+);
+-- A train run whose agent-episodes a compact export kept only from first_iteration on (the
+-- end-of-training window), with the whole run's exposure totals the dropped rows held.
+CREATE TABLE compacted_runs (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (run_id) ON DELETE CASCADE,
+  first_iteration INTEGER NOT NULL,
+  victim_episodes INTEGER NOT NULL CHECK (victim_episodes >= 0),
+  victims_near_attacker INTEGER NOT NULL CHECK (victims_near_attacker >= 0),
+  target_steps INTEGER NOT NULL CHECK (target_steps >= 0),
+  dropped_episodes INTEGER NOT NULL CHECK (dropped_episodes >= 0)
+);
 -- Redundant with the primary key's index (same leading columns) but named, so query plans
 -- and the documentation can refer to it.
 CREATE INDEX agent_episodes_by_episode ON agent_episodes (run_id, env_episode);
@@ -923,7 +940,9 @@ SELECT t.task, t.run_name, t.scenario, t.algorithm, t.attack, t.seed, t.attempts
        tr.run_id, tr.status, tr.message, tr.config_ini,
        (SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = tr.run_id),
        (SELECT i.success_rate FROM iterations i WHERE i.run_id = tr.run_id ORDER BY i.iteration DESC LIMIT 1),
-       ev.run_id, ev.status
+       ev.run_id, ev.status,
+       (SELECT MAX(i.env_steps) FROM iterations i WHERE i.run_id = tr.run_id),
+       CASE WHEN tr.status = 'completed' THEN (julianday(tr.ended_at) - julianday(tr.started_at)) * 86400.0 ELSE 0 END
 FROM sweep_runs t JOIN sweeps w ON w.sweep_id = t.sweep_id
 LEFT JOIN runs tr ON tr.run_id = (SELECT MAX(run_id) FROM runs WHERE run_name = t.run_name AND command = 'train')
 LEFT JOIN runs ev ON ev.run_id = (SELECT MAX(run_id) FROM runs WHERE run_name = t.run_name AND command = 'eval')
@@ -953,6 +972,8 @@ ORDER BY t.task)sql";
           x.eval_run = sqlite3_column_int64(st, 14);
           x.eval_status = column_text(st, 15);
         }
+        x.train_env_steps = sqlite3_column_int64(st, 16);
+        x.train_seconds = sqlite3_column_double(st, 17);
         out.push_back(std::move(x));
       });
   return out;

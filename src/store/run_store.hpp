@@ -61,6 +61,9 @@ struct SweepTaskState {
   std::string train_status, train_message, train_config;
   int last_iteration = -1;       // of the train run's recorded iterations; -1 = none
   double last_success = 0.0;     // that iteration's success rate
+  std::int64_t train_env_steps = 0;  // of the train run: MAX(iterations.env_steps)
+  double train_seconds = 0.0;        // completed train run: ended_at - started_at (a resumed run's
+                                     // first start: its downtime included); 0 otherwise
   std::int64_t eval_run = -1;
   std::string eval_status;
 };
@@ -74,11 +77,32 @@ struct StoredRun {
   std::uint64_t seed = 0;
 };
 
+// Results that travel (docs/sweeps.md, "Parts and merging"). Both open their inputs read-only
+// and write nothing unless every check passes (a new or refused output is removed).
+struct ExportStats {
+  int runs = 0;                       // completed runs copied
+  std::int64_t episodes_kept = 0, episodes_dropped = 0;
+};
+// Writes a new store at dst (which must not exist) holding src's sweep and its completed runs:
+// every iterations row and attack step, eval and simulate runs whole (trajectories included),
+// and of each train run the agent-episodes of iterations >= first_iteration(its last iteration)
+// plus every attack target's, with the dropped rows' exposure totals in compacted_runs.
+ExportStats export_compact(const std::string& src, const std::string& dst, int (*first_iteration)(int last_iteration));
+struct MergeStats {
+  int added = 0, already = 0;  // runs copied; runs out already held (merging again changes nothing)
+};
+// Adds every run of each input to out (created when missing) with new run ids and its origin
+// (run_origins: the input's file name and run id, or the origin the input already recorded).
+// Refuses (InputError, out unchanged) an input of another schema, of another sweep or grid hash
+// than out's, or one whose run has the name and command of a different completed run in out.
+MergeStats merge_stores(const std::string& out, const std::vector<std::string>& inputs);
+
 class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
   // 3: runs.run_name, the sweeps, sweep_runs and trajectories tables
-  static constexpr int kSchemaVersion = 3;
+  // 4: run_origins and compacted_runs (starling merge / export)
+  static constexpr int kSchemaVersion = 4;
   // How long a write transaction that finds the database busy is retried (rolled back, then
   // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.
   static constexpr int kBusyRetryMs = 60'000;

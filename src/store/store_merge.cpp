@@ -1,0 +1,345 @@
+// store: results that travel: `starling export` (a compact store of completed runs, small enough
+// to commit) and `starling merge` (stores of a sweep's parts, or of several machines, combined).
+// See run_store.hpp (export_compact, merge_stores) and docs/sweeps.md, "Parts and merging".
+//
+// Both work in SQL on their own connections: the inputs are ATTACHed read-only and rows move
+// with INSERT ... SELECT, each table's columns read from the schema itself (PRAGMA table_info),
+// so no column list is written twice. Each writes a temporary file and renames it into place
+// only when everything passed: a refused or failed call leaves no output and changes nothing.
+#include "store/run_store.hpp"
+
+#include "core/errors.hpp"
+
+#include <sqlite3.h>
+
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <system_error>
+#include <tuple>
+#include <variant>
+#include <unistd.h>
+#include <vector>
+
+namespace starling {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A connection of its own, closed on every path out.
+class Db {
+ public:
+  Db(const std::string& path, int flags, const std::string& shown) : shown_(shown) {
+    if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_URI, nullptr) != SQLITE_OK) {
+      const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+      sqlite3_close_v2(db_);
+      db_ = nullptr;
+      throw InputError("run store '" + shown + "' cannot be opened (" + msg + "); check the path and its permissions");
+    }
+    sqlite3_busy_timeout(db_, 10000);
+  }
+  ~Db() { sqlite3_close_v2(db_); }
+  Db(const Db&) = delete;
+  Db& operator=(const Db&) = delete;
+  sqlite3* get() const { return db_; }
+
+  void exec(const std::string& sql) {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string msg = err ? err : sqlite3_errmsg(db_);
+      sqlite3_free(err);
+      throw SimulationError("store: " + msg + " in '" + shown_ + "' (running: " + sql.substr(0, 120) + ")");
+    }
+  }
+  // Rows of a query with integer/text parameters bound in order.
+  template <class OnRow>
+  void rows(const std::string& sql, const std::vector<std::variant<std::int64_t, std::string>>& params, OnRow&& on_row) {
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
+      throw SimulationError("store: cannot prepare a query on '" + shown_ + "': " + sqlite3_errmsg(db_));
+    }
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const int k = static_cast<int>(i) + 1;
+      if (const auto* v = std::get_if<std::int64_t>(&params[i])) {
+        sqlite3_bind_int64(st, k, *v);
+      } else {
+        sqlite3_bind_text(st, k, std::get<std::string>(params[i]).c_str(), -1, SQLITE_TRANSIENT);
+      }
+    }
+    int rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) on_row(st);
+    const std::string msg = sqlite3_errmsg(db_);
+    sqlite3_finalize(st);
+    if (rc != SQLITE_DONE) throw SimulationError("store: query failed on '" + shown_ + "': " + msg);
+  }
+  void run(const std::string& sql, const std::vector<std::variant<std::int64_t, std::string>>& params) {
+    rows(sql, params, [](sqlite3_stmt*) {});
+  }
+  std::int64_t integer(const std::string& sql, const std::vector<std::variant<std::int64_t, std::string>>& params = {}) {
+    std::int64_t v = 0;
+    rows(sql, params, [&](sqlite3_stmt* st) { v = sqlite3_column_int64(st, 0); });
+    return v;
+  }
+
+ private:
+  sqlite3* db_ = nullptr;
+  std::string shown_;
+};
+
+std::string text(sqlite3_stmt* st, int c) {
+  const unsigned char* t = sqlite3_column_text(st, c);
+  return t ? reinterpret_cast<const char*>(t) : "";
+}
+
+// An SQL string literal.
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// A read-only URI for ATTACH (percent-encoding what a URI path may not hold).
+std::string read_only_uri(const std::string& path) {
+  std::string out = "file:";
+  for (const unsigned char c : fs::absolute(path).string()) {
+    if (std::isalnum(c) || c == '/' || c == '.' || c == '_' || c == '-' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789ABCDEF";
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out + "?mode=ro";
+}
+
+// The input must be a Starling run store of this build's schema.
+void require_store(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError("run store '" + path + "' does not exist or is not a file");
+  Db db(read_only_uri(path), SQLITE_OPEN_READONLY, path);
+  std::int64_t version = -1;
+  try {
+    version = db.integer("PRAGMA user_version");
+  } catch (const SimulationError&) {
+    throw InputError("'" + path + "' is not a Starling run store (not an SQLite database)");
+  }
+  if (version != RunStore::kSchemaVersion) {
+    throw InputError("run store '" + path + "' holds schema version " + std::to_string(version) +
+                     ", not this build's " + std::to_string(RunStore::kSchemaVersion) +
+                     "; merge or export it with the Starling build that wrote it");
+  }
+}
+
+// The columns of a table, in schema order, run_id excluded when asked.
+std::vector<std::string> columns(Db& db, const std::string& schema, const std::string& table, bool without_run_id) {
+  std::vector<std::string> out;
+  db.rows("PRAGMA " + schema + ".table_info(" + table + ")", {}, [&](sqlite3_stmt* st) {
+    const std::string c = text(st, 1);
+    if (!(without_run_id && c == "run_id")) out.push_back(c);
+  });
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& c : v) s += (s.empty() ? "" : ", ") + c;
+  return s;
+}
+
+// A temporary file beside `final` (same filesystem, so the rename is atomic), removed unless kept.
+class TempStore {
+ public:
+  explicit TempStore(const std::string& final_path)
+      : path_(final_path + ".tmp-" + std::to_string(static_cast<long long>(::getpid()))) {
+    remove_all();
+  }
+  ~TempStore() {
+    if (!kept_) remove_all();
+  }
+  const std::string& path() const { return path_; }
+  void keep_as(const std::string& final_path) {
+    std::error_code ec;
+    fs::rename(path_, final_path, ec);
+    if (ec) throw InputError("cannot move '" + path_ + "' to '" + final_path + "': " + ec.message());
+    kept_ = true;
+  }
+
+ private:
+  void remove_all() {
+    std::error_code ec;
+    for (const char* tail : {"", "-wal", "-shm", "-journal"}) fs::remove(path_ + tail, ec);
+  }
+  std::string path_;
+  bool kept_ = false;
+};
+
+// Seals a finished output: one file (rollback journal, not WAL), so it can be committed and read
+// from a read-only checkout.
+void seal(Db& db) { db.exec("PRAGMA journal_mode=DELETE"); }
+
+const char* const kChildTables[] = {"agent_episodes", "attack_steps", "iterations", "trajectories", "compacted_runs"};
+
+}  // namespace
+
+ExportStats export_compact(const std::string& src, const std::string& dst, int (*first_iteration)(int)) {
+  require_store(src);
+  std::error_code ec;
+  if (fs::exists(dst, ec)) throw InputError("export: '" + dst + "' exists; export writes a new file: pass another path");
+  const fs::path dir = fs::path(dst).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec)) throw InputError("export: directory '" + dir.string() + "' does not exist");
+  ExportStats stats;
+  TempStore tmp(dst);
+  { RunStore create(tmp.path()); }  // the schema
+  {
+    Db db(tmp.path(), SQLITE_OPEN_READWRITE, dst);
+    db.exec("PRAGMA foreign_keys=ON");
+    db.exec("ATTACH DATABASE " + quoted(read_only_uri(src)) + " AS src");
+    db.exec("BEGIN IMMEDIATE");
+    db.exec("INSERT INTO sweeps SELECT * FROM src.sweeps");
+    db.exec("INSERT INTO sweep_runs SELECT * FROM src.sweep_runs");
+    db.exec("INSERT INTO runs SELECT * FROM src.runs WHERE status = 'completed'");
+    db.exec("INSERT INTO run_origins SELECT * FROM src.run_origins WHERE run_id IN (SELECT run_id FROM runs)");
+    db.exec("INSERT INTO iterations SELECT * FROM src.iterations WHERE run_id IN (SELECT run_id FROM runs)");
+    db.exec("INSERT INTO attack_steps SELECT * FROM src.attack_steps WHERE run_id IN (SELECT run_id FROM runs)");
+    db.exec("INSERT INTO trajectories SELECT * FROM src.trajectories WHERE run_id IN (SELECT run_id FROM runs)");
+    db.exec("INSERT INTO compacted_runs SELECT * FROM src.compacted_runs WHERE run_id IN (SELECT run_id FROM runs)");
+    // Train runs: the window and every target's agent-episodes; the rest whole.
+    std::vector<std::tuple<std::int64_t, std::string, std::int64_t>> runs;  // id, command, last iteration
+    db.rows("SELECT r.run_id, r.command, COALESCE((SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = r.run_id), 0)"
+            " FROM runs r ORDER BY r.run_id",
+            {}, [&](sqlite3_stmt* st) { runs.emplace_back(sqlite3_column_int64(st, 0), text(st, 1), sqlite3_column_int64(st, 2)); });
+    for (const auto& [id, command, last] : runs) {
+      ++stats.runs;
+      const bool compact = command == "train" && last > 0 &&
+                           db.integer("SELECT COUNT(*) FROM compacted_runs WHERE run_id = ?", {id}) == 0;
+      const std::int64_t first = compact ? first_iteration(static_cast<int>(last)) : -1;
+      db.run("INSERT INTO agent_episodes SELECT * FROM src.agent_episodes WHERE run_id = ?1 AND (iteration >= ?2 OR is_target = 1)",
+             {id, first});
+      const std::int64_t total = db.integer("SELECT COUNT(*) FROM src.agent_episodes WHERE run_id = ?", {id});
+      const std::int64_t kept = db.integer("SELECT COUNT(*) FROM agent_episodes WHERE run_id = ?", {id});
+      stats.episodes_kept += kept;
+      stats.episodes_dropped += total - kept;
+      if (compact) {
+        db.run("INSERT INTO compacted_runs SELECT ?1, ?2,"
+               " (SELECT COUNT(*) FROM src.agent_episodes WHERE run_id = ?1 AND is_target = 0),"
+               " (SELECT COUNT(*) FROM src.agent_episodes WHERE run_id = ?1 AND is_target = 0 AND steps_near_attacker > 0),"
+               " (SELECT COALESCE(SUM(length_steps), 0) FROM src.agent_episodes WHERE run_id = ?1 AND is_target = 1), ?3",
+               {id, first, total - kept});
+      }
+    }
+    db.exec("COMMIT");
+    db.exec("DETACH DATABASE src");
+    db.exec("VACUUM");
+    seal(db);
+  }
+  tmp.keep_as(dst);
+  return stats;
+}
+
+MergeStats merge_stores(const std::string& out, const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw InputError("merge: name at least one input store after the output");
+  std::error_code ec;
+  for (const std::string& in : inputs) {
+    require_store(in);
+    if (fs::exists(out, ec) && fs::equivalent(in, out, ec)) throw InputError("merge: input '" + in + "' is the output itself");
+  }
+  const bool existed = fs::exists(out, ec);
+  if (existed) require_store(out);
+  const fs::path dir = fs::path(out).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec)) throw InputError("merge: directory '" + dir.string() + "' does not exist");
+  MergeStats stats;
+  TempStore tmp(out);
+  if (existed) {
+    // A consistent copy of out (its WAL included) through SQLite's own VACUUM INTO.
+    Db from(read_only_uri(out), SQLITE_OPEN_READONLY, out);
+    from.exec("VACUUM INTO " + quoted(tmp.path()));
+  } else {
+    RunStore create(tmp.path());
+  }
+  {
+    Db db(tmp.path(), SQLITE_OPEN_READWRITE, out);
+    db.exec("PRAGMA foreign_keys=ON");
+    const std::vector<std::string> run_cols = columns(db, "main", "runs", true);
+    for (const std::string& in : inputs) {
+      db.exec("ATTACH DATABASE " + quoted(read_only_uri(in)) + " AS src");
+      db.exec("BEGIN IMMEDIATE");
+      // One sweep per store: the same sweep (name and grid hash), or none on both sides.
+      std::vector<std::pair<std::string, std::string>> mine, theirs;
+      db.rows("SELECT name, grid_hash FROM main.sweeps", {}, [&](sqlite3_stmt* st) { mine.emplace_back(text(st, 0), text(st, 1)); });
+      db.rows("SELECT name, grid_hash FROM src.sweeps", {}, [&](sqlite3_stmt* st) { theirs.emplace_back(text(st, 0), text(st, 1)); });
+      const std::int64_t my_runs = db.integer("SELECT COUNT(*) FROM main.runs");
+      if (!theirs.empty() && !mine.empty() && theirs != mine) {
+        throw InputError("merge: '" + in + "' holds sweep '" + theirs[0].first + "' (grid hash " + theirs[0].second +
+                         ") but '" + out + "' holds sweep '" + mine[0].first + "' (grid hash " + mine[0].second +
+                         "); merge only the parts of one sweep of one grid");
+      }
+      if (!theirs.empty() && mine.empty() && my_runs > 0) {
+        throw InputError("merge: '" + in + "' holds sweep '" + theirs[0].first + "' but '" + out +
+                         "' holds runs no sweep made; merge a sweep's parts into a new file");
+      }
+      if (theirs.empty() && !mine.empty() && db.integer("SELECT COUNT(*) FROM src.runs") > 0) {
+        throw InputError("merge: '" + in + "' holds runs no sweep made but '" + out + "' holds sweep '" + mine[0].first +
+                         "'; merge it into another file");
+      }
+      if (!theirs.empty() && mine.empty()) {
+        db.exec("INSERT INTO main.sweeps SELECT * FROM src.sweeps");
+        db.exec("INSERT INTO main.sweep_runs SELECT * FROM src.sweep_runs");
+      } else if (!theirs.empty()) {
+        // Counts of starts and failures: the larger, so merging a part again changes nothing.
+        db.exec("UPDATE main.sweep_runs SET"
+                " attempts = MAX(attempts, COALESCE((SELECT s.attempts FROM src.sweep_runs s WHERE s.task = sweep_runs.task), 0)),"
+                " failures = MAX(failures, COALESCE((SELECT s.failures FROM src.sweep_runs s WHERE s.task = sweep_runs.task), 0))");
+      }
+      struct SrcRun {
+        std::int64_t id;
+        std::string command, name, started, config, status;
+      };
+      std::vector<SrcRun> runs;
+      db.rows("SELECT run_id, command, run_name, started_at, config_ini, status FROM src.runs ORDER BY run_id", {},
+              [&](sqlite3_stmt* st) {
+                runs.push_back({sqlite3_column_int64(st, 0), text(st, 1), text(st, 2), text(st, 3), text(st, 4), text(st, 5)});
+              });
+      const std::string origin = fs::path(in).filename().string();
+      for (const SrcRun& r : runs) {
+        // The same run (merged before, or present in both inputs): nothing to do.
+        if (db.integer("SELECT COUNT(*) FROM main.runs WHERE command = ? AND run_name = ? AND started_at = ? AND config_ini = ?",
+                       {r.command, r.name, r.started, r.config}) > 0) {
+          ++stats.already;
+          continue;
+        }
+        if (!r.name.empty() && r.status == "completed" &&
+            db.integer("SELECT COUNT(*) FROM main.runs WHERE command = ? AND run_name = ? AND status = 'completed'",
+                       {r.command, r.name}) > 0) {
+          throw InputError("merge: '" + in + "' holds a completed " + r.command + " run named '" + r.name + "' (run " +
+                           std::to_string(r.id) + ", started " + r.started + ") and '" + out +
+                           "' already holds a different completed one of that name; a run name names one run: "
+                           "keep one of the two stores' runs (re-export the other without it)");
+        }
+        db.run("INSERT INTO main.runs (" + joined(run_cols) + ") SELECT " + joined(run_cols) + " FROM src.runs WHERE run_id = ?",
+               {r.id});
+        const std::int64_t id = sqlite3_last_insert_rowid(db.get());
+        for (const char* table : kChildTables) {
+          const std::string cols = joined(columns(db, "main", table, true));
+          db.run(std::string("INSERT INTO main.") + table + " (run_id, " + cols + ") SELECT ?, " + cols + " FROM src." + table +
+                     " WHERE run_id = ?",
+                 {id, r.id});
+        }
+        // Provenance: where the run was first recorded.
+        db.run("INSERT INTO main.run_origins SELECT ?1, COALESCE((SELECT origin_store FROM src.run_origins WHERE run_id = ?2), ?3),"
+               " COALESCE((SELECT origin_run_id FROM src.run_origins WHERE run_id = ?2), ?2)",
+               {id, r.id, origin});
+        ++stats.added;
+      }
+      db.exec("COMMIT");
+      db.exec("DETACH DATABASE src");
+    }
+    seal(db);
+  }
+  tmp.keep_as(out);
+  return stats;
+}
+
+}  // namespace starling

@@ -1,0 +1,157 @@
+// Results that travel (issue 19): the smoke grid run in two parts (`sweep --tasks`, each part its
+// own --out and store), merged with `starling merge`, reports exactly as the grid run in one
+// part; merging again changes nothing; `starling export` keeps the report's tables; a store of
+// another grid or a second completed run under one name is refused with the output unchanged;
+// `sweep --deadline` starts no run that cannot finish in time.
+#include "cli_support.hpp"
+
+#include <gtest/gtest.h>
+
+#ifdef STARLING_CLI_TRAIN
+namespace starling::cli_test {
+namespace {
+
+// Every CSV table of a report, concatenated in name order (the Markdown and HTML name the store).
+std::string report_tables(const TempDir& tmp, const std::string& db, const std::string& name) {
+  const Result r = run_starling({"report", "--db", db, "--out", tmp / name, "--no-plots"}, source_dir());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  std::string all;
+  for (const std::string& f : listing(tmp / name)) {
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".csv") all += "== " + f + "\n" + read_text(fs::path(tmp / name) / f);
+  }
+  return all;
+}
+
+// Every row of every table but the timing columns' tables, for "nothing changed".
+std::uint64_t store_hash(const std::string& db_path) {
+  Db db(db_path);
+  return fnv1a(db.rows("SELECT * FROM runs ORDER BY run_id")) ^ fnv1a(db.rows("SELECT * FROM iterations ORDER BY run_id, iteration")) ^
+         fnv1a(db.rows("SELECT * FROM agent_episodes ORDER BY run_id, env_episode, agent_id")) ^
+         fnv1a(db.rows("SELECT * FROM run_origins ORDER BY run_id")) ^ fnv1a(db.rows("SELECT * FROM sweep_runs ORDER BY task"));
+}
+
+TEST(Parts, TwoPartsMergedReportAsOnePartAndExportKeepsTheTables) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  // One part, one run at a time (run ids in task order).
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "one"}, source_dir()).exit_code, 0);
+  // Two parts, each its own store.
+  const Result p1 = run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "p1", "--tasks", "0-3"}, source_dir());
+  ASSERT_EQ(p1.exit_code, 0) << p1;
+  EXPECT_NE(p1.err.find("4 of 8 runs (--tasks 0-3)"), std::string::npos) << p1;
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "p2", "--tasks", "4-7"}, source_dir()).exit_code, 0);
+  {
+    Db a(tmp / "p1/sweep.sqlite"), b(tmp / "p2/sweep.sqlite");
+    EXPECT_EQ(a.one("SELECT COUNT(*) FROM runs"), "8");  // 4 tasks, trained and evaluated
+    EXPECT_EQ(b.one("SELECT COUNT(*) FROM runs"), "8");
+  }
+  const std::string all = tmp / "all.sqlite";
+  const Result m = run_starling({"merge", all, tmp / "p1/sweep.sqlite", tmp / "p2/sweep.sqlite"}, source_dir());
+  ASSERT_EQ(m.exit_code, 0) << m;
+  EXPECT_NE(m.out.find("16 runs added, 0 already there"), std::string::npos) << m;
+  {
+    Db db(all);
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE status = 'completed'"), "16");
+    EXPECT_EQ(db.one("SELECT name FROM sweeps"), "smoke");
+    // Provenance: each run's store of origin and its id there; the commit stays in runs.
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM run_origins WHERE origin_store = 'sweep.sqlite'"), "16");
+    EXPECT_EQ(db.one("SELECT COUNT(DISTINCT origin_run_id) FROM run_origins"), "8");
+    EXPECT_EQ(db.one("SELECT SUM(attempts) FROM sweep_runs"), "16");
+  }
+  EXPECT_EQ(report_tables(tmp, all, "rep_all"), report_tables(tmp, tmp / "one/sweep.sqlite", "rep_one"));
+  // Idempotent.
+  const std::uint64_t before = store_hash(all);
+  const Result again = run_starling({"merge", all, tmp / "p2/sweep.sqlite", tmp / "p1/sweep.sqlite"}, source_dir());
+  ASSERT_EQ(again.exit_code, 0) << again;
+  EXPECT_NE(again.out.find("0 runs added, 16 already there"), std::string::npos) << again;
+  EXPECT_EQ(store_hash(all), before);
+  // A compact export: fewer agent-episodes, the same tables, one file.
+  const std::string compact = tmp / "compact.sqlite";
+  const Result e = run_starling({"export", "--db", all, "--out", compact}, source_dir());
+  ASSERT_EQ(e.exit_code, 0) << e;
+  EXPECT_FALSE(fs::exists(compact + "-wal"));
+  {
+    Db full(all), small(compact);
+    EXPECT_LT(std::stoi(small.one("SELECT COUNT(*) FROM agent_episodes")), std::stoi(full.one("SELECT COUNT(*) FROM agent_episodes")));
+    EXPECT_EQ(small.one("SELECT COUNT(*) FROM iterations"), full.one("SELECT COUNT(*) FROM iterations"));
+    EXPECT_EQ(small.one("SELECT COUNT(*) FROM compacted_runs"), "8");  // the train runs
+  }
+  EXPECT_EQ(report_tables(tmp, compact, "rep_compact"), report_tables(tmp, all, "rep_all2"));
+  // Export never overwrites.
+  const Result e2 = run_starling({"export", "--db", all, "--out", compact}, source_dir());
+  EXPECT_EQ(e2.exit_code, 2) << e2;
+  EXPECT_TRUE(single_error_message(e2.err)) << e2;
+}
+
+TEST(Parts, MergeRefusesAnotherGridAndASecondRunUnderOneNameLeavingTheOutputUnchanged) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "a", "--tasks", "0"}, source_dir()).exit_code, 0);
+  // The same task run again elsewhere: a different completed run of the same name.
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "b", "--tasks", "0"}, source_dir()).exit_code, 0);
+  // Another grid (another seed axis): another hash.
+  write_text(tmp / "other.ini", read_text(grid));
+  replace_in(tmp / "other.ini", "seed = 1-2", "seed = 1-3");
+  ASSERT_EQ(run_starling({"sweep", tmp / "other.ini", "--jobs", "1", "--out", tmp / "c", "--tasks", "0"}, source_dir()).exit_code, 0);
+  const std::string out = tmp / "out.sqlite";
+  ASSERT_EQ(run_starling({"merge", out, tmp / "a/sweep.sqlite"}, source_dir()).exit_code, 0);
+  const std::uint64_t before = store_hash(out);
+  const Result twice = run_starling({"merge", out, tmp / "b/sweep.sqlite"}, source_dir());
+  EXPECT_EQ(twice.exit_code, 2) << twice;
+  EXPECT_TRUE(single_error_message(twice.err)) << twice;
+  EXPECT_NE(twice.err.find("already holds a different completed one of that name"), std::string::npos) << twice;
+  const Result grid_c = run_starling({"merge", out, tmp / "c/sweep.sqlite"}, source_dir());
+  EXPECT_EQ(grid_c.exit_code, 2) << grid_c;
+  EXPECT_NE(grid_c.err.find("merge only the parts of one sweep of one grid"), std::string::npos) << grid_c;
+  EXPECT_EQ(store_hash(out), before);
+  for (const std::string& f : listing(tmp.path())) EXPECT_EQ(f.find(".tmp-"), std::string::npos) << f;
+  // Bad input: no inputs, an option, a file that is not a store.
+  write_text(tmp / "notes.txt", "not a database");
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"merge", out}, {"merge", out, "--force"},
+                                               {"merge", out, tmp / "notes.txt"}, {"merge", out, tmp / "missing.sqlite"}}) {
+    const Result r = run_starling(args, source_dir());
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_TRUE(single_error_message(r.err)) << r;
+  }
+  EXPECT_EQ(store_hash(out), before);
+}
+
+TEST(Parts, DeadlineStartsNoRunThatCannotFinishInTime) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  // 64 env steps at an assumed 10 per second need 7 s; 0.001 minutes leave none of them room.
+  const Result r = run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "d", "--tasks", "0-1", "--deadline", "0.001",
+                                 "--throughput", "10"},
+                                source_dir());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.err.find("0 done, 2 left for a later part (they would not finish before the --deadline)"), std::string::npos) << r;
+  {
+    Db db(tmp / "d/sweep.sqlite");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs"), "0");
+  }
+  // With room, the part runs them.
+  const Result ok = run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "d", "--tasks", "0-1", "--deadline", "10",
+                                  "--throughput", "10"},
+                                 source_dir());
+  EXPECT_EQ(ok.exit_code, 0) << ok;
+  EXPECT_NE(ok.err.find("2 done"), std::string::npos) << ok;
+  // A deadline with nothing to measure and no --throughput: refused before anything is made.
+  const Result none = run_starling({"sweep", grid, "--out", tmp / "e", "--deadline", "10"}, source_dir());
+  EXPECT_EQ(none.exit_code, 2) << none;
+  EXPECT_TRUE(single_error_message(none.err)) << none;
+  EXPECT_FALSE(fs::exists(tmp / "e"));
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--tasks", "3-1"}, {"--tasks", "0,0"}, {"--tasks", "8"},
+                                              {"--tasks", "x"}, {"--deadline", "0"}, {"--deadline", "10", "--throughput", "-1"},
+                                              {"--throughput", "5"}, {"--task", "1", "--tasks", "2"}}) {
+    std::vector<std::string> args{"sweep", grid, "--out", tmp / "f"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const Result b = run_starling(args, source_dir());
+    EXPECT_EQ(b.exit_code, 2) << b;
+    EXPECT_TRUE(single_error_message(b.err)) << b;
+  }
+  EXPECT_FALSE(fs::exists(tmp / "f"));
+}
+
+}  // namespace
+}  // namespace starling::cli_test
+#endif
