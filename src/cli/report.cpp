@@ -31,7 +31,10 @@ int report_command(const std::vector<std::string>& args) {
          "bootstrap resamples per interval (100..1000000)")
         ("bootstrap-seed", po::value(&def.bootstrap_seed)->default_value(defaults.bootstrap_seed),
          "seed of the bootstrap; the same seed and store give the same report")
-        ("no-plots", po::bool_switch(&no_plots), "skip the learning-curve plots (then gnuplot is not needed)");
+        ("no-plots", po::bool_switch(&no_plots), "skip the learning-curve plots (then gnuplot is not needed)")
+        ("allow-mixed-commits", po::bool_switch(&def.allow_mixed_commits),
+         "report runs of several commits (runs.git_commit) together; by default a store that mixes them is refused, "
+         "since a study's runs should all come from one build");
     po::variables_map vm;
     const std::string usage =
         "usage: starling report --db FILE [--out DIR] [--resamples N] [--bootstrap-seed K] [--no-plots]\n\n"

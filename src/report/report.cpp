@@ -121,6 +121,22 @@ class Builder {
       train_runs += static_cast<int>(c.train.size());
       eval_runs += static_cast<int>(c.eval.size());
     }
+    // One code version per study: the commits of the runs used, refused when they mix.
+    std::map<std::string, int> commits;
+    for (const auto& [key, c] : cells_) {
+      for (const Replicate& r : c.train) ++commits[r.run.git_commit];
+      for (const Replicate& r : c.eval) ++commits[r.run.git_commit];
+    }
+    std::string commit_list;
+    for (const auto& [commit, n] : commits) {
+      commit_list += (commit_list.empty() ? "" : ", ") + (commit.empty() ? std::string("(none)") : commit) + " (" +
+                     std::to_string(n) + " runs)";
+    }
+    if (commits.size() > 1 && !def_.allow_mixed_commits) {
+      throw InputError("run store '" + db + "' mixes runs of " + std::to_string(commits.size()) + " commits: " + commit_list +
+                       "; a study's runs should all come from one build: report one commit's runs (export or merge "
+                       "them into a store of their own), or pass --allow-mixed-commits to report them together");
+    }
     std::ostringstream window;
     window << "End of training = the agent-episodes that ended in the last "
            << static_cast<int>(kWindowFraction * 100) << "% of each train run's iterations (ceil("
@@ -136,6 +152,8 @@ class Builder {
             "). Victims exclude the target cars; the target view is the target cars' own rates.",
         "Differences are attack minus benign of the same scenario and algorithm, over the seeds present in both "
         "(paired), with the bootstrap interval of their mean; an interval from 1-2 seeds says little.",
+        std::string(commits.size() > 1 ? "Warning: runs of several commits (--allow-mixed-commits): " : "Code: the runs' commit: ") +
+            (commit_list.empty() ? std::string("none") : commit_list) + ".",
     };
     // Replicates of one cell should share a budget; say which cells mix them.
     std::string mixed;

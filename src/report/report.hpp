@@ -23,6 +23,7 @@ struct ReportDef {
   int resamples = 10'000;          // bootstrap resamples per interval (--resamples)
   std::uint64_t bootstrap_seed = 0;  // seed of every interval's stream (--bootstrap-seed)
   int max_curve_points = 100;      // learning-curve points per line (iterations thinned evenly)
+  bool allow_mixed_commits = false;  // report runs of several commits together (--allow-mixed-commits)
 };
 
 // A table cell: text, an integer or a real (formatted by the writer: exact in CSV, rounded in

@@ -77,6 +77,21 @@ TEST(Parts, TwoPartsMergedReportAsOnePartAndExportKeepsTheTables) {
     EXPECT_EQ(small.one("SELECT COUNT(*) FROM compacted_runs"), "8");  // the train runs
   }
   EXPECT_EQ(report_tables(tmp, compact, "rep_compact"), report_tables(tmp, all, "rep_all2"));
+  // One code version per study: a store whose runs come from two commits is refused unless asked.
+  fs::copy_file(compact, tmp / "mixed.sqlite");
+  ASSERT_EQ(std::system(("sqlite3 '" + tmp / "mixed.sqlite" + "' \"UPDATE runs SET git_commit = 'feedbeef' WHERE run_id = 1\"").c_str()), 0);
+  const Result mixed = run_starling({"report", "--db", tmp / "mixed.sqlite", "--out", tmp / "rep_mixed", "--no-plots"}, source_dir());
+  EXPECT_EQ(mixed.exit_code, 2) << mixed;
+  EXPECT_TRUE(single_error_message(mixed.err)) << mixed;
+  EXPECT_NE(mixed.err.find("mixes runs of 2 commits"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.err.find("feedbeef (1 runs)"), std::string::npos) << mixed;
+  EXPECT_FALSE(fs::exists(tmp / "rep_mixed"));
+  const Result allowed = run_starling({"report", "--db", tmp / "mixed.sqlite", "--out", tmp / "rep_mixed", "--no-plots",
+                                       "--allow-mixed-commits"},
+                                      source_dir());
+  EXPECT_EQ(allowed.exit_code, 0) << allowed;
+  EXPECT_NE(read_text(fs::path(tmp / "rep_mixed") / "report.md").find("Warning: runs of several commits"), std::string::npos);
+  EXPECT_NE(read_text(fs::path(tmp / "rep_one") / "report.md").find("Code: the runs' commit: "), std::string::npos);
   // Export never overwrites.
   const Result e2 = run_starling({"export", "--db", all, "--out", compact}, source_dir());
   EXPECT_EQ(e2.exit_code, 2) << e2;

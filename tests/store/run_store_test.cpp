@@ -1241,7 +1241,7 @@ TEST(store, DocEveryTableViewAndColumnIsDocumented) {
   const auto objects =
       db.rows("SELECT name FROM sqlite_master WHERE type IN ('table', 'view', 'index')"
               " AND name NOT LIKE 'sqlite_%'");
-  ASSERT_EQ(objects.size(), 14u);  // 7 tables, 3 views, 4 indexes
+  ASSERT_EQ(objects.size(), 16u);  // 9 tables, 3 views, 4 indexes
   for (const auto& object : objects) {
     const std::string& name = object.at(0).s;
     EXPECT_NE(doc.find("`" + name + "`"), std::string::npos) << name << " undocumented";
