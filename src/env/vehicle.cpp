@@ -96,7 +96,10 @@ constexpr double k50kmh = 50.0 / 3.6;
 constexpr int kMaxSteps = 100000;  // a bound on every manoeuvre (10^4 s of model time at 0.1 s)
 }  // namespace
 
-double measure_turn_radius(const VehicleDef& def, double speed_mps, double steering) {
+double measure_turn_radius(const VehicleDef& def_in, double speed_mps, double steering) {
+  // At constant speed: a1 = 0 holds it only without the coast-down.
+  VehicleDef def = def_in;
+  def.coast_decel_mps2 = 0.0;
   VehicleState s;
   s.speed_mps = speed_mps;
   s = step_vehicle(s, Action{steering, 0.0}, def);  // settle: the wheel angle applies at once

@@ -77,6 +77,7 @@ struct DriveFeel {
 DriveFeel measure_drive_feel(const VehicleDef& def);
 // The footprint centre's steady turn radius at constant speed_mps and steering command (one figure
 // of DriveFeel, for any speed): the circumcircle of three centre positions a third of a turn apart.
+// The coast-down is left out (the speed is held), whatever def says.
 double measure_turn_radius(const VehicleDef& def, double speed_mps, double steering);
 
 }  // namespace starling

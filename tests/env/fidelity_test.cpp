@@ -187,7 +187,9 @@ TEST(Population, AtMostOneSpawnPerStepAndActivePlusDyingCapped) {
     spawns += spawned;
     wreck_steps += env.wreck_count() > 0;
   }
-  EXPECT_GT(spawns, 10) << "random drivers crash and leave: cars must respawn";
+  // (7 with MetaDrive's brake: random drivers brake three times harder than with the first
+  // model's, so fewer of them crash and leave within the 400 steps.)
+  EXPECT_GT(spawns, 5) << "random drivers crash and leave: cars must respawn";
   EXPECT_GT(wreck_steps, 50) << "wrecks must be part of the count";
 }
 

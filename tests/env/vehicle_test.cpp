@@ -53,6 +53,7 @@ TEST(Vehicle, ActionsAreClippedToUnitRange) {
 // about the point R to the left of the initial pose.
 TEST(Vehicle, ConstantSteeringGivesTheBicycleTurningRadius) {
   VehicleDef def;
+  def.coast_decel_mps2 = 0.0;  // a1 = 0 holds the speed: the arc at constant speed
   for (double steering : {0.25, 0.5, -0.8, 1.0}) {
     const double delta = steering * def.max_steer_rad;
     const double radius = def.wheelbase_m / std::tan(std::abs(delta));
@@ -135,6 +136,7 @@ TEST(VehicleFriction, NoEffectWhileTheTyresHold) {
 TEST(VehicleFriction, BrakingIsCappedAtMuG) {
   VehicleDef def;
   def.max_brake_mps2 = 12.0;  // stronger than the tyres
+  def.brake_knee = 1.0;       // linear in the command
   def.friction_mu = 0.5;      // 4.905 m/s^2
   VehicleState s;
   s.speed_mps = 10.0;
@@ -152,6 +154,7 @@ TEST(VehicleFriction, BrakingIsCappedAtMuG) {
 TEST(VehicleFriction, SteeringBeyondGripUndersteers) {
   VehicleDef def;
   def.friction_mu = 0.9;
+  def.coast_decel_mps2 = 0.0;  // constant speed
   VehicleState s;
   s.speed_mps = kV40;
   const double r = kV40 * kV40 / (0.9 * kG);
