@@ -316,13 +316,14 @@ int train_command(const std::vector<std::string>& args) {
       run_id = store.begin_run(info);
     }
     trainer.set_store(&store);
-    // A fresh run's checkpoint of iteration 0, so that a run stopped before its first scheduled
-    // checkpoint can be resumed too (and records what an uninterrupted run does).
-    if (!resume) trainer.save_checkpoint(latest);
     const bool tty = isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t total_steps = static_cast<std::int64_t>(trainer.total_iterations()) * train.env_steps_per_iteration;
     try {
+      // A fresh run's checkpoint of iteration 0, so that a run stopped before its first scheduled
+      // checkpoint can be resumed too (and records what an uninterrupted run does). Inside the
+      // try: a checkpoint that cannot be written ends the run 'failed' with the reason.
+      if (!resume) trainer.save_checkpoint(latest);
       trainer.run([&](const IterationRecord& it) {
         // Time left from this process's own pace (a resumed run's earlier iterations took no
         // time here), over the iterations still to run (the last one is a whole iteration too).

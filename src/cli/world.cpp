@@ -46,6 +46,10 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
 
 void check_db_path(const std::string& db_path) {
   if (db_path.empty()) throw InputError("--db must name a file");
+  if (std::filesystem::is_directory(db_path)) {
+    throw InputError("--db '" + db_path + "' is a directory; name the SQLite file inside it, e.g. " +
+                     (std::filesystem::path(db_path) / "runs.sqlite").string());
+  }
   const auto dir = std::filesystem::path(db_path).parent_path();
   if (!dir.empty() && !std::filesystem::is_directory(dir)) {
     throw InputError("--db directory '" + dir.string() + "' does not exist; create it or pick another path");

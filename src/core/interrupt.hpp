@@ -1,4 +1,4 @@
-// core: stopping on a signal. `starling` installs handlers for SIGTERM, SIGINT and SIGHUP once a
+// core: stopping on a signal. `starling` installs handlers for SIGTERM, SIGINT, SIGHUP and SIGPIPE once a
 // run is about to begin; a handler only records the signal number. The loops that produce
 // records (the simulate loop, Trainer collection and evaluation) poll interrupt_signal() at step
 // boundaries and throw Interrupted; the command then flushes what was computed, ends the run

@@ -12,6 +12,9 @@
 namespace starling::learn {
 
 std::string checkpoint_algorithm(const std::string& path) {
+  if (std::filesystem::is_directory(path)) {
+    throw InputError("checkpoint " + path + " is a directory; pass the checkpoint file in it (latest-<algo>.ckpt)");
+  }
   if (!std::filesystem::is_regular_file(path)) throw InputError("checkpoint " + path + " does not exist");
   const std::string bytes = read_verified_checkpoint(path);
   try {

@@ -396,26 +396,37 @@ struct Learner::Impl : LearnerCore {
     ar.write("rng", gen.get_state(), true);
     ar.write("extra", c10::IValue(extra));
     const std::string tmp = path + ".tmp";
+    // A failed write is a failure of the run (SimulationError: the run row ends 'failed'), never
+    // bad input, and leaves no temporary file behind.
+    const auto fail = [&](const std::string& why) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw SimulationError(why);
+    };
+    if (std::filesystem::is_directory(path)) fail("cannot write checkpoint " + path + ": it is a directory");
     // The archive, then the integrity trailer (checkpoint_file.hpp) that load() checks first.
     std::ostringstream archive;
     try {
       ar.save_to(archive);
     } catch (const c10::Error& e) {
-      throw InputError("cannot write checkpoint " + tmp + ": " + e.what_without_backtrace());
+      fail("cannot write checkpoint " + tmp + ": " + e.what_without_backtrace());
     }
     {
       const std::string sealed = seal_checkpoint(std::move(archive).str());
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
       out.write(sealed.data(), static_cast<std::streamsize>(sealed.size()));
       out.close();
-      if (!out) throw InputError("cannot write checkpoint " + tmp + " (disk full or no permission?)");
+      if (!out) fail("cannot write checkpoint " + tmp + " (disk full, or no permission?)");
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) throw InputError("cannot rename checkpoint " + tmp + " to " + path + ": " + ec.message());
+    if (ec) fail("cannot rename checkpoint " + tmp + " to " + path + ": " + ec.message());
   }
 
   std::string load(const std::string& path) {
+    if (std::filesystem::is_directory(path)) {
+      throw InputError("checkpoint " + path + " is a directory; pass the checkpoint file in it (latest-<algo>.ckpt)");
+    }
     if (!std::filesystem::is_regular_file(path)) throw InputError("checkpoint " + path + " does not exist");
     try {
       // Every byte is checked (trailer checksum, every record's CRC-32) before torch reads any.

@@ -398,3 +398,44 @@ TEST_F(Cli, FlippedCheckpointIsRefusedByEvalAndResume) {
 }  // namespace
 }  // namespace starling::cli_test
 #endif
+
+#ifdef STARLING_CLI_TRAIN
+namespace starling::cli_test {
+namespace {
+
+// A closed pipe (`train ... 2>&1 | head -1`: the progress line's reader went away) stops the run
+// at its next step like SIGTERM: its row ends 'interrupted' with the reason, exit 128 + SIGPIPE.
+TEST(TrainPipe, AClosedPipeEndsTheRunInterruptedWithAMessage) {
+  TempDir tmp;
+  const std::string db = tmp / "pipe.sqlite";
+  const std::string cmd = "cd '" + source_dir().string() + "' && SUMO_HOME=/usr/share/sumo '" + std::string(STARLING_BINARY) +
+                          "' train --scenario sumo_scenarios/intersection --algo ippo --env-steps 4096 --steps-per-iteration 256"
+                          " --db '" + db + "' --checkpoint-dir '" + tmp / "ck" + "' 2>&1 | head -1 > /dev/null;"
+                          " exit \\${PIPESTATUS[0]}";
+  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGPIPE);
+  Db rows(db);
+  EXPECT_EQ(rows.one("SELECT status FROM runs"), "interrupted");
+  EXPECT_NE(rows.one("SELECT message FROM runs").find("interrupted by SIGPIPE"), std::string::npos);
+}
+
+// A checkpoint that cannot be written (here its path is a directory) is a failure of the run,
+// not bad input: exit 1, the run row 'failed' with the reason, no temporary file left.
+TEST(TrainPipe, AnUnwritableCheckpointFailsTheRunWithItsReason) {
+  TempDir tmp;
+  fs::create_directories(fs::path(tmp / "ck") / "latest-ippo.ckpt");
+  const Result r = run_starling({"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--env-steps", "512",
+                                 "--steps-per-iteration", "256", "--db", tmp / "r.sqlite", "--checkpoint-dir", tmp / "ck"},
+                                source_dir());
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("cannot write checkpoint"), std::string::npos) << r;
+  Db rows(tmp / "r.sqlite");
+  EXPECT_EQ(rows.one("SELECT status FROM runs"), "failed");
+  EXPECT_NE(rows.one("SELECT message FROM runs").find("it is a directory"), std::string::npos);
+  for (const std::string& f : listing(tmp / "ck")) EXPECT_EQ(f.find(".tmp"), std::string::npos) << f;
+}
+
+}  // namespace
+}  // namespace starling::cli_test
+#endif
