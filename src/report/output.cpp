@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace starling::report {
@@ -296,6 +298,36 @@ bool gnuplot_available() {
   return false;
 }
 
+// The marker a report folder carries: the files the report wrote, one relative path per line.
+// Only a folder whose every entry the marker lists is ever replaced: a report never deletes what
+// it did not write.
+constexpr const char* kMarker = ".starling-report";
+
+// The entries of a report folder that its marker does not list ("" when there are none or the
+// folder is empty); "(no marker)" when it has none.
+std::string foreign_entry(const fs::path& out) {
+  std::error_code ec;
+  if (fs::is_empty(out, ec)) return "";
+  std::set<std::string> listed{kMarker};
+  {
+    std::ifstream in(out / kMarker);
+    if (!in) return "(no marker)";
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty()) listed.insert(line);
+    }
+  }
+  for (auto it = fs::recursive_directory_iterator(out, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (ec) return "(unreadable)";
+    const std::string rel = fs::relative(it->path(), out, ec).generic_string();
+    if (it->is_directory(ec)) {
+      if (!listed.count(rel + "/")) return rel + "/";
+      continue;
+    }
+    if (!listed.count(rel)) return rel;
+  }
+  return "";
+}
+
 void check_out_dir(const std::string& out_dir) {
   if (out_dir.empty()) throw InputError("--out must name a directory");
   const fs::path out = absolute_out(out_dir);
@@ -314,9 +346,15 @@ void check_out_dir(const std::string& out_dir) {
     if (!fs::is_directory(out, ec)) {
       throw InputError("--out '" + out_dir + "' is a file, not a directory; pass a directory for the report");
     }
-    if (!fs::is_empty(out, ec) && !fs::exists(out / "report.md", ec)) {
-      throw InputError("--out '" + out_dir + "' holds files but no earlier report (report.md); a report replaces its "
-                       "--out directory, so pass a new or empty one");
+    const std::string foreign = foreign_entry(out);
+    if (foreign == "(no marker)") {
+      throw InputError("--out '" + out_dir + "' holds files but no earlier report of starling report (no " + kMarker +
+                       " marker); a report replaces its --out directory and never deletes what it did not write, so "
+                       "pass a new or empty one");
+    }
+    if (!foreign.empty()) {
+      throw InputError("--out '" + out_dir + "' holds an earlier report and files it did not write (" + foreign +
+                       "); a report never deletes what it did not write: move them out, or pass a new or empty --out");
     }
   }
 }
@@ -343,6 +381,21 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
     }
     write_file(tmp / "report.md", markdown(report, plot_files));
     write_file(tmp / "report.html", html(report, svgs));
+    {
+      std::string listed;
+      std::error_code ec;
+      for (const auto& e : fs::recursive_directory_iterator(tmp)) {
+        listed += fs::relative(e.path(), tmp, ec).generic_string() + (e.is_directory() ? "/" : "") + "\n";
+      }
+      write_file(tmp / kMarker, listed);
+    }
+    // mkdtemp made it 0700; a report folder is as readable as any other file the umask allows.
+    {
+      const mode_t mask = ::umask(0);
+      ::umask(mask);
+      fs::permissions(tmp, static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
+      if (fs::exists(tmp / "plots")) fs::permissions(tmp / "plots", static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
+    }
     // Into place: an earlier report moves aside first and is removed once the new one is there.
     fs::path old;
     if (fs::exists(out)) {

@@ -102,6 +102,19 @@ TEST_F(ReportCli, NumbersMatchSqlFilesExistAndHtmlEmbedsPlots) {
   }
   // PNG signature.
   EXPECT_EQ(read_text(fs::path(out) / "plots/curve_intersection_ippo.png").substr(1, 3), "PNG");
+  // The folder is as readable as the umask allows (not mkdtemp's 0700), and carries its marker.
+  EXPECT_NE(fs::status(out).permissions() & fs::perms::others_read, fs::perms::none);
+  EXPECT_TRUE(fs::exists(fs::path(out) / ".starling-report"));
+  // A second report replaces its own earlier one; one with a file the user put into it is refused.
+  ASSERT_EQ(run_starling({"report", "--db", store, "--out", out, "--resamples", "2000", "--no-plots"}, work.path()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "plots"));
+  write_text(fs::path(out) / "my_figure.svg", "<svg/>");
+  const Result refused = run_starling({"report", "--db", store, "--out", out, "--resamples", "2000"}, work.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused;
+  EXPECT_NE(refused.err.find("my_figure.svg"), std::string::npos) << refused;
+  EXPECT_EQ(read_text(fs::path(out) / "my_figure.svg"), "<svg/>");
+  fs::remove(fs::path(out) / "my_figure.svg");
+  ASSERT_EQ(run_starling({"report", "--db", store, "--out", out, "--resamples", "2000"}, work.path()).exit_code, 0);
 
   // Cells: mean over the runs of each run's victims' rate, and an interval around it.
   for (const std::string command : {"train", "eval"}) {
@@ -200,6 +213,16 @@ TEST_F(ReportCli, BadInputIsOneMessageAndNothingWritten) {
   write_text(mine / "keep.txt", "keep");
   expect_error({"report", "--db", sim, "--out", mine.string()}, {"holds files but no earlier report"});
   EXPECT_EQ(read_text(mine / "keep.txt"), "keep");
+  // A folder holding a report.md beside a thesis, sources and data (issue 18): nothing of it goes.
+  const fs::path thesis = work.path() / "thesis";
+  fs::create_directories(thesis / "src");
+  fs::create_directories(thesis / "data");
+  write_text(thesis / "report.md", "my own notes");
+  write_text(thesis / "thesis.tex", "\\documentclass{article}");
+  write_text(thesis / "src" / "a.c", "int main(void) { return 0; }");
+  expect_error({"report", "--db", sim, "--out", thesis.string()}, {"never deletes what it did not write"});
+  EXPECT_EQ(read_text(thesis / "report.md"), "my own notes");
+  EXPECT_TRUE(fs::exists(thesis / "thesis.tex") && fs::exists(thesis / "src" / "a.c") && fs::is_directory(thesis / "data"));
   // No gnuplot on PATH: a clear message naming the package and --no-plots.
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   ::setenv("PATH", data.path().c_str(), 1);
