@@ -136,13 +136,15 @@ void check_runs(const Grid& g, const std::vector<GridRun>& runs) {
 
 // The sweep's own lock (one local sweep per out folder): an exclusive flock held for the life
 // of the process.
+// One sweep process per run store at a time, whatever its --out: the lock lives beside the store
+// (<db>.sweep.lock), so two sweeps of one grid writing to one store never train a run twice.
 int take_sweep_lock(const Grid& g) {
-  const std::string path = (fs::path(g.out) / "sweep.lock").string();
+  const std::string path = g.db + ".sweep.lock";
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError("cannot open " + path + ": " + std::strerror(errno));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd);
-    throw InputError("another `starling sweep` runs this grid now (lock " + path +
+    throw InputError("another `starling sweep` writes to the store " + g.db + " now (lock " + path +
                      "); wait for it, or watch it with `starling sweep " + g.file + " --status`");
   }
   return fd;
@@ -489,6 +491,10 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
     if (e.code == 0) {
       if (r.action != Action::Eval) durations.push_back(secs);
       std::cerr << "[" << clock_text() << "] done   " << run.name << " (" << duration_text(secs) << ")\n";
+    } else if (interrupt_signal() == 0 && sweep::lock_held(checkpoint_of(run) + ".lock")) {
+      // Another process (a `--task` of the same run, another sweep) trains it now: it lost the race
+      // for the checkpoint, which is no failure of the run.
+      std::cerr << "[" << clock_text() << "] busy   " << run.name << " (another process trains it now)\n";
     } else if (interrupt_signal() == 0) {
       ++failed_now;
       store.count_attempt(g.name, r.task, true);

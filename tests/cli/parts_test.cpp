@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #ifdef STARLING_CLI_TRAIN
 namespace starling::cli_test {
 namespace {
@@ -165,6 +168,23 @@ TEST(Parts, DeadlineStartsNoRunThatCannotFinishInTime) {
     EXPECT_TRUE(single_error_message(b.err)) << b;
   }
   EXPECT_FALSE(fs::exists(tmp / "f"));
+}
+
+// Two sweeps of one grid on one store (different --out): the second is refused while the first
+// runs (the lock lives beside the store), so no run is trained twice.
+TEST(Parts, OneSweepProcessPerStore) {
+  TempDir tmp;
+  write_text(tmp / "g.ini", read_text(source_dir() / "configs" / "smoke.ini"));
+  replace_in(tmp / "g.ini", "out = results/sweeps/smoke", "out = " + tmp / "a" + "\ndb = " + tmp / "shared.sqlite");
+  const Child first = start_starling({"sweep", tmp / "g.ini", "--jobs", "1"}, source_dir(), tmp / "first.out", tmp / "first.err");
+  for (int i = 0; i < 200 && !fs::exists(tmp / "shared.sqlite.sweep.lock"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const Result second = run_starling({"sweep", tmp / "g.ini", "--out", tmp / "b", "--jobs", "1"}, source_dir());
+  EXPECT_EQ(second.exit_code, 2) << second;
+  EXPECT_NE(second.err.find("another `starling sweep` writes to the store"), std::string::npos) << second;
+  const Result done = wait_starling(first);
+  EXPECT_EQ(done.exit_code, 0) << done;
+  Db db(tmp / "shared.sqlite");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE command = 'train'"), "8");
 }
 
 }  // namespace
