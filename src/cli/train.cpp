@@ -145,6 +145,8 @@ void add_learning_options(po::options_description& desc, TrainDef& t) {
       ("clip", from_def(&p.clip), "PPO surrogate ratio clip, in (0, 10] (RLlib's TF default, which CoPO used: 0.3)")
       ("dual-clip", from_def(&p.dual_clip), "dual clip (Ye et al. 2020): a negative-advantage sample's surrogate term is held at >= dual-clip x A, so a ratio past it moves nothing; 0 = off, else above 1 + --clip")
       ("max-behaviour-weight", from_def(&p.max_behaviour_weight), "with --overlap: cap of each sample's decoupled weight pi_prox / pi_behaviour (truncated importance weight), finite, >= 1")
+      ("kl-coeff", from_def(&p.kl_coeff), "initial weight of RLlib's adaptive KL penalty on KL(pi at the update's start || pi), finite, >= 0; 0 = off")
+      ("kl-target", from_def(&p.kl_target), "the penalty's target KL: after each update its weight x1.5 above 2 x target, x0.5 below target / 2 (RLlib's update_kl), > 0")
       ("vf-clip", from_def(&p.vf_clip), "value clip around the old prediction, finite; <= 0 = unclipped")
       ("vf-coef", from_def(&p.vf_coef), "weight of each value head's loss, finite, >= 0")
       ("entropy-coef", from_def(&p.entropy_coef), "entropy bonus weight, finite, >= 0")
@@ -187,6 +189,8 @@ void check_train_flags(const TrainDef& t) {
   in("--vf-clip", p.vf_clip, -inf, true, inf, true, "a finite number (<= 0 = unclipped)");
   if (p.dual_clip != 0.0) in("--dual-clip", p.dual_clip, 1.0 + p.clip, true, inf, true, "0 (off) or a finite number above 1 + --clip");
   in("--max-behaviour-weight", p.max_behaviour_weight, 1, false, inf, true, "a finite weight >= 1");
+  in("--kl-coeff", p.kl_coeff, 0, false, inf, true, "a finite weight >= 0 (0 = off)");
+  in("--kl-target", p.kl_target, 0, true, inf, true, "a finite KL > 0");
   in("--vf-coef", p.vf_coef, 0, false, inf, true, "a finite weight >= 0");
   in("--entropy-coef", p.entropy_coef, 0, false, inf, true, "a finite weight >= 0");
   in("--max-grad-norm", p.max_grad_norm, 0, false, inf, true, "a finite norm >= 0 (0 = off)");

@@ -71,6 +71,7 @@ struct IterationRecord {
   double mean_return = 0.0;
   double policy_loss = 0.0, value_loss = 0.0, entropy = 0.0;
   double approx_kl = 0.0, clip_fraction = 0.0, explained_variance = 0.0;
+  double kl_coeff = 0.0;  // the KL penalty's weight during the update (0 = off)
   double lcf_mean = 0.0, lcf_std = 0.0;  // CoPO only; 0 otherwise
   double mean_active_agents = 0.0;  // live agents after each env step, averaged over the iteration
   double mean_wrecks = 0.0;         // crashed / out / timed-out cars still standing, likewise

@@ -33,6 +33,8 @@ void PpoDef::validate() const {
     fail("max_behaviour_weight must be a finite number >= 1");
   }
   if (!(vf_coef >= 0) || !(entropy_coef >= 0)) fail("vf_coef and entropy_coef must be >= 0");
+  if (!(kl_coeff >= 0) || !std::isfinite(kl_coeff)) fail("kl_coeff must be a finite number >= 0 (0 = off)");
+  if (!(kl_target > 0) || !std::isfinite(kl_target)) fail("kl_target must be a finite number > 0");
   if (!std::isfinite(max_grad_norm)) fail("max_grad_norm must be finite");
   if (epochs < 1) fail("epochs must be >= 1");
   if (minibatch < 2) fail("minibatch must be >= 2");
@@ -67,10 +69,11 @@ std::vector<torch::Tensor> params_of(const torch::nn::Module& m) { return m.para
 
 // Running means of the per-minibatch diagnostics.
 struct Meter {
-  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0, dual_clip_fraction = 0;
+  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0, dual_clip_fraction = 0, kl = 0;
   double policy_grad_norm = 0, value_grad_norm = 0;
   int n = 0;
-  void add(const PolicyTerm& s, double value_loss_v, double entropy_v, double pg_norm, double vg_norm) {
+  void add(const PolicyTerm& s, double value_loss_v, double entropy_v, double pg_norm, double vg_norm, double kl_v) {
+    kl += kl_v;
     policy_loss += s.loss;
     value_loss += value_loss_v;
     entropy += entropy_v;
@@ -89,6 +92,7 @@ struct Meter {
     out.approx_kl = approx_kl * k;
     out.clip_fraction = clip_fraction * k;
     out.dual_clip_fraction = dual_clip_fraction * k;
+    out.kl = kl * k;
     out.policy_grad_norm = policy_grad_norm * k;
     out.value_grad_norm = value_grad_norm * k;
     out.minibatches = n;
@@ -127,6 +131,7 @@ LearnerCore::LearnerCore(const LearnerDef& d)
   }
   flat.tensors = all;
   flat.lr = def.ppo.lr;
+  kl_coeff = def.ppo.kl_coeff;
   flatten();
   norm = RunningNorm(def.obs_dim, def.ppo.obs_clip);
   if (def.precision == Precision::Bf16) {
@@ -253,19 +258,27 @@ Batch LearnerCore::tensors(const Rollout& ro) {
   b.actions = to_tensor(ro.actions().data(), b.n, kActionDim);
   b.logp_old = to_tensor(ro.logp().data(), b.n);
   b.lcf = to_tensor(ro.lcf().data(), b.n);
-  if (def.decoupled) {
+  const bool kl = kl_coeff > 0.0;
+  if (def.decoupled || kl) {
     torch::NoGradGuard no_grad;
     // The same log-probability arithmetic as the update's (loss_grad.hpp), so both round alike.
-    b.logp_prox = torch::empty({b.n}, torch::kFloat32);
-    const torch::Tensor log_std = policy->log_std.detach();
+    if (def.decoupled) b.logp_prox = torch::empty({b.n}, torch::kFloat32);
+    if (kl) b.mean_ref = torch::empty({b.n, kActionDim}, torch::kFloat32);
+    const torch::Tensor log_std = policy->log_std.detach().contiguous();
+    if (kl) b.log_std_ref.assign(log_std.data_ptr<float>(), log_std.data_ptr<float>() + kActionDim);
     constexpr std::int64_t kChunk = 4096;
     for (std::int64_t start = 0; start < b.n; start += kChunk) {
       const std::int64_t len = std::min(kChunk, b.n - start);
       const torch::Tensor m = policy->mean(b.obs.narrow(0, start, len)).contiguous();
       const auto rows = static_cast<std::size_t>(len);
+      if (kl) b.mean_ref.narrow(0, start, len).copy_(m);
+      if (!def.decoupled) continue;
       gaussian_log_prob(span_of(m), span_of(b.actions).subspan(start * kActionDim, rows * kActionDim), span_of(log_std),
                         mutable_span_of(b.logp_prox).subspan(start, rows));
     }
+  }
+  if (def.decoupled) {
+    torch::NoGradGuard no_grad;
     // Truncated at max_behaviour_weight: a sample the behaviour policy found far less likely than
     // the proximal one (a poisoned car's recorded action deep in the tail) weighs no more than it.
     b.behaviour_weight = torch::exp(torch::clamp_max(b.logp_prox - b.logp_old, std::log(def.ppo.max_behaviour_weight)));
@@ -323,6 +336,13 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       double d_log_std[kActionDim] = {};
       torch::Tensor d_mean;
       const PolicyTerm s = surrogate(b, rows, mean, adv, -1.0, d_mean, d_log_std);
+      // RLlib's KL penalty: kl_coeff x KL(pi_ref || pi) of the minibatch's rows.
+      double kl = 0.0;
+      if (kl_coeff > 0.0) {
+        gather_rows(b.mean_ref, rows, kActionDim, gathered.mean_ref);
+        kl = gaussian_kl_grad(gathered.mean_ref, b.log_std_ref, span_of(mean), span_of(policy->log_std.detach()), kl_coeff,
+                              mutable_span_of(d_mean), d_log_std);
+      }
       const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
       double vloss = 0.0;
       value_tapes.resize(static_cast<std::size_t>(heads));
@@ -339,16 +359,25 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       // The entropy enters the loss as -entropy_coef times it; d entropy / d log_std_j = 1.
       const double entropy = gaussian_entropy(span_of(policy->log_std.detach()));
       for (int j = 0; j < kActionDim; ++j) d_log_std[j] -= def.ppo.entropy_coef;
-      const double loss = s.loss + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
+      const double loss = s.loss + kl_coeff * kl + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
       if (!std::isfinite(loss)) throw SimulationError("non-finite loss in training iteration " + std::to_string(iteration));
       const auto [pg, vg] = step(iteration, [&] {
         policy->backward_taped(policy_tape, d_mean, d_log_std);
         for (std::size_t k = 0; k < d_values.size(); ++k) value_nets[k]->net->backward_taped(value_tapes[k], d_values[k]);
       });
-      meter.add(s, vloss, entropy, pg, vg);
+      meter.add(s, vloss, entropy, pg, vg, kl);
     }
   }
   meter.write(out);
+  // RLlib's update_kl: the weight follows the update's mean KL towards kl_target.
+  out.kl_coeff = kl_coeff;
+  if (kl_coeff > 0.0) {
+    if (out.kl > 2.0 * def.ppo.kl_target) {
+      kl_coeff *= 1.5;
+    } else if (out.kl < 0.5 * def.ppo.kl_target) {
+      kl_coeff *= 0.5;
+    }
+  }
 }
 
 UpdateStats ppo_update(LearnerCore& core, const Rollout& ro, int iteration, double progress) {
@@ -394,6 +423,7 @@ struct Learner::Impl : LearnerCore {
     ar.write("norm_mean", torch::tensor(norm.mean(), torch::kFloat64), true);
     ar.write("norm_var", torch::tensor(norm.var(), torch::kFloat64), true);
     ar.write("rng", gen.get_state(), true);
+    ar.write("kl_coeff", c10::IValue(kl_coeff));
     ar.write("extra", c10::IValue(extra));
     const std::string tmp = path + ".tmp";
     // A failed write is a failure of the run (SimulationError: the run row ends 'failed'), never
@@ -488,6 +518,8 @@ struct Learner::Impl : LearnerCore {
       torch::Tensor rng;
       ar.read("rng", rng, true);
       gen.set_state(rng);
+      // The KL penalty's adapted weight (checkpoints before it: the configured initial one).
+      kl_coeff = ar.try_read("kl_coeff", v) ? v.toDouble() : def.ppo.kl_coeff;
       ar.read("extra", v);
       return v.toStringRef();
     } catch (const c10::Error& e) {

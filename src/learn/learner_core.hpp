@@ -42,6 +42,10 @@ struct Batch {
   // LearnerDef::decoupled: log pi_prox(a|s) of the policy at the update's start, and the
   // behaviour weights exp(logp_prox - logp_old); undefined otherwise.
   torch::Tensor logp_prox, behaviour_weight;
+  // PpoDef::kl_coeff > 0: the policy's means [n, 2] and log-std at the update's start, the
+  // reference of the KL penalty (the proximal policy under --overlap, else the behaviour policy).
+  torch::Tensor mean_ref;
+  std::vector<float> log_std_ref;
   std::vector<torch::Tensor> values, returns, advantages;  // per head
   std::int64_t n = 0;
 };
@@ -71,11 +75,12 @@ struct LearnerCore {
   MlpTape policy_tape;                 // ppo_epochs' scratch: the taped passes of one minibatch
   std::vector<MlpTape> value_tapes;
   struct Gathered {                    // the per-row inputs of one minibatch's losses
-    std::vector<float> actions, logp, d_logp, logp_ref, weights, v_old, returns;
+    std::vector<float> actions, logp, d_logp, logp_ref, weights, v_old, returns, mean_ref;
   } gathered;
   torch::Tensor lcf_params;            // [tanh^-1(mean), log std] (trained when uses_lcf)
   std::unique_ptr<torch::optim::Adam> lcf_optimizer;
   RunningNorm norm;
+  double kl_coeff = 0;                 // the adaptive KL penalty's current weight (PpoDef::kl_coeff at start)
 
   explicit LearnerCore(const LearnerDef& d);
 

@@ -119,6 +119,34 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
   return out;
 }
 
+double gaussian_kl_grad(std::span<const float> mean_ref, std::span<const float> log_std_ref, std::span<const float> mean,
+                        std::span<const float> log_std, double coef, std::span<float> d_mean,
+                        std::span<double> d_log_std) {
+  const std::size_t dim = log_std.size();
+  require(dim > 0 && dim <= kMaxDim && log_std_ref.size() == dim && d_log_std.size() == dim, "action dimension");
+  require(mean.size() % dim == 0 && mean_ref.size() == mean.size() && d_mean.size() == mean.size(), "row counts differ");
+  const std::size_t rows = mean.size() / dim;
+  if (rows == 0) return 0.0;
+  double var[kMaxDim], var_ref[kMaxDim], g_ls[kMaxDim] = {};
+  for (std::size_t j = 0; j < dim; ++j) {
+    var[j] = std::exp(2.0 * static_cast<double>(log_std[j]));
+    var_ref[j] = std::exp(2.0 * static_cast<double>(log_std_ref[j]));
+  }
+  const double per_row = coef / static_cast<double>(rows);
+  double sum = 0.0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t j = 0; j < dim; ++j) {
+      const double diff = static_cast<double>(mean[r * dim + j]) - static_cast<double>(mean_ref[r * dim + j]);
+      const double num = var_ref[j] + diff * diff;
+      sum += static_cast<double>(log_std[j]) - static_cast<double>(log_std_ref[j]) + num / (2.0 * var[j]) - 0.5;
+      d_mean[r * dim + j] += static_cast<float>(per_row * diff / var[j]);
+      g_ls[j] += 1.0 - num / var[j];
+    }
+  }
+  for (std::size_t j = 0; j < dim; ++j) d_log_std[j] += per_row * g_ls[j];
+  return sum / static_cast<double>(rows);
+}
+
 double clipped_value_loss_grad(std::span<const float> v, std::span<const float> v_old,
                                std::span<const float> returns, double vf_clip, double coef, std::span<float> d_v) {
   const std::size_t rows = v.size();

@@ -52,6 +52,15 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
                                   std::span<const float> advantages, std::span<const float> weights, double clip,
                                   double dual_clip, double coef, std::span<float> d_logp);
 
+// The analytic KL divergence KL(pi_ref || pi) of two diagonal Gaussians per row, averaged over the
+// rows (RLlib's PPO penalty, DiagGaussian.kl):
+//   KL_r = sum_j (ls_j - ls_ref_j + (exp(2 ls_ref_j) + (mean_ref_rj - mean_rj)^2) / (2 exp(2 ls_j)) - 1/2)
+// Adds coef * dKL/dmean to d_mean and coef * dKL/dlog_std to d_log_std (KL = the rows' mean).
+// Returns the mean KL.
+double gaussian_kl_grad(std::span<const float> mean_ref, std::span<const float> log_std_ref, std::span<const float> mean,
+                        std::span<const float> log_std, double coef, std::span<float> d_mean,
+                        std::span<double> d_log_std);
+
 // The clipped value loss (PPO2 / CleanRL):
 //   L = 0.5 mean_r max((v_r - R_r)^2, (v_old_r + clamp(v_r - v_old_r, -vf_clip, vf_clip) - R_r)^2)
 // or 0.5 mean_r (v_r - R_r)^2 when vf_clip <= 0. Writes coef * dL/dv into d_v (overwritten).

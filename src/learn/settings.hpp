@@ -20,6 +20,10 @@ struct PpoDef {
                                 // else > 1 + clip (docs/learning.md, "Samples the policy did not choose")
   double max_behaviour_weight = 2.0;  // --overlap: cap of the decoupled weight pi_prox / pi_behaviour
                                       // (a truncated importance weight, as V-trace's); >= 1
+  double kl_coeff = 0.2;        // initial weight of RLlib's adaptive KL penalty kl_coeff x KL(pi_ref || pi);
+                                // 0 = off (docs/learning.md, "The KL penalty")
+  double kl_target = 0.01;      // its target: after each update the weight x1.5 when the update's mean
+                                // KL > 2 x target, x0.5 when < target / 2 (RLlib's update_kl)
   double vf_clip = 10.0;        // value clip around the old prediction; <= 0 = unclipped
   double vf_coef = 1.0;         // weight of each value loss (value nets are separate)
   double entropy_coef = 0.0;    // entropy bonus
@@ -54,6 +58,8 @@ struct UpdateStats {
   double policy_loss = 0, value_loss = 0, entropy = 0;  // value_loss: sum over heads
   double approx_kl = 0, clip_fraction = 0;
   double dual_clip_fraction = 0;  // share of samples whose term the dual clip held (PpoDef::dual_clip)
+  double kl = 0;                  // mean analytic KL(pi_ref || pi) over the minibatches (with kl_coeff > 0)
+  double kl_coeff = 0;            // the KL penalty's weight during this update (before its adaptation)
   double explained_variance = 0;  // own (copo) / central (mfpo) head, before the update
   double policy_grad_norm = 0, value_grad_norm = 0;   // before clipping
   int minibatches = 0;            // PPO gradient steps taken

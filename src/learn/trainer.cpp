@@ -452,6 +452,7 @@ struct Trainer::Impl {
     it.value_loss = u.value_loss;
     it.entropy = u.entropy;
     it.approx_kl = u.approx_kl;
+    it.kl_coeff = u.kl_coeff;
     it.clip_fraction = u.clip_fraction;
     it.explained_variance = u.explained_variance;
     it.lcf_mean = u.lcf_mean;

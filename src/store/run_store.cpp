@@ -253,6 +253,7 @@ const Table<IterationRow> kIterations{
         {"value_loss", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.value_loss; }},
         {"entropy", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.entropy; }},
         {"approx_kl", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.approx_kl; }},
+        {"kl_coeff", "REAL    NOT NULL DEFAULT 0 CHECK (kl_coeff >= 0)", [](const IterationRow& x) -> Value { return x.r.kl_coeff; }},
         {"clip_fraction", "REAL    NOT NULL CHECK (clip_fraction BETWEEN 0 AND 1)", [](const IterationRow& x) -> Value { return x.r.clip_fraction; }},
         {"explained_variance", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.explained_variance; }},
         {"lcf_mean", "REAL    NOT NULL", [](const IterationRow& x) -> Value { return x.r.lcf_mean; }},

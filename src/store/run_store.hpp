@@ -101,7 +101,7 @@ class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
   // 3: runs.run_name, the sweeps, sweep_runs and trajectories tables
-  // 4: run_origins and compacted_runs (starling merge / export)
+  // 4: run_origins and compacted_runs (starling merge / export), iterations.kl_coeff
   static constexpr int kSchemaVersion = 4;
   // How long a write transaction that finds the database busy is retried (rolled back, then
   // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.

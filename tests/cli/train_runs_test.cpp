@@ -348,7 +348,7 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
 // many epochs over tiny minibatches): the run is marked failed with the message, and the failed
 // iteration records nothing.
 TEST_F(Cli, TrainWithNonFiniteLossMarksTheRunFailed) {
-  std::vector<std::string> args = with_option(with_option(train_args("ippo", 128, db, work / "ck", {"--lr", "1", "--max-grad-norm", "0", "--clip", "10"}),
+  std::vector<std::string> args = with_option(with_option(train_args("ippo", 128, db, work / "ck", {"--lr", "1", "--max-grad-norm", "0", "--clip", "10", "--dual-clip", "0", "--kl-coeff", "0"}),
                                                           "--epochs", "50"), "--minibatch", "8");
   const Result r = run_starling(args, work.path());
   EXPECT_EQ(r.exit_code, 1) << r;

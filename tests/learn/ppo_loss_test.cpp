@@ -181,3 +181,52 @@ TEST(PpoLoss, LcfGradientEqualsAutograd) {
 }
 
 }  // namespace starling::learn
+
+#include "learn/loss_grad.hpp"
+
+namespace starling::learn {
+namespace {
+
+// RLlib's KL penalty term: KL(N(mu_ref, s_ref) || N(mu, s)) per dimension is
+// log(s / s_ref) + (s_ref^2 + (mu_ref - mu)^2) / (2 s^2) - 1/2; with s_ref = 1, s = e^0.5 and a
+// mean shift of 1 that is 0.5 + 2 / (2e) - 0.5 = 1/e per dimension. The gradients against central
+// finite differences of the same function.
+TEST(PpoLoss, GaussianKlAndItsGradient) {
+  const std::vector<float> mean_ref{0.0f, 0.0f}, mean{1.0f, -1.0f}, ls_ref{0.0f, 0.0f}, ls{0.5f, 0.5f};
+  std::vector<float> d_mean(2, 0.0f);
+  double d_ls[2] = {};
+  EXPECT_NEAR(gaussian_kl_grad(mean_ref, ls_ref, mean, ls, 1.0, d_mean, d_ls), 2.0 / std::exp(1.0), 1e-6);
+  // Three rows, random-ish values; the KL is the rows' mean.
+  const std::vector<float> mr{0.3f, -0.2f, 1.1f, 0.4f, -0.7f, 0.0f}, m{0.5f, -0.1f, 0.9f, 0.8f, -0.6f, -0.3f};
+  const std::vector<float> lr{-0.4f, 0.1f}, l{-0.5f, 0.3f};
+  std::vector<float> g(6, 0.0f), scratch(6, 0.0f);
+  double gl[2] = {}, sl[2] = {};
+  const double coef = 0.7;
+  gaussian_kl_grad(mr, lr, m, l, coef, g, gl);
+  const auto kl_at = [&](std::vector<float> mm, std::vector<float> ll) {
+    std::fill(scratch.begin(), scratch.end(), 0.0f);
+    sl[0] = sl[1] = 0.0;
+    return coef * gaussian_kl_grad(mr, lr, mm, ll, 1.0, scratch, sl);
+  };
+  const float h = 1e-3f;
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    std::vector<float> up = m, down = m;
+    up[k] += h;
+    down[k] -= h;
+    EXPECT_NEAR(g[k], (kl_at(up, l) - kl_at(down, l)) / (2.0 * h), 2e-3) << k;
+  }
+  for (std::size_t j = 0; j < 2; ++j) {
+    std::vector<float> up = l, down = l;
+    up[j] += h;
+    down[j] -= h;
+    EXPECT_NEAR(gl[j], (kl_at(m, up) - kl_at(m, down)) / (2.0 * h), 2e-3) << j;
+  }
+  // Identical distributions: zero KL, zero gradient.
+  std::vector<float> z(6, 0.0f);
+  double zl[2] = {};
+  EXPECT_NEAR(gaussian_kl_grad(mr, lr, mr, lr, 1.0, z, zl), 0.0, 1e-9);
+  EXPECT_NEAR(zl[0], 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace starling::learn

@@ -16,7 +16,9 @@ namespace {
 using starling::testing::slot_of;
 
 TEST(SurvivorRule, CrashersKeepTheirOwnPenaltyAndAreNobodysNeighbour) {
-  starling::testing::TestWorld w("intersection");
+  EnvDef def;
+  def.vehicle.coast_decel_mps2 = 0.0;  // a1 = 0 holds the speed (the rewards by hand below assume it)
+  starling::testing::TestWorld w("intersection", def);
   const Scenario& s = *w.scenario;
   // Rows 0, 1: in_w_0 / in_w_1 slot 1 (x = -65, y = -5.25 / -1.75). Rows 2, 3: in_w_0 slot 2
   // (x = -57) and a car teleported 2 m ahead of it, overlapping.

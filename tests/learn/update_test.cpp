@@ -199,6 +199,7 @@ PoisonedRun poisoned_bandit(double dual_clip, bool decoupled, double max_weight,
   def.ppo.dual_clip = dual_clip;
   def.ppo.max_behaviour_weight = max_weight;
   def.ppo.max_grad_norm = 0.0;  // nothing else bounds the step
+  def.ppo.kl_coeff = 0.0;
   def.decoupled = decoupled;
   def.seed = 21;
   Learner learner(def), behaviour(def);  // same seed: the same initial weights
@@ -279,6 +280,49 @@ TEST(Update, BehaviourWeightCapBoundsFarOffPolicySamplesUnderOverlap) {
   const PoisonedRun open = poisoned_bandit(0.0, true, 1e30, 12);
   EXPECT_TRUE(!open.finite || open.min_loss < -2.0 * 1.2 * 1e3) << open.min_loss;
   EXPECT_TRUE(!open.finite || open.mean_step > 1.0) << open.mean_step;
+}
+
+// RLlib's adaptive KL penalty (update_kl): the weight used by an update is reported, and after it
+// the weight grows x1.5 when the update's mean KL exceeded 2 x kl_target and halves when it stayed
+// below kl_target / 2. A large learning rate moves the bandit policy far (KL well above 0.02), a
+// tiny one barely (KL far below 0.005).
+TEST(Update, KlPenaltyWeightFollowsTheUpdatesKl) {
+  for (const auto& [lr, factor] : {std::pair{3e-2, 1.5}, std::pair{1e-7, 0.5}}) {
+    LearnerDef def;
+    def.obs_dim = 2;
+    def.ppo.hidden = 32;
+    def.ppo.lr = lr;
+    def.ppo.kl_coeff = 0.2;
+    def.ppo.kl_target = 0.01;
+    def.seed = 5;
+    Learner learner(def);
+    std::vector<double> coeffs;
+    for (int it = 0; it < 3; ++it) {
+      Rollout ro(learner.policy_dim(), learner.critic_dim(), learner.heads());
+      collect_bandit(learner, ro, 1024);
+      const UpdateStats s = learner.update(ro, it, 0.0);
+      coeffs.push_back(s.kl_coeff);
+      if (factor > 1) {
+        EXPECT_GT(s.kl, 0.02) << it;
+      } else {
+        EXPECT_LT(s.kl, 0.005) << it;
+      }
+    }
+    EXPECT_DOUBLE_EQ(coeffs[0], 0.2);
+    EXPECT_NEAR(coeffs[1], 0.2 * factor, 1e-12);
+    EXPECT_NEAR(coeffs[2], 0.2 * factor * factor, 1e-12);
+  }
+  // Off: the weight stays 0 and no KL is computed.
+  LearnerDef off;
+  off.obs_dim = 2;
+  off.ppo.hidden = 8;
+  off.ppo.kl_coeff = 0.0;
+  Learner learner(off);
+  Rollout ro(learner.policy_dim(), learner.critic_dim(), learner.heads());
+  collect_bandit(learner, ro, 256);
+  const UpdateStats s = learner.update(ro, 0, 0.0);
+  EXPECT_EQ(s.kl_coeff, 0.0);
+  EXPECT_EQ(s.kl, 0.0);
 }
 
 // CoPO global coordination on a constructed case. All samples share one state; their actions lie

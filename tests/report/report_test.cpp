@@ -259,11 +259,14 @@ TEST(ReportOutput, WritesFilesAndReplacesOnlyAnEarlierReport) {
             std::string::npos) << md;
   EXPECT_EQ(read(out / "runs_train.csv").substr(0, 36), "run_id,scenario,algorithm,attack,see");
 
-  // With plots, over the earlier report: replaced as a whole; no temporary directory is left.
+  // A file the report did not write, put into its folder: refused, and the file stays.
   std::ofstream(out / "stale.txt") << "x";
+  EXPECT_THROW(write_report(rep, out.string(), WriteDef{}), InputError);
+  EXPECT_TRUE(fs::exists(out / "stale.txt"));
+  fs::remove(out / "stale.txt");
+  // With plots, over the earlier report: replaced as a whole; no temporary directory is left.
   const Written wp = write_report(rep, out.string(), WriteDef{});
   EXPECT_EQ(wp.plots, 1);
-  EXPECT_FALSE(fs::exists(out / "stale.txt"));
   EXPECT_TRUE(fs::exists(out / "plots" / "curve_intersection_ippo.svg"));
   EXPECT_TRUE(fs::exists(out / "plots" / "curve_intersection_ippo.png"));
   const std::string html = read(out / "report.html");
