@@ -196,8 +196,42 @@ void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::ve
   }
 }
 
+// A word for bash: single-quoted, a ' inside closed, escaped and reopened.
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// An #SBATCH value: double-quoted (sbatch's own option parser honours quotes), for paths with spaces.
+std::string sbatch_quoted(const std::string& s) {
+  if (s.find_first_of("\"\n") != std::string::npos) {
+    throw InputError("the path '" + s + "' holds a double quote or a newline, which an #SBATCH line cannot carry; move it");
+  }
+  return "\"" + s + "\"";
+}
+
 void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::string& dir, int parallel,
                 const std::vector<std::string>& slurm_options, const std::string& out_override) {
+  // Every check before anything is written.
+  for (const std::string& o : slurm_options) {
+    if (o.find_first_of("\n\r") != std::string::npos) {
+      std::string shown;
+      for (const char c : o) shown += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
+      throw InputError("--slurm-option '" + shown + "' holds a line break; give each #SBATCH option as its own --slurm-option");
+    }
+    if (o.rfind("--", 0) != 0) {
+      throw InputError("--slurm-option '" + o + "' does not start with --; write it as sbatch takes it, e.g. "
+                       "--slurm-option=--partition=cpu");
+    }
+  }
+  constexpr std::size_t kSlurmMaxArraySize = 1001;  // stock slurm.conf MaxArraySize: task ids 0..1000
+  if (runs.size() > kSlurmMaxArraySize) {
+    std::cerr << "starling sweep: warning: " << runs.size() << " array tasks, but stock Slurm caps job arrays at "
+              << kSlurmMaxArraySize << " (MaxArraySize); sbatch will refuse the array unless the cluster raised it: ask "
+                 "for a larger MaxArraySize, or split the grid into grid files of at most "
+              << kSlurmMaxArraySize << " runs each (--slurm-parallel only limits how many run at once)\n";
+  }
   fs::create_directories(fs::path(dir) / "logs");
   const fs::path abs_dir = fs::absolute(dir);
   const std::string script = (abs_dir / "sweep.sbatch").string();
@@ -213,14 +247,18 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
         << "# maps task ids to run names.\n"
         << "#SBATCH --job-name=starling-" << g.name << "\n"
         << "#SBATCH --array=0-" << runs.size() - 1 << "%" << parallel << "\n"
-        << "#SBATCH --output=" << (abs_dir / "logs" / "%A_%a.out").string() << "\n"
-        << "#SBATCH --chdir=" << fs::current_path().string() << "\n"
+        << "#SBATCH --output=" << sbatch_quoted((abs_dir / "logs" / "%A_%a.out").string()) << "\n"
+        << "#SBATCH --chdir=" << sbatch_quoted(fs::current_path().string()) << "\n"
         << "#SBATCH --ntasks=1\n"
         << "#SBATCH --cpus-per-task=1\n";
     for (const std::string& o : slurm_options) out << "#SBATCH " << o << "\n";
-    out << "export SUMO_HOME=${SUMO_HOME:-" << (sumo_home ? sumo_home : "/usr/share/sumo") << "}\n"
-        << "exec " << sweep::self_executable() << " sweep " << fs::absolute(g.file).string()
-        << (out_override.empty() ? std::string() : " --out " + fs::absolute(out_override).string())
+    const std::string home = sumo_home ? sumo_home : "/usr/share/sumo";
+    if (home.find_first_of("\"$`\\}\n") != std::string::npos) {
+      throw InputError("SUMO_HOME '" + home + "' holds a character a job script cannot carry (\" $ ` \\ } or a newline); move SUMO");
+    }
+    out << "export SUMO_HOME=\"${SUMO_HOME:-" << home << "}\"\n"
+        << "exec " << shell_quoted(sweep::self_executable()) << " sweep " << shell_quoted(fs::absolute(g.file).string())
+        << (out_override.empty() ? std::string() : " --out " + shell_quoted(fs::absolute(out_override).string()))
         << " --task \"$SLURM_ARRAY_TASK_ID\"\n";
     if (!out) throw InputError("cannot write " + tmp);
   }

@@ -204,8 +204,8 @@ TEST(Sweep, EmitsASlurmArrayAndATaskRunsAloneAsAnArrayTaskWould) {
   const std::string script = read_text(tmp / "slurm/sweep.sbatch");
   EXPECT_NE(script.find("#SBATCH --array=0-2%2\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --partition=cpu\n"), std::string::npos) << script;
-  EXPECT_NE(script.find("#SBATCH --output=" + (tmp / "slurm/logs/%A_%a.out") + "\n"), std::string::npos) << script;
-  EXPECT_NE(script.find(" sweep " + (tmp / "g.ini") + " --task \"$SLURM_ARRAY_TASK_ID\"\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --output=\"" + (tmp / "slurm/logs/%A_%a.out") + "\"\n"), std::string::npos) << script;
+  EXPECT_NE(script.find(" sweep '" + (tmp / "g.ini") + "' --task \"$SLURM_ARRAY_TASK_ID\"\n"), std::string::npos) << script;
   EXPECT_EQ(lines_of(read_text(tmp / "slurm/tasks.tsv")).size(), 4u);
   EXPECT_EQ(lines_of(read_text(tmp / "slurm/tasks.tsv"))[2], "1\tintersection-ippo-local-benign-s2\t" +
                                                                  scenario("intersection") + "\tippo-local\tbenign\t2");
@@ -218,6 +218,35 @@ TEST(Sweep, EmitsASlurmArrayAndATaskRunsAloneAsAnArrayTaskWould) {
   const Result beyond = run_starling({"sweep", tmp / "g.ini", "--task", "3"}, tmp.path());
   EXPECT_EQ(beyond.exit_code, 2);
   EXPECT_NE(beyond.err.find("tasks 0..2"), std::string::npos) << beyond.err;
+}
+
+// Paths with spaces are quoted in the script (bash checks its syntax and the words it would run);
+// option text with a line break or without a leading -- is refused with nothing written.
+TEST(Sweep, SlurmScriptQuotesPathsAndRefusesBadOptionText) {
+  TempDir tmp;
+  const std::string dir = tmp / "my grids";
+  fs::create_directories(dir);
+  write_text(dir + "/g.ini", tiny_grid(tmp / "o", "1-2"));
+  const Result r = run_starling({"sweep", dir + "/g.ini", "--emit-slurm", dir + "/slurm job"}, tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::string script = dir + "/slurm job/sweep.sbatch";
+  EXPECT_EQ(std::system(("bash -n '" + script + "'").c_str()), 0) << read_text(script);
+  // The exec line's words, as bash splits them.
+  const std::string words = tmp / "words.txt";
+  const std::string exec_line = lines_of(read_text(script)).back();
+  write_text(tmp / "show.sh", "printf '%s\\n' " + exec_line.substr(exec_line.find(' ') + 1) + "\n");
+  ASSERT_EQ(std::system(("SLURM_ARRAY_TASK_ID=1 bash '" + tmp / "show.sh" + "' > '" + words + "'").c_str()), 0);
+  const auto w = lines_of(read_text(words));
+  ASSERT_EQ(w.size(), 5u) << read_text(words);
+  EXPECT_EQ(w[1], "sweep");
+  EXPECT_EQ(w[2], dir + "/g.ini");
+  EXPECT_EQ(w[4], "1");
+  for (const std::string bad : {"partition=cpu", "--time=1\n#SBATCH --mem=1"}) {
+    const Result b = run_starling({"sweep", dir + "/g.ini", "--emit-slurm", tmp / "bad", "--slurm-option=" + bad}, tmp.path());
+    EXPECT_EQ(b.exit_code, 2) << b;
+    EXPECT_TRUE(single_error_message(b.err)) << b;
+    EXPECT_FALSE(fs::exists(tmp / "bad"));
+  }
 }
 
 }  // namespace
