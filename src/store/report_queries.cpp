@@ -6,6 +6,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <filesystem>
 #include <initializer_list>
 
@@ -65,18 +66,40 @@ ReportReader::ReportReader(const std::string& path) : impl_(std::make_unique<Imp
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) refuse("does not exist; pass the --db of your train/eval runs");
   if (!std::filesystem::is_regular_file(path, ec)) refuse("is not a file; pass the SQLite file your runs wrote");
+  const auto read_version = [&]() {
+    int v = -1;
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(impl_->db, "PRAGMA user_version", -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
+      v = sqlite3_column_int(st, 0);
+    }
+    sqlite3_finalize(st);
+    return v;
+  };
   if (sqlite3_open_v2(path.c_str(), &impl_->db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     refuse(std::string("cannot be opened read-only (") + sqlite3_errmsg(impl_->db) + "); check its permissions");
   }
   sqlite3_busy_timeout(impl_->db, 5000);
-  int version = -1;
-  {
-    sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(impl_->db, "PRAGMA user_version", -1, &st, nullptr) == SQLITE_OK &&
-        sqlite3_step(st) == SQLITE_ROW) {
-      version = sqlite3_column_int(st, 0);
+  int version = read_version();
+  if (version < 0 && (sqlite3_errcode(impl_->db) & 0xff) != SQLITE_NOTADB) {
+    // A WAL store in a folder this process cannot write (an archived study, a read-only mount):
+    // SQLite cannot create its -shm file. Opened as immutable, it is read as it lies on disk.
+    sqlite3_close_v2(impl_->db);
+    impl_->db = nullptr;
+    std::string uri = "file:";
+    for (const unsigned char c : std::filesystem::absolute(path).string()) {
+      if (std::isalnum(c) || c == '/' || c == '.' || c == '_' || c == '-') {
+        uri += static_cast<char>(c);
+      } else {
+        static const char* hex = "0123456789ABCDEF";
+        uri += '%';
+        uri += hex[c >> 4];
+        uri += hex[c & 15];
+      }
     }
-    sqlite3_finalize(st);
+    uri += "?immutable=1";
+    if (sqlite3_open_v2(uri.c_str(), &impl_->db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) == SQLITE_OK) {
+      version = read_version();
+    }
   }
   if (version < 0) {
     refuse(std::string("is not a Starling run store (") + sqlite3_errmsg(impl_->db) +

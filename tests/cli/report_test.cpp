@@ -235,6 +235,25 @@ TEST_F(ReportCli, BadInputIsOneMessageAndNothingWritten) {
   EXPECT_FALSE(fs::exists(work / "rep"));
 }
 
+// An archived study is read-only by nature: a WAL store on a read-only filesystem (a tmpfs
+// remounted ro; root only) is reported, not called "not a Starling run store".
+TEST_F(ReportCli, AStoreOnAReadOnlyFilesystemIsReported) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a read-only tmpfs";
+  make_store();
+  const fs::path mnt = data.path() / "ro";
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=20m tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "mount -t tmpfs is not allowed here";
+  }
+  fs::copy_file(store, mnt / "r.sqlite");
+  ASSERT_EQ(Db(store).one("PRAGMA journal_mode"), "wal");
+  ASSERT_EQ(std::system(("mount -o remount,ro '" + mnt.string() + "'").c_str()), 0);
+  const Result r = run_starling({"report", "--db", (mnt / "r.sqlite").string(), "--out", work / "rep", "--no-plots"}, work.path());
+  std::system(("umount '" + mnt.string() + "'").c_str());
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(fs::exists(fs::path(work / "rep") / "report.md"));
+}
+
 TEST_F(ReportCli, HelpExplainsEveryFlag) {
   const Result r = run_starling({"report", "--help"}, work.path());
   ASSERT_EQ(r.exit_code, 0) << r;
