@@ -154,7 +154,14 @@ void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::ve
   std::map<std::string, int> counts;
   std::cout << "sweep " << g.name << " (grid " << g.file << ", hash " << sweep::grid_hash(g) << "): " << runs.size()
             << " runs, records in " << g.db << "\n";
-  std::cout << std::left << std::setw(5) << "task" << std::setw(44) << "run" << std::setw(13) << "state" << std::setw(7)
+  // Columns as wide as their widest value (a 20,000-task grid, a long scenario name), at least the
+  // header's.
+  int task_w = 5, name_w = 44;
+  for (const GridRun& r : runs) {
+    task_w = std::max(task_w, static_cast<int>(std::to_string(r.task).size()) + 1);
+    name_w = std::max(name_w, static_cast<int>(r.name.size()) + 1);
+  }
+  std::cout << std::left << std::setw(task_w) << "task" << std::setw(name_w) << "run" << std::setw(13) << "state" << std::setw(7)
             << "run_id" << std::setw(12) << "iterations" << std::setw(9) << "success" << std::setw(9) << "attempts"
             << "failures\n";
   for (const GridRun& r : runs) {
@@ -173,7 +180,7 @@ void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::ve
         success = buf;
       }
     }
-    std::cout << std::setw(5) << r.task << std::setw(44) << r.name << std::setw(13) << state << std::setw(7)
+    std::cout << std::setw(task_w) << r.task << std::setw(name_w) << r.name << std::setw(13) << state << std::setw(7)
               << (s.train_run >= 0 ? std::to_string(s.train_run) : "-") << std::setw(12) << its << std::setw(9) << success
               << std::setw(9) << s.attempts << s.failures << "\n";
   }

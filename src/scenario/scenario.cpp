@@ -275,6 +275,19 @@ Scenario::Scenario(ManifestDef manifest, const NetGeometry& net) : manifest_(std
     }
   }
 
+  // Every exit must be some spawn lane's destination: an exit no car can reach is a mistake in the
+  // manifest or a missing connection (found here, not only by driving).
+  for (const auto& exit : manifest_.exit_edges) {
+    bool reached = false;
+    for (const auto& from : routes_) {
+      for (const RouteLine& r : from) reached = reached || r.exit_edge == exit;
+    }
+    if (!reached && edges.count(exit)) {
+      problems.push_back("exit edge '" + exit + "' is reached by no spawn lane through SUMO connections; add the "
+                         "connections to it in the .con.xml, or drop it from [exits]");
+    }
+  }
+
   // Slots.
   for (int li : spawn_lanes_) {
     const auto& lane = lanes_[li];

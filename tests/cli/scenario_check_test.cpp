@@ -258,6 +258,16 @@ TEST_F(Cli, CheckNamesRouteALaneKeeperCannotDrive) {
   EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r;
 }
 
+// An exit no spawn lane can reach (here an entry leg: no connection leads onto it) is found by the
+// manifest check itself, with --no-drive too.
+TEST_F(Cli, CheckFindsAnExitNoSpawnLaneReachesWithoutDriving) {
+  const fs::path dir = copy_scenario(data, "intersection");
+  replace_in(dir / "scenario.ini", "edges = out_n out_e out_s out_w", "edges = out_n out_e out_s out_w in_e");
+  const Result r = run_starling({"scenario", "check", dir.string(), "--no-drive"}, work.path());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("exit edge 'in_e' is reached by no spawn lane"), std::string::npos) << r;
+}
+
 // A T-junction built here: in (A -> B) continues straight on to D or turns left at B onto out (B
 // -> C, due north); the route in -> out is a right-angle left turn through B. Node B's turning
 // radius is the given one.
