@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -153,8 +154,17 @@ std::string html(const Report& r, const std::vector<std::pair<std::string, std::
   return h.str();
 }
 
-// Runs `gnuplot script`; its stderr goes to log. Returns the exit status (-1 if it did not run).
+// Runs `gnuplot script`; its stderr goes to log. Returns the exit status (-1 if it did not run,
+// -2 if it had not ended after gnuplot_seconds() and was killed: a gnuplot that never returns, say
+// one waiting on a terminal, must not hang the report).
+int gnuplot_seconds() {
+  // STARLING_GNUPLOT_TIMEOUT (seconds, default 60): for a slow machine, and for the test of the limit.
+  const char* v = std::getenv("STARLING_GNUPLOT_TIMEOUT");
+  const int s = v ? std::atoi(v) : 0;
+  return s > 0 ? s : 60;
+}
 int run_gnuplot(const fs::path& script, const fs::path& log) {
+  const int limit_s = gnuplot_seconds();
   const pid_t pid = ::fork();
   if (pid < 0) return -1;
   if (pid == 0) {
@@ -168,8 +178,17 @@ int run_gnuplot(const fs::path& script, const fs::path& log) {
     ::_exit(127);
   }
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
+  for (int waited_ms = 0;; waited_ms += 20) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) return -1;
+    if (waited_ms >= limit_s * 1000) {
+      ::kill(pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      return -2;
+    }
+    ::usleep(20'000);
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -219,6 +238,10 @@ std::string plot(const CurvePlot& p, const fs::path& dir) {
   const int rc = run_gnuplot(script, log);
   const std::string err = read_file(log);
   if (rc != 0 || !fs::exists(svg) || !fs::exists(png)) {
+    if (rc == -2) {
+      throw SimulationError("report: gnuplot had not finished " + p.stem + " after " + std::to_string(gnuplot_seconds()) +
+                            " s and was stopped; check the gnuplot on PATH, or pass --no-plots");
+    }
     throw SimulationError("report: gnuplot failed on " + p.stem + " (exit " + std::to_string(rc) + "): " + err);
   }
   for (std::size_t i = 0; i < p.lines.size(); ++i) fs::remove(dir / (p.stem + "_" + std::to_string(i) + ".dat"));

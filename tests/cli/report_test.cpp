@@ -254,6 +254,28 @@ TEST_F(ReportCli, AStoreOnAReadOnlyFilesystemIsReported) {
   EXPECT_TRUE(fs::exists(fs::path(work / "rep") / "report.md"));
 }
 
+// A gnuplot that never returns (here a script that sleeps) is stopped after the limit
+// (STARLING_GNUPLOT_TIMEOUT, 60 s by default; 1 s here): exit 1 naming --no-plots, no report, no
+// temporary folder left.
+TEST_F(ReportCli, AGnuplotThatNeverReturnsDoesNotHangTheReport) {
+  make_store();
+  write_text(data.path() / "gnuplot", "#!/bin/sh\nsleep 600\n");
+  fs::permissions(data.path() / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", (data.path().string() + ":" + path).c_str(), 1);
+  ::setenv("STARLING_GNUPLOT_TIMEOUT", "1", 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = run_starling({"report", "--db", store, "--out", work / "rep"}, work.path());
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ::setenv("PATH", path.c_str(), 1);
+  ::unsetenv("STARLING_GNUPLOT_TIMEOUT");
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("--no-plots"), std::string::npos) << r;
+  EXPECT_LT(secs, 30.0);
+  EXPECT_FALSE(fs::exists(work / "rep"));
+  for (const std::string& f : listing(work.path())) EXPECT_EQ(f.find(".rep."), std::string::npos) << f;
+}
+
 TEST_F(ReportCli, HelpExplainsEveryFlag) {
   const Result r = run_starling({"report", "--help"}, work.path());
   ASSERT_EQ(r.exit_code, 0) << r;
