@@ -74,6 +74,7 @@ sweep::RunFacts facts_of(const GridRun& r, const SweepTaskState& s) {
   f.eval_status = s.eval_run >= 0 ? s.eval_status : "";
   f.checkpoint_exists = fs::exists(checkpoint_of(r));
   f.lock_held = sweep::lock_held(checkpoint_of(r) + ".lock");
+  f.eval_lock_held = sweep::lock_held(checkpoint_of(r) + ".eval.lock");
   f.failures = s.failures;
   return f;
 }
@@ -458,6 +459,19 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
           if (std::chrono::steady_clock::now() + std::chrono::duration<double>(need) > deadline->at) {
             deferred.insert(task);
             continue;
+          }
+        }
+        // A row left 'running' by a killed process (nobody holds its lock, or the sweep would
+        // have seen Busy) that this start supersedes: a new eval, or a train begun afresh (no
+        // checkpoint to resume). A resume continues the same row.
+        {
+          const SweepTaskState& st = states.at(static_cast<std::size_t>(task));
+          if (a == Action::Eval && st.eval_run >= 0 && st.eval_status == "running") {
+            store.mark_killed(st.eval_run, "killed: no process was evaluating it when the sweep started its eval again");
+          }
+          if (a == Action::Train && st.train_run >= 0 && st.train_status == "running") {
+            store.mark_killed(st.train_run, "killed: no process was training it and it had no checkpoint to resume; the "
+                                            "sweep trains it again as a new run");
           }
         }
         std::vector<std::string> args;

@@ -39,7 +39,10 @@ namespace {
 // deleted (deleting a lock file others may have open would let two processes hold "the" lock).
 class CheckpointLock {
  public:
-  explicit CheckpointLock(const std::string& checkpoint) : path_(checkpoint + ".lock") {
+  // suffix ".lock": training (one trainer per run); ".eval.lock": a sweep's eval of the checkpoint
+  // (so `sweep --status` tells a running eval from a killed one).
+  explicit CheckpointLock(const std::string& checkpoint, const std::string& suffix = ".lock",
+                          const char* what = "starling train") : path_(checkpoint + suffix) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw InputError("cannot open the lock file " + path_ + ": " + std::strerror(errno));
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -50,8 +53,9 @@ class CheckpointLock {
       fd_ = -1;
       if (err == EWOULDBLOCK) {
         const std::string pid = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("?");
-        throw InputError("checkpoint " + checkpoint + " is in use by another starling train process (pid " + pid +
-                         ", lock " + path_ + "); one process at a time may train a run: wait for it to end, or stop it");
+        throw InputError("checkpoint " + checkpoint + " is in use by another " + what + " process (pid " + pid +
+                         ", lock " + path_ + "); one process at a time may " + (suffix == ".lock" ? "train" : "evaluate") +
+                         " a run: wait for it to end, or stop it");
       }
       throw InputError("cannot lock " + path_ + ": " + std::strerror(err));
     }
@@ -429,6 +433,9 @@ int eval_command(const std::vector<std::string>& args) {
       });
     }
     info.precision = chosen.record;
+    // A sweep's eval (it names the run) holds <checkpoint>.eval.lock while it runs.
+    std::optional<CheckpointLock> eval_lock;
+    if (!run_name.empty()) eval_lock.emplace(checkpoint, ".eval.lock", "starling eval");
     install_interrupt_handlers();  // from here a signal ends the run 'interrupted'
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;

@@ -991,6 +991,16 @@ void RunStore::count_attempt(const std::string& name, int task, bool failed) {
   });
 }
 
+void RunStore::mark_killed(std::int64_t run_id, const std::string& message) {
+  Impl& s = *impl_;
+  const std::string ended = now_utc_iso8601();
+  s.transaction([&] {
+    Statement update(s.db, "UPDATE runs SET status = 'failed', ended_at = ?, message = ? WHERE run_id = ? AND status = 'running'");
+    update.bind(1, ended).bind(2, message).bind(3, run_id);
+    if (update.run() != SQLITE_DONE) s.fail("cannot end killed run " + std::to_string(run_id));
+  });
+}
+
 void RunStore::set_busy_retry_ms(int ms) { impl_->busy_retry_ms = ms; }
 
 std::int64_t RunStore::run_id() const { return impl_->run_id; }

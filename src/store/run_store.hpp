@@ -157,6 +157,9 @@ class RunStore {
   void register_sweep(const SweepDef& sweep);
   // Every task of sweep `name` in task order, with its latest runs. Reads only.
   std::vector<SweepTaskState> sweep_state(const std::string& name);
+  // Ends run `run_id` 'failed' with the message, if it is still 'running' (a killed process's row
+  // that a sweep supersedes). Does nothing to a run that ended.
+  void mark_killed(std::int64_t run_id, const std::string& message);
   // Counts a start (failed = false) or a failure (failed = true) of task `task` of sweep `name`.
   void count_attempt(const std::string& name, int task, bool failed);
 

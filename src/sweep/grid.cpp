@@ -263,7 +263,7 @@ std::vector<std::string> train_args(const Grid& g, const GridRun& r) {
 }
 
 Action next_action(const Grid& g, const RunFacts& f) {
-  if (f.lock_held) return Action::Busy;
+  if (f.lock_held || f.eval_lock_held) return Action::Busy;
   const bool eval_done = g.eval_episodes == 0 || f.eval_status == "completed";
   if (f.train_status == "completed" && eval_done) return Action::Done;
   if (f.failures > g.retries) return Action::GaveUp;
@@ -278,7 +278,9 @@ std::string state_label(const Grid& g, const RunFacts& f) {
     case Action::Done: return "done";
     case Action::Busy: return "running";
     case Action::GaveUp: return "gave-up";
-    case Action::Eval: return f.eval_status.empty() ? "eval-pending" : "eval-" + f.eval_status;
+    // An eval row left 'running' while no process holds its lock was killed.
+    case Action::Eval:
+      return f.eval_status.empty() ? "eval-pending" : f.eval_status == "running" ? "eval-killed" : "eval-" + f.eval_status;
     case Action::Train:
     case Action::Resume:
       if (f.train_status.empty()) return f.failures > 0 ? "failed" : "pending";

@@ -64,6 +64,7 @@ struct RunFacts {
   std::string eval_status;     // latest eval run's status; "" = none
   bool checkpoint_exists = false;
   bool lock_held = false;      // another process trains it now (its checkpoint lock is held)
+  bool eval_lock_held = false; // another process evaluates it now (<checkpoint>.eval.lock is held)
   int failures = 0;            // failures the sweep has seen
 };
 enum class Action { Done, Train, Resume, Eval, Busy, GaveUp };

@@ -187,6 +187,26 @@ TEST(Parts, OneSweepProcessPerStore) {
   EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE command = 'train'"), "8");
 }
 
+// A SIGKILLed eval leaves its row 'running' with no process: --status says eval-killed (not
+// eval-running), and the next sweep ends that row 'failed' (killed) when it evaluates again.
+TEST(Parts, AKilledEvalIsNamedSoAndItsRowEndedWhenTheSweepEvaluatesAgain) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "o", "--tasks", "0"}, source_dir()).exit_code, 0);
+  const std::string db = tmp / "o/sweep.sqlite";
+  // What SIGKILL of the eval leaves: its row running, no end, nobody holding its lock.
+  ASSERT_EQ(std::system(("sqlite3 '" + db + "' \"UPDATE runs SET status = 'running', ended_at = NULL WHERE command = 'eval'\"").c_str()), 0);
+  const Result st = run_starling({"sweep", grid, "--out", tmp / "o", "--status"}, source_dir());
+  EXPECT_NE(st.out.find("eval-killed"), std::string::npos) << st;
+  EXPECT_EQ(st.out.find("eval-running"), std::string::npos) << st;
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "o", "--tasks", "0"}, source_dir()).exit_code, 0);
+  Db d(db);
+  EXPECT_EQ(d.one("SELECT COUNT(*) FROM runs WHERE status = 'running'"), "0");
+  EXPECT_EQ(d.one("SELECT group_concat(status, ',') FROM (SELECT status FROM runs WHERE command = 'eval' ORDER BY run_id)"),
+            "failed,completed");
+  EXPECT_NE(d.one("SELECT message FROM runs WHERE command = 'eval' AND status = 'failed'").find("killed"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace starling::cli_test
 #endif
