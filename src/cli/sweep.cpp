@@ -653,10 +653,36 @@ int sweep_command(const std::vector<std::string>& args) {
       throw InputError("--deadline needs a throughput: " + g.db + " holds no completed train run to measure yet; pass "
                        "--throughput ENV_STEPS_PER_S (e.g. 1000 for ippo-local on the intersection on 2 cores)");
     }
-    fs::create_directories(g.out);
-    if (!fs::path(g.db).parent_path().empty()) fs::create_directories(fs::path(g.db).parent_path());
-    RunStore store(g.db);
-    store.register_sweep(def);
+    // The folders this invocation creates are removed again (when still empty) if the store then
+    // refuses the sweep: a refused sweep leaves nothing behind.
+    std::vector<fs::path> created;
+    const auto make_dir = [&](const fs::path& dir) {
+      std::error_code ec;
+      std::vector<fs::path> missing;
+      for (fs::path p = fs::absolute(dir); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) missing.push_back(p);
+      fs::create_directories(dir, ec);
+      if (ec) {
+        throw InputError("cannot create the sweep's folder " + dir.string() + " (" + ec.message() +
+                         "); pass an --out (or [sweep] out / db) in a writable place");
+      }
+      created.insert(created.end(), missing.begin(), missing.end());
+    };
+    make_dir(g.out);
+    if (!fs::path(g.db).parent_path().empty()) make_dir(fs::path(g.db).parent_path());
+    std::optional<RunStore> opened;
+    try {
+      opened.emplace(g.db);
+      opened->register_sweep(def);
+    } catch (const InputError&) {
+      opened.reset();
+      std::error_code ec;
+      if (fs::exists(g.db, ec) && std::find(created.begin(), created.end(), fs::absolute(fs::path(g.db).parent_path())) != created.end()) {
+        for (const char* tail : {"", "-wal", "-shm"}) fs::remove(g.db + tail, ec);
+      }
+      for (const fs::path& d : created) fs::remove(d, ec);  // only empty ones go; innermost first
+      throw;
+    }
+    RunStore& store = *opened;
     std::vector<int> wanted = task >= 0 ? std::vector<int>{task} : part;
     if (wanted.empty()) {
       for (const GridRun& r : runs) wanted.push_back(r.task);

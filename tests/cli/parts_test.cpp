@@ -207,6 +207,26 @@ TEST(Parts, AKilledEvalIsNamedSoAndItsRowEndedWhenTheSweepEvaluatesAgain) {
   EXPECT_NE(d.one("SELECT message FROM runs WHERE command = 'eval' AND status = 'failed'").find("killed"), std::string::npos);
 }
 
+// A sweep the store refuses (another sweep's database) leaves no out folder behind; an out it
+// cannot create is bad input with the reason (exit 2), not a raw filesystem error.
+TEST(Parts, ARefusedSweepLeavesNothingAndAnUncreatableOutSaysWhy) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "a", "--tasks", "0"}, source_dir()).exit_code, 0);
+  write_text(tmp / "other.ini", "[sweep]\nname = other\nout = " + tmp / "new/out" + "\ndb = " + tmp / "a/sweep.sqlite" +
+                                    "\n[axes]\nscenario = " + scenario("intersection") +
+                                    "\nalgo = ippo\nattack = benign\nseed = 1\n[train]\nenv-steps = 64\n");
+  const Result r = run_starling({"sweep", tmp / "other.ini"}, source_dir());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(single_error_message(r.err)) << r;
+  EXPECT_FALSE(fs::exists(tmp / "new")) << "a refused sweep left its out folder";
+  write_text(tmp / "file", "x");
+  const Result f = run_starling({"sweep", grid, "--out", tmp / "file/sub"}, source_dir());
+  EXPECT_EQ(f.exit_code, 2) << f;
+  EXPECT_TRUE(single_error_message(f.err)) << f;
+  EXPECT_NE(f.err.find("cannot create the sweep's folder"), std::string::npos) << f;
+}
+
 }  // namespace
 }  // namespace starling::cli_test
 #endif
