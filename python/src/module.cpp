@@ -16,8 +16,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -318,13 +320,53 @@ PYBIND11_MODULE(_core, m) {
 
   m.attr("OBS_DIM") = ObservationLayout::kDim;
 
-  py::class_<RunStore>(m, "RunStore", "The SQLite run store (docs/results-schema.md); one per thread.")
-      .def(py::init<const std::string&>(), py::arg("path"))
+  // A store the Python program drops with a run still open (no end_run, an exception, the
+  // interpreter's exit) ends that run 'interrupted' with the reason, instead of leaving it 'running'.
+  struct EndOpenRun {
+    void operator()(RunStore* s) const {
+      if (s && s->run_open()) {
+        try {
+          s->end_run(RunStatus::Interrupted, "the Python RunStore was dropped without end_run()");
+        } catch (...) {
+          // a destructor must not throw; the row stays running, as after SIGKILL
+        }
+      }
+      delete s;
+    }
+  };
+  py::class_<RunStore, std::unique_ptr<RunStore, EndOpenRun>>(m, "RunStore", "The SQLite run store (docs/results-schema.md); one per thread.")
+      .def(py::init([](const std::string& path) {
+             if (path.empty() || path == ":memory:" || path.rfind("file:", 0) == 0) {
+               throw InputError("RunStore: path must name a database file (got '" + path +
+                                "'; an empty path or :memory: would record into a database that vanishes)");
+             }
+             return std::unique_ptr<RunStore, EndOpenRun>(new RunStore(path));
+           }),
+           py::arg("path"))
       .def(
           "begin_run",
-          [](RunStore& s, const std::string& scenario, const std::string& config_ini, std::uint64_t seed,
+          [](RunStore& s, const std::string& scenario, const std::string& config_ini, const py::object& seed_obj,
              const std::string& attack, const std::string& command, const std::string& algorithm,
              const std::string& sumo_version) {
+            if (s.run_open()) {
+              throw InputError("begin_run: run " + std::to_string(s.run_id()) + " is still open; call end_run() first");
+            }
+            for (const unsigned char c : scenario) {
+              if (c < 0x20 || c == 0x7f) throw InputError("begin_run: scenario must be a name without control characters (a newline, a tab)");
+            }
+            if (scenario.empty()) throw InputError("begin_run: scenario must not be empty");
+            static const std::set<std::string> kAttacks{"none", "benign", "random", "anti-correlated", "human-like"};
+            if (!kAttacks.count(attack)) {
+              throw InputError("begin_run: unknown attack '" + attack + "'; one of none, benign, random, anti-correlated, human-like");
+            }
+            if (!py::isinstance<py::int_>(seed_obj) || py::isinstance<py::bool_>(seed_obj)) {
+              throw InputError("begin_run: seed must be an integer in 0..2^64-1");
+            }
+            const py::int_ seed_int = seed_obj;
+            if (seed_int < py::int_(0) || seed_int > py::int_(std::numeric_limits<std::uint64_t>::max())) {
+              throw InputError("begin_run: seed must be an integer in 0..2^64-1, got " + std::string(py::str(seed_obj)));
+            }
+            const auto seed = seed_int.cast<std::uint64_t>();
             RunInfo info;
             info.command = command;
             info.scenario = scenario;

@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 
+from ._core import InputError
+
 from . import _core
 from .spaces import Box
 
@@ -100,6 +102,8 @@ class ParallelEnv:
             row = row_of.get(name)
             if row is None:
                 raise KeyError(f"unknown agent {name!r}: not live in this step (live agents: env.agents)")
+            if np.iscomplexobj(act):
+                raise InputError(f"action of {name} is complex ({act!r}); give two real numbers [steering, acceleration]")
             a = np.asarray(act, dtype=np.float64)
             if a.shape != (2,):
                 raise ValueError(f"action of {name} must have shape (2,) [steering, acceleration], got shape {a.shape}")

@@ -1005,6 +1005,8 @@ void RunStore::set_busy_retry_ms(int ms) { impl_->busy_retry_ms = ms; }
 
 std::int64_t RunStore::run_id() const { return impl_->run_id; }
 
+bool RunStore::run_open() const { return impl_->run_open; }
+
 std::size_t RunStore::pending_rows() const { return impl_->pending(); }
 
 }  // namespace starling

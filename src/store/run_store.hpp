@@ -164,6 +164,7 @@ class RunStore {
   void count_attempt(const std::string& name, int task, bool failed);
 
   std::int64_t run_id() const;        // of the run begun last; -1 before begin_run
+  bool run_open() const;              // a run was begun and not yet ended
   std::size_t pending_rows() const;   // rows buffered and not yet flushed
   // For tests: the busy retry budget of this store (default kBusyRetryMs).
   void set_busy_retry_ms(int ms);

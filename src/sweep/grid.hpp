@@ -64,8 +64,8 @@ struct RunFacts {
   std::string eval_status;     // latest eval run's status; "" = none
   bool checkpoint_exists = false;
   bool lock_held = false;      // another process trains it now (its checkpoint lock is held)
-  bool eval_lock_held = false; // another process evaluates it now (<checkpoint>.eval.lock is held)
   int failures = 0;            // failures the sweep has seen
+  bool eval_lock_held = false; // another process evaluates it now (<checkpoint>.eval.lock is held)
 };
 enum class Action { Done, Train, Resume, Eval, Busy, GaveUp };
 Action next_action(const Grid& grid, const RunFacts& facts);

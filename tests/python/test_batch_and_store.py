@@ -83,3 +83,29 @@ def test_a_python_run_is_recorded_with_trajectories(env, tmp_db):
     other = starling.RunStore(tmp_db)
     with pytest.raises(ValueError, match="no open run"):
         env.record_into(other)
+
+
+def test_run_store_refuses_what_the_cli_refuses(tmp_db):
+    """The Python store raises starling.InputError for every bad value the CLI refuses, and a store
+    dropped with a run open ends it 'interrupted' instead of leaving it 'running'."""
+    for path in ("", ":memory:"):
+        with pytest.raises(starling.InputError):
+            starling.RunStore(path)
+    s = starling.RunStore(tmp_db)
+    for kwargs in (dict(scenario="a\nb"), dict(scenario=""), dict(attack="poison"), dict(seed=-1), dict(seed=2**64),
+                   dict(seed=1.5)):
+        args = dict(scenario="intersection", config_ini="", seed=1)
+        args.update(kwargs)
+        with pytest.raises(starling.InputError):
+            s.begin_run(**args)
+    run = s.begin_run(scenario="intersection", config_ini="", seed=2**64 - 1)
+    with pytest.raises(starling.InputError):
+        s.begin_run(scenario="intersection", config_ini="", seed=1)  # one open at a time
+    del s
+    import gc
+    gc.collect()
+    with sqlite3.connect(tmp_db) as db:
+        status, message = db.execute("SELECT status, message FROM runs WHERE run_id = ?", (run,)).fetchone()
+    assert status == "interrupted"
+    assert "without end_run" in message
+

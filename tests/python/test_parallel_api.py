@@ -132,6 +132,8 @@ def test_bad_input_raises_clear_errors(env):
         env.step({a: v for a, v in good.items() if a != some})
     with pytest.raises(TypeError, match="must be a dict"):
         env.step([0.0, 0.0])
+    with pytest.raises(starling.InputError, match="is complex"):
+        env.step({**good, some: np.array([0.1 + 2j, 0.0])})
     with pytest.raises(KeyError, match="unknown agent"):
         env.observation_space("car7")
     with pytest.raises(ValueError, match="seed must be a non-negative integer"):

@@ -207,7 +207,8 @@ TEST(Grid, NextActionCoversEveryStateOfARun) {
       {{"failed", "", true, false, 1}, Action::Resume, "failed"},
       {{"failed", "", true, false, 2}, Action::GaveUp, "gave-up"},
       {{"completed", "", true, false, 0}, Action::Eval, "eval-pending"},
-      {{"completed", "running", true, false, 0}, Action::Eval, "eval-running"},  // an eval that was killed
+      {{"completed", "running", true, false, 0}, Action::Eval, "eval-killed"},  // an eval that was killed (no lock held)
+      {{"completed", "running", true, false, 0, true}, Action::Busy, "running"},  // an eval that runs now (its lock held)
       {{"completed", "failed", true, false, 2}, Action::GaveUp, "gave-up"},
       {{"completed", "completed", true, false, 0}, Action::Done, "done"},
       {{"completed", "completed", true, false, 5}, Action::Done, "done"},  // done is done, whatever came before
