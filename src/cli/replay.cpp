@@ -2,6 +2,7 @@
 // the scenario's own net, on the display or headless into PNG frames and an MP4 video.
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/world.hpp"
 #include "core/errors.hpp"
 #include "env/vehicle.hpp"
 #include "gui/replay.hpp"
@@ -124,6 +125,12 @@ int replay_command(const std::vector<std::string>& args) {
                        " drove '" + run->scenario + "'");
     }
     def.net_file = manifest.net_file;
+    // The recording's positions are on the net the run drove: another net would draw them wrong.
+    if (!run->net_hash.empty() && net_file_hash(manifest.net_file) != run->net_hash) {
+      throw InputError("the net " + manifest.net_file.string() + " is not the one run " + std::to_string(run_id) +
+                       " drove (net hash " + run->net_hash + ", this file's " + net_file_hash(manifest.net_file) +
+                       "); replay it on the scenario as it was recorded (restore the net, or pass --scenario with it)");
+    }
     def.sumo_gui = sumo_gui;
     def.follow_target = !no_follow;
     const VehicleDef vehicle;

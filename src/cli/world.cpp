@@ -1,9 +1,12 @@
 #include "cli/world.hpp"
 
 #include "core/errors.hpp"
+#include "core/hash.hpp"
 #include "git_commit.hpp"
 
 #include <filesystem>
+#include <fstream>
+#include <cstdio>
 #include <sstream>
 #ifdef STARLING_WITH_TORCH
 #include "learn/trainer.hpp"
@@ -66,6 +69,7 @@ RunInfo make_run_info(const std::string& command, const World& world, const std:
   info.git_commit = git_commit();
   info.sumo_version = world.bridge->sumo_version();
   info.attack = attack;
+  info.net_hash = net_file_hash(world.scenario->manifest().net_file);
 #ifdef STARLING_WITH_TORCH
   info.torch_version = torch_version();  // the build's LibTorch, recorded for every command
 #endif
@@ -73,5 +77,15 @@ RunInfo make_run_info(const std::string& command, const World& world, const std:
 }
 
 std::string git_commit() { return STARLING_GIT_COMMIT; }
+
+std::string net_file_hash(const std::filesystem::path& net_file) {
+  std::ifstream in(net_file, std::ios::binary);
+  if (!in) throw InputError("cannot read the net " + net_file.string());
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.str())));
+  return buf;
+}
 
 }  // namespace starling::cli

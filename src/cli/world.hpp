@@ -3,6 +3,8 @@
 #pragma once
 
 #include "cli/options.hpp"
+
+#include <filesystem>
 #include "env/world.hpp"
 #include "store/run_store.hpp"
 
@@ -16,6 +18,8 @@ void add_environment_options(po::options_description& desc, EnvDef& def, std::st
 void check_db_path(const std::string& db_path);
 
 std::string git_commit();
+// FNV-1a 64 of a net file's bytes, 16 hex digits (runs.net_hash; replay checks it).
+std::string net_file_hash(const std::filesystem::path& net_file);
 
 // The run row of a command on an opened world (the algorithm is left to the caller).
 RunInfo make_run_info(const std::string& command, const World& world, const std::string& config_ini, std::uint64_t seed,

@@ -180,6 +180,7 @@ const Table<RunRow> kRuns{
         {"algorithm", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.algorithm); }},
         {"precision", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.precision); }},
         {"run_name", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.run_name); }},
+        {"net_hash", "TEXT    NOT NULL DEFAULT ''", [](const RunRow& x) { return text(x.info.net_hash); }},
         {"started_at", "TEXT    NOT NULL", [](const RunRow& x) { return text(x.started_at); }},
         {"ended_at", "TEXT", nullptr},
         {"status", "TEXT    NOT NULL DEFAULT 'running' CHECK (status IN ('running', 'completed', 'failed', 'interrupted'))",
@@ -842,7 +843,7 @@ std::optional<StoredRun> RunStore::find_run(std::int64_t run_id) {
   Impl& s = *impl_;
   sqlite3_stmt* st = nullptr;
   if (sqlite3_prepare_v2(s.db,
-                         "SELECT command, scenario, config_ini, attack, algorithm, status, seed FROM runs WHERE run_id = ?",
+                         "SELECT command, scenario, config_ini, attack, algorithm, status, net_hash, seed FROM runs WHERE run_id = ?",
                          -1, &st, nullptr) != SQLITE_OK) {
     s.fail("cannot look up run " + std::to_string(run_id));
   }
@@ -854,8 +855,8 @@ std::optional<StoredRun> RunStore::find_run(std::int64_t run_id) {
       const unsigned char* t = sqlite3_column_text(st, c);
       return t ? std::string(reinterpret_cast<const char*>(t)) : std::string();
     };
-    out = StoredRun{text(0), text(1), text(2), text(3), text(4), text(5),
-                    static_cast<std::uint64_t>(sqlite3_column_int64(st, 6))};
+    out = StoredRun{text(0), text(1), text(2), text(3), text(4), text(5), text(6),
+                    static_cast<std::uint64_t>(sqlite3_column_int64(st, 7))};
   }
   sqlite3_finalize(st);
   if (rc != SQLITE_ROW && rc != SQLITE_DONE) s.fail("cannot look up run " + std::to_string(run_id));

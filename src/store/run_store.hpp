@@ -36,6 +36,7 @@ struct RunInfo {
   std::string algorithm;       // victim algorithm of train/eval runs; empty for simulate
   std::string precision;       // train/eval: the compute precision and why ("bf16 (auto: ...)"); empty for simulate
   std::string run_name;        // the sweep's name for the run (--run-name); empty outside sweeps
+  std::string net_hash;        // FNV-1a 64 of the scenario's .net.xml as the run read it (hex); "" = not recorded
 };
 
 // One run of a sweep's expanded grid (`starling sweep`): task index (SLURM_ARRAY_TASK_ID),
@@ -73,7 +74,7 @@ enum class RunStatus { Running, Completed, Failed, Interrupted };
 
 // A run row as stored (RunStore::find_run).
 struct StoredRun {
-  std::string command, scenario, config_ini, attack, algorithm, status;
+  std::string command, scenario, config_ini, attack, algorithm, status, net_hash;
   std::uint64_t seed = 0;
 };
 
@@ -101,7 +102,7 @@ class RunStore {
  public:
   // Stored in PRAGMA user_version; a database of any other version is refused.
   // 3: runs.run_name, the sweeps, sweep_runs and trajectories tables
-  // 4: run_origins and compacted_runs (starling merge / export), iterations.kl_coeff
+  // 4: run_origins and compacted_runs (starling merge / export), iterations.kl_coeff, runs.net_hash
   static constexpr int kSchemaVersion = 4;
   // How long a write transaction that finds the database busy is retried (rolled back, then
   // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.

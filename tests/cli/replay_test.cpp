@@ -97,6 +97,23 @@ TEST_F(Cli, ReplayRejectsBadInputWritingNothing) {
   expect_error({"replay", "--run", "1"}, {"--db"});
 }
 
+// A recording drawn on another net would put its cars in the wrong places: replay checks the net's
+// hash recorded with the run (runs.net_hash) and refuses a changed net, naming both hashes.
+TEST_F(Cli, ReplayRefusesANetThatIsNotTheOneTheRunDrove) {
+  const fs::path scn = copy_scenario(data, "intersection");
+  const std::string rec = data / "rec.sqlite";
+  ASSERT_EQ(run_starling({"simulate", "--scenario", scn.string(), "--agents", "4", "--horizon", "5", "--hard-stop", "10",
+                          "--seed", "1", "--db", rec, "--quiet", "--record-trajectories"},
+                         data.path())
+                .exit_code,
+            0);
+  EXPECT_EQ(Db(rec).one("SELECT length(net_hash) FROM runs"), "16");
+  // The same net with one more comment: other bytes, another hash.
+  std::ofstream(scn / "intersection.net.xml", std::ios::app) << "<!-- edited after recording -->\n";
+  expect_error({"replay", "--db", rec, "--run", "1", "--episode", "0", "--scenario", scn.string(), "--snapshots", work / "f"},
+               {"is not the one run 1 drove", "net hash"});
+}
+
 TEST_F(Cli, ReplayHelpExplainsEveryFlag) {
   const Result r = run_starling({"replay", "--help"}, work.path());
   EXPECT_EQ(r.exit_code, 0) << r;
