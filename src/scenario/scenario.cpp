@@ -276,8 +276,10 @@ Scenario::Scenario(ManifestDef manifest, const NetGeometry& net) : manifest_(std
   }
 
   // Every exit must be some spawn lane's destination: an exit no car can reach is a mistake in the
-  // manifest or a missing connection (found here, not only by driving).
-  for (const auto& exit : manifest_.exit_edges) {
+  // manifest or a missing connection (found here, not only by driving). Only once the spawn lanes
+  // themselves are sound: a broken spawn lane leaves exits unreached for its own reason.
+  const bool spawn_lanes_sound = problems.empty();
+  for (const auto& exit : spawn_lanes_sound ? manifest_.exit_edges : std::vector<std::string>{}) {
     bool reached = false;
     for (const auto& from : routes_) {
       for (const RouteLine& r : from) reached = reached || r.exit_edge == exit;
