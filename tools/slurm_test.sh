@@ -116,15 +116,17 @@ logs=$(ls "$t"/slurm/logs/*.out | wc -l)
 echo "records: $n completed runs, 8 array task logs"
 
 # Preemption: a longer grid, cancelled once some runs have started, then resubmitted.
-sed -e 's/^name = smoke/name = smoke-long/' -e 's/^env-steps = 64/env-steps = 320/' "$grid" > "$t/long.ini"
+sed -e 's/^name = smoke/name = smoke-long/' -e 's/^env-steps = 64/env-steps = 640/' "$grid" > "$t/long.ini"
 grid=$t/long.ini
 out=$t/long
 db=$out/sweep.sqlite
 "$starling" sweep "$grid" --out "$out" --emit-slurm "$t/slurm-long" --slurm-parallel 2 || fail "--emit-slurm failed"
 job=$(sbatch --parsable "$t/slurm-long/sweep.sbatch") || fail "sbatch refused the script"
+# Cancel while a train run is mid-way: it has recorded iterations and is still running (waiting for
+# "two runs have iterations" could find both already trained on a fast or a busy machine).
 for _ in $(seq 1 300); do
-  [ -f "$db" ] && [ "$(sqlite3 "$db" "SELECT COUNT(DISTINCT run_id) FROM iterations" 2>/dev/null)" -ge 2 ] 2>/dev/null && break
-  sleep 1
+  [ -f "$db" ] && [ "$(sqlite3 "$db" "SELECT COUNT(*) FROM runs r WHERE r.command = 'train' AND r.status = 'running' AND EXISTS (SELECT 1 FROM iterations i WHERE i.run_id = r.run_id)" 2>/dev/null)" -ge 1 ] 2>/dev/null && break
+  sleep 0.2
 done
 scancel "$job"
 wait_job "$job" 120 || fail "job $job did not leave the queue after scancel"
