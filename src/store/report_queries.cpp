@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "store/run_store.hpp"
+#include "store/sqlite_uri.hpp"
 
 #include <sqlite3.h>
 
@@ -85,18 +86,7 @@ ReportReader::ReportReader(const std::string& path) : impl_(std::make_unique<Imp
     // SQLite cannot create its -shm file. Opened as immutable, it is read as it lies on disk.
     sqlite3_close_v2(impl_->db);
     impl_->db = nullptr;
-    std::string uri = "file:";
-    for (const unsigned char c : std::filesystem::absolute(path).string()) {
-      if (std::isalnum(c) || c == '/' || c == '.' || c == '_' || c == '-') {
-        uri += static_cast<char>(c);
-      } else {
-        static const char* hex = "0123456789ABCDEF";
-        uri += '%';
-        uri += hex[c >> 4];
-        uri += hex[c & 15];
-      }
-    }
-    uri += "?immutable=1";
+    const std::string uri = store_detail::sqlite_uri(path, "immutable=1");
     if (sqlite3_open_v2(uri.c_str(), &impl_->db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) == SQLITE_OK) {
       version = read_version();
     }

@@ -9,6 +9,7 @@
 #include "store/run_store.hpp"
 
 #include "core/errors.hpp"
+#include "store/sqlite_uri.hpp"
 
 #include <sqlite3.h>
 
@@ -99,21 +100,8 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-// A read-only URI for ATTACH (percent-encoding what a URI path may not hold).
-std::string read_only_uri(const std::string& path) {
-  std::string out = "file:";
-  for (const unsigned char c : fs::absolute(path).string()) {
-    if (std::isalnum(c) || c == '/' || c == '.' || c == '_' || c == '-' || c == '~') {
-      out += static_cast<char>(c);
-    } else {
-      static const char* hex = "0123456789ABCDEF";
-      out += '%';
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out + "?mode=ro";
-}
+// A read-only URI for ATTACH.
+std::string read_only_uri(const std::string& path) { return store_detail::sqlite_uri(path, "mode=ro"); }
 
 // The input must be a Starling run store of this build's schema.
 void require_store(const std::string& path) {
