@@ -211,6 +211,23 @@ TEST_F(Cli, CheckWrongArgumentCount) {
   EXPECT_NE(r.err.find("exactly one scenario folder"), std::string::npos) << r;
 }
 
+// The rest of a small test scenario in dir, whose t.nod.xml and t.edg.xml (and the given netconvert
+// inputs) are written: the net built by netconvert, its .sumocfg, and a manifest with one agent
+// spawning on in_0 and exiting on out.
+fs::path finish_test_scenario(const fs::path& dir, const std::string& netconvert_inputs) {
+  const std::string cmd = "cd '" + dir.string() + "' && netconvert --node-files t.nod.xml --edge-files t.edg.xml" +
+                          netconvert_inputs +
+                          " --output-file t.net.xml --offset.disable-normalization true --tls.guess false >netconvert.log 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "netconvert.log");
+  write_text(dir / "t.sumocfg",
+             "<configuration><input><net-file value=\"t.net.xml\"/></input><time><step-length value=\"0.1\"/></time></configuration>\n");
+  write_text(dir / "scenario.ini",
+             "name = " + dir.filename().string() +
+                 "\nnet = t.net.xml\nsumocfg = t.sumocfg\nagents = 1\nhorizon = 1000\n[spawn]\nlanes = in_0\nslots_per_lane = 6\n"
+                 "slot_spacing_m = 8\nfirst_slot_m = 4\n[exits]\nedges = out\n");
+  return dir;
+}
+
 // A three-node net built here with netconvert: in (A -> B, 100 m) and out (B -> C). With C far
 // east the road runs straight through B; with C back beside A, the only connection at B is a
 // hairpin of radius ~1.75 m, tighter than the car's minimum turning radius (2.47 m wheelbase /
@@ -225,17 +242,7 @@ fs::path build_three_node_net(const fs::path& dir, double c_x, double c_y, const
              "<edges>\n  <edge id=\"in\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
              "  <edge id=\"out\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n</edges>\n");
   write_text(dir / "t.con.xml", "<connections>\n  <connection from=\"in\" to=\"out\" fromLane=\"0\" toLane=\"0\"/>\n</connections>\n");
-  const std::string cmd = "cd '" + dir.string() +
-                          "' && netconvert --node-files t.nod.xml --edge-files t.edg.xml --connection-files t.con.xml"
-                          " --output-file t.net.xml --offset.disable-normalization true --tls.guess false >netconvert.log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "netconvert.log");
-  write_text(dir / "t.sumocfg",
-             "<configuration><input><net-file value=\"t.net.xml\"/></input><time><step-length value=\"0.1\"/></time></configuration>\n");
-  write_text(dir / "scenario.ini",
-             "name = " + dir.filename().string() +
-                 "\nnet = t.net.xml\nsumocfg = t.sumocfg\nagents = 1\nhorizon = 1000\n[spawn]\nlanes = in_0\nslots_per_lane = 6\n"
-                 "slot_spacing_m = 8\nfirst_slot_m = 4\n[exits]\nedges = out\n");
-  return dir;
+  return finish_test_scenario(dir, " --connection-files t.con.xml");
 }
 
 TEST_F(Cli, CheckDrivesStraightThreeNodeNet) {
@@ -281,18 +288,7 @@ fs::path build_t_net(const fs::path& dir, double b_radius) {
              "<edges>\n  <edge id=\"in\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
              "  <edge id=\"out\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n"
              "  <edge id=\"on\" from=\"B\" to=\"D\" numLanes=\"1\" speed=\"22.22\" width=\"3.5\" allow=\"passenger\"/>\n</edges>\n");
-  const std::string cmd = "cd '" + dir.string() +
-                          "' && netconvert --node-files t.nod.xml --edge-files t.edg.xml"
-                          " --output-file t.net.xml --offset.disable-normalization true --tls.guess false --no-turnarounds true"
-                          " >netconvert.log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "netconvert.log");
-  write_text(dir / "t.sumocfg",
-             "<configuration><input><net-file value=\"t.net.xml\"/></input><time><step-length value=\"0.1\"/></time></configuration>\n");
-  write_text(dir / "scenario.ini",
-             "name = " + dir.filename().string() +
-                 "\nnet = t.net.xml\nsumocfg = t.sumocfg\nagents = 1\nhorizon = 1000\n[spawn]\nlanes = in_0\nslots_per_lane = 6\n"
-                 "slot_spacing_m = 8\nfirst_slot_m = 4\n[exits]\nedges = out\n");
-  return dir;
+  return finish_test_scenario(dir, " --no-turnarounds true");
 }
 
 // With B's turning radius at 1.5 m the lane-keeper leaves the road in the turn, and the fix names
