@@ -101,19 +101,30 @@ wait_job() {  # until job $1 has left the queue, at most $2 s
   return 1
 }
 
+# submit.sh: the array (a store per task under $out/tasks/) and, after it, the merge step into $db.
+submit() {  # $1: the emitted folder; sets array and merge to the two job ids
+  local line
+  line=$("$1/submit.sh") || fail "submit.sh failed: $line"
+  echo "$line"
+  array=$(sed -n 's/^submitted job array \([0-9]*\) and merge job \([0-9]*\) .*/\1/p' <<< "$line")
+  merge=$(sed -n 's/^submitted job array \([0-9]*\) and merge job \([0-9]*\) .*/\2/p' <<< "$line")
+  [ -n "$array" ] && [ -n "$merge" ] || fail "submit.sh printed no job ids: $line"
+}
 "$starling" sweep "$grid" --out "$out" --emit-slurm "$t/slurm" --slurm-parallel 2 || fail "--emit-slurm failed"
 start=$(date +%s)
-job=$(sbatch --parsable "$t/slurm/sweep.sbatch") || fail "sbatch refused the script"
-echo "submitted job array $job"
-wait_job "$job" 600 || fail "job $job still queued after 600 s: $(squeue -j "$job")"
-echo "job array $job finished in $(( $(date +%s) - start )) s"
+submit "$t/slurm"
+wait_job "$array" 600 || fail "job $array still queued after 600 s: $(squeue -j "$array")"
+echo "job array $array finished in $(( $(date +%s) - start )) s"
+wait_job "$merge" 120 || fail "merge job $merge still queued 120 s after the array: $(squeue -j "$merge")"
 status | tee "$t/status1"
-grep -q "states: done 8" "$t/status1" || fail "not every run is done after the array; slurm logs: $(tail -n 3 "$t"/slurm/logs/*.out)"
+grep -q "states: done 8" "$t/status1" || fail "not every run is done after the array and the merge; slurm logs: $(tail -n 3 "$t"/slurm/logs/*.out)"
 n=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs WHERE status = 'completed'")
-[ "$n" = 16 ] || fail "expected 16 completed runs (8 train + 8 eval), found $n"
-logs=$(ls "$t"/slurm/logs/*.out | wc -l)
+[ "$n" = 16 ] || fail "expected 16 completed runs (8 train + 8 eval) in the merged store, found $n"
+stores=$(ls "$out"/tasks/*/sweep.sqlite | wc -l)
+[ "$stores" = 8 ] || fail "expected 8 per-task stores under $out/tasks, found $stores"
+logs=$(ls "$t"/slurm/logs/*_*.out | grep -vc merge_ || true)
 [ "$logs" = 8 ] || fail "expected 8 per-task Slurm logs, found $logs"
-echo "records: $n completed runs, 8 array task logs"
+echo "records: $n completed runs merged from $stores task stores, 8 array task logs"
 
 # Preemption: a longer grid, cancelled once some runs have started, then resubmitted.
 sed -e 's/^name = smoke/name = smoke-long/' -e 's/^env-steps = 64/env-steps = 640/' "$grid" > "$t/long.ini"
@@ -121,21 +132,33 @@ grid=$t/long.ini
 out=$t/long
 db=$out/sweep.sqlite
 "$starling" sweep "$grid" --out "$out" --emit-slurm "$t/slurm-long" --slurm-parallel 2 || fail "--emit-slurm failed"
-job=$(sbatch --parsable "$t/slurm-long/sweep.sbatch") || fail "sbatch refused the script"
+submit "$t/slurm-long"
 # Cancel while a train run is mid-way: it has recorded iterations and is still running (waiting for
 # "two runs have iterations" could find both already trained on a fast or a busy machine).
+running() {  # train runs with iterations still running, over every task store
+  local n=0 f k
+  for f in "$out"/tasks/*/sweep.sqlite; do
+    [ -f "$f" ] || continue
+    k=$(sqlite3 "$f" "SELECT COUNT(*) FROM runs r WHERE r.command = 'train' AND r.status = 'running' AND EXISTS (SELECT 1 FROM iterations i WHERE i.run_id = r.run_id)" 2>/dev/null) || k=0
+    n=$((n + ${k:-0}))
+  done
+  echo "$n"
+}
 for _ in $(seq 1 300); do
-  [ -f "$db" ] && [ "$(sqlite3 "$db" "SELECT COUNT(*) FROM runs r WHERE r.command = 'train' AND r.status = 'running' AND EXISTS (SELECT 1 FROM iterations i WHERE i.run_id = r.run_id)" 2>/dev/null)" -ge 1 ] 2>/dev/null && break
+  [ "$(running)" -ge 1 ] && break
   sleep 0.2
 done
-scancel "$job"
-wait_job "$job" 120 || fail "job $job did not leave the queue after scancel"
+scancel "$array"
+wait_job "$array" 120 || fail "job $array did not leave the queue after scancel"
+# afterany: the merge step runs after a cancelled array too.
+wait_job "$merge" 120 || fail "merge job $merge still queued 120 s after the cancelled array"
 status | tee "$t/status2"
 stopped=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs WHERE status IN ('interrupted', 'running')")
-echo "after scancel: $stopped runs stopped mid-way"
-[ "$stopped" -ge 1 ] || fail "scancel stopped no run mid-way"
-job=$(sbatch --parsable "$t/slurm-long/sweep.sbatch") || fail "sbatch refused the resubmission"
-wait_job "$job" 900 || fail "resubmitted job $job still queued after 900 s"
+echo "after scancel and merge: $stopped runs stopped mid-way"
+[ "$stopped" -ge 1 ] || fail "scancel stopped no run mid-way (or the merge step did not record it)"
+submit "$t/slurm-long"
+wait_job "$array" 900 || fail "resubmitted job $array still queued after 900 s"
+wait_job "$merge" 120 || fail "merge job $merge still queued 120 s after the resubmitted array"
 status | tee "$t/status3"
 grep -q "states: done 8" "$t/status3" || fail "not every run is done after the resubmission"
 dup=$(sqlite3 "$db" "SELECT COUNT(*) FROM (SELECT run_name FROM runs WHERE command = 'train' GROUP BY run_name HAVING COUNT(*) > 1)")

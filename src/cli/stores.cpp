@@ -63,7 +63,8 @@ int merge_command(const std::vector<std::string>& args) {
     const std::vector<std::string> inputs(args.begin() + 1, args.end());
     const MergeStats s = merge_stores(args[0], inputs);
     std::cout << "merged " << inputs.size() << " store" << (inputs.size() > 1 ? "s" : "") << " into " << args[0] << ": "
-              << s.added << " runs added, " << s.already << " already there\n";
+              << s.added << " runs added, " << s.updated << " updated (further along than the copy there), " << s.already
+              << " already there\n";
     return 0;
   });
 }

@@ -1,7 +1,8 @@
 // cli: `starling sweep GRID.ini`: the expanded grid run as a local pool of `starling train` (and
 // `starling eval`) processes writing to one run store, resumable; `--status` lists every run's
-// state; `--task I` runs one run (a Slurm array task); `--emit-slurm DIR` writes the job-array
-// script. Grid files and the decisions are src/sweep; the semantics are docs/sweeps.md.
+// state; `--task I` runs one run (a Slurm array task); `--emit-slurm DIR` writes the job array,
+// its merge step and a submit script. Grid files and the decisions are src/sweep; the semantics
+// are docs/sweeps.md.
 #include "cli/attack_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/world.hpp"
@@ -220,7 +221,7 @@ std::string sbatch_quoted(const std::string& s) {
 }
 
 void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::string& dir, int parallel,
-                const std::vector<std::string>& slurm_options, const std::string& out_override) {
+                const std::vector<std::string>& slurm_options, const std::string& out_override, bool shared_store) {
   // Every check before anything is written.
   for (const std::string& o : slurm_options) {
     if (o.find_first_of("\n\r") != std::string::npos) {
@@ -233,6 +234,12 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
                        "--slurm-option=--partition=cpu");
     }
   }
+  const fs::path out = fs::absolute(g.out);
+  if (!shared_store && fs::absolute(g.db) != out / "sweep.sqlite") {
+    throw InputError("the grid names its own store ([sweep] db = " + g.db + "), but per-task stores live under <out>/tasks/; "
+                     "drop [sweep] db, or pass --slurm-shared-store to have every task write to " + g.db +
+                     " (only on a file system with working locks, never NFS)");
+  }
   constexpr std::size_t kSlurmMaxArraySize = 1001;  // stock slurm.conf MaxArraySize: task ids 0..1000
   if (runs.size() > kSlurmMaxArraySize) {
     std::cerr << "starling sweep: warning: " << runs.size() << " array tasks, but stock Slurm caps job arrays at "
@@ -240,45 +247,104 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
                  "for a larger MaxArraySize, or split the grid into grid files of at most "
               << kSlurmMaxArraySize << " runs each (--slurm-parallel only limits how many run at once)\n";
   }
-  fs::create_directories(fs::path(dir) / "logs");
-  const fs::path abs_dir = fs::absolute(dir);
-  const std::string script = (abs_dir / "sweep.sbatch").string();
-  const std::string tmp = script + ".tmp";
-  {
-    std::ofstream out(tmp);
-    const char* sumo_home = std::getenv("SUMO_HOME");
-    out << "#!/bin/bash\n"
-        << "# Written by `starling sweep " << g.file << " --emit-slurm " << dir << "`: one array task per run of sweep "
-        << g.name << " (" << runs.size() << " runs, grid hash " << sweep::grid_hash(g) << ").\n"
-        << "# Submit with `sbatch " << script << "`. Re-submitting is safe: completed runs are skipped, interrupted\n"
-        << "# or killed ones resume from their checkpoints, failed ones are retried ([sweep] retries). tasks.tsv\n"
-        << "# maps task ids to run names.\n"
-        << "#SBATCH --job-name=starling-" << g.name << "\n"
-        << "#SBATCH --array=0-" << runs.size() - 1 << "%" << parallel << "\n"
-        << "#SBATCH --output=" << sbatch_quoted((abs_dir / "logs" / "%A_%a.out").string()) << "\n"
-        << "#SBATCH --chdir=" << sbatch_quoted(fs::current_path().string()) << "\n"
-        << "#SBATCH --ntasks=1\n"
-        << "#SBATCH --cpus-per-task=1\n";
-    for (const std::string& o : slurm_options) out << "#SBATCH " << o << "\n";
-    const std::string home = sumo_home ? sumo_home : "/usr/share/sumo";
-    if (home.find_first_of("\"$`\\}\n") != std::string::npos) {
-      throw InputError("SUMO_HOME '" + home + "' holds a character a job script cannot carry (\" $ ` \\ } or a newline); move SUMO");
-    }
-    out << "export SUMO_HOME=\"${SUMO_HOME:-" << home << "}\"\n"
-        << "exec " << shell_quoted(sweep::self_executable()) << " sweep " << shell_quoted(fs::absolute(g.file).string())
-        << (out_override.empty() ? std::string() : " --out " + shell_quoted(fs::absolute(out_override).string()))
-        << " --task \"$SLURM_ARRAY_TASK_ID\"\n";
-    if (!out) throw InputError("cannot write " + tmp);
+  const char* sumo_home = std::getenv("SUMO_HOME");
+  const std::string home = sumo_home ? sumo_home : "/usr/share/sumo";
+  if (home.find_first_of("\"$`\\}\n") != std::string::npos) {
+    throw InputError("SUMO_HOME '" + home + "' holds a character a job script cannot carry (\" $ ` \\ } or a newline); move SUMO");
   }
-  fs::permissions(tmp, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
-  fs::rename(tmp, script);
+  const fs::path abs_dir = fs::absolute(dir);
+  const std::string logs = (abs_dir / "logs").string(), chdir = fs::current_path().string();
+  sbatch_quoted(logs);
+  sbatch_quoted(chdir);
+  fs::create_directories(abs_dir / "logs");
+  const std::string self = shell_quoted(sweep::self_executable()), grid = shell_quoted(fs::absolute(g.file).string());
+  const std::string out_flag = out_override.empty() ? std::string() : " --out " + shell_quoted(out.string());
+  // The lines every job script starts with: its name, log, folder, one CPU, the user's options.
+  auto header = [&](std::ostream& o, const std::string& job, const std::string& log_name) {
+    o << "#SBATCH --job-name=" << job << "\n"
+      << "#SBATCH --output=" << sbatch_quoted((abs_dir / "logs" / log_name).string()) << "\n"
+      << "#SBATCH --chdir=" << sbatch_quoted(chdir) << "\n"
+      << "#SBATCH --ntasks=1\n"
+      << "#SBATCH --cpus-per-task=1\n";
+    for (const std::string& o2 : slurm_options) o << "#SBATCH " << o2 << "\n";
+    o << "export SUMO_HOME=\"${SUMO_HOME:-" << home << "}\"\n";
+  };
+  // Written to a temporary name and renamed into place, executable.
+  auto write_script = [&](const std::string& name, const std::string& text) {
+    const std::string path = (abs_dir / name).string(), tmp = path + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << text;
+      if (!f) throw InputError("cannot write " + tmp);
+    }
+    fs::permissions(tmp, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
+    fs::rename(tmp, path);
+    return path;
+  };
+  const std::string head = "# Written by `starling sweep " + g.file + " --emit-slurm " + dir + "` for sweep " + g.name + " (" +
+                           std::to_string(runs.size()) + " runs, grid hash " + sweep::grid_hash(g) + ").\n";
+  std::ostringstream array;
+  array << "#!/bin/bash\n" << head;
+  if (shared_store) {
+    array << "# One array task per run, all writing to " << g.db << " (--slurm-shared-store: only on a file system\n"
+          << "# with working locks). Submit with `sbatch " << (abs_dir / "sweep.sbatch").string() << "`. Re-submitting is safe:\n"
+          << "# completed runs are skipped, interrupted or killed ones resume from their checkpoints, failed ones are\n"
+          << "# retried ([sweep] retries). tasks.tsv maps task ids to run names.\n";
+  } else {
+    array << "# One array task per run, each with a store, checkpoints and log of its own under\n"
+          << "# " << (out / "tasks").string() << "/<task>/ (no file shared between nodes: SQLite over NFS is unsafe);\n"
+          << "# merge.sbatch then combines them into " << (out / "sweep.sqlite").string() << ". Submit both with\n"
+          << "# `" << (abs_dir / "submit.sh").string() << "`. Re-submitting is safe: completed runs are skipped,\n"
+          << "# interrupted or killed ones resume from their checkpoints, failed ones are retried ([sweep] retries),\n"
+          << "# and the merge takes every run's latest state. tasks.tsv maps task ids to run names.\n";
+  }
+  array << "#SBATCH --array=0-" << runs.size() - 1 << "%" << parallel << "\n";
+  header(array, "starling-" + g.name, "%A_%a.out");
+  if (shared_store) {
+    array << "exec " << self << " sweep " << grid << out_flag << " --task \"$SLURM_ARRAY_TASK_ID\"\n";
+  } else {
+    array << "exec " << self << " sweep " << grid << " --out " << shell_quoted((out / "tasks").string())
+          << "/\"$SLURM_ARRAY_TASK_ID\" --task \"$SLURM_ARRAY_TASK_ID\"\n";
+  }
+  const std::string script = write_script("sweep.sbatch", array.str());
+  if (!shared_store) {
+    std::ostringstream merge;
+    merge << "#!/bin/bash\n" << head
+          << "# The merge step: every array task's store into " << (out / "sweep.sqlite").string() << " (starling merge:\n"
+          << "# idempotent, a run further along replaces its older copy). submit.sh runs it after the array\n"
+          << "# (--dependency=afterany), so it also runs after a cancelled or failed array; run it again any time.\n";
+    header(merge, "starling-" + g.name + "-merge", "merge_%j.out");
+    merge << "set -euo pipefail\nshopt -s nullglob\n"
+          << "stores=(" << shell_quoted((out / "tasks").string()) << "/*/sweep.sqlite)\n"
+          << "if [ ${#stores[@]} -eq 0 ]; then echo \"no task stores under " << (out / "tasks").string()
+          << " (did the array run?)\" >&2; exit 1; fi\n"
+          << "exec " << self << " merge " << shell_quoted((out / "sweep.sqlite").string()) << " \"${stores[@]}\"\n";
+    write_script("merge.sbatch", merge.str());
+    std::ostringstream submit;
+    submit << "#!/bin/bash\n" << head
+           << "# Submits the job array and, after it (whatever its tasks' ends), the merge step. Extra arguments go to\n"
+           << "# the array's sbatch (e.g. --time=24:00:00). Prints the two job ids.\n"
+           << "set -euo pipefail\n"
+           << "array=$(sbatch --parsable \"$@\" " << shell_quoted(script) << ")\n"
+           << "array=${array%%;*}\n"
+           << "merge=$(sbatch --parsable --dependency=afterany:\"$array\" " << shell_quoted((abs_dir / "merge.sbatch").string())
+           << ")\n"
+           << "echo \"submitted job array $array and merge job ${merge%%;*} (runs after the array)\"\n";
+    write_script("submit.sh", submit.str());
+  }
   std::ofstream tasks(abs_dir / "tasks.tsv");
   tasks << "task\trun_name\tscenario\talgo\tattack\tseed\n";
   for (const GridRun& r : runs) {
     tasks << r.task << "\t" << r.name << "\t" << r.scenario << "\t" << r.algorithm << "\t" << r.attack << "\t" << r.seed << "\n";
   }
-  std::cout << "wrote " << script << " (" << runs.size() << " array tasks, at most " << parallel
-            << " at once) and tasks.tsv; submit with: sbatch " << script << "\n";
+  if (shared_store) {
+    std::cout << "wrote " << script << " (" << runs.size() << " array tasks, at most " << parallel
+              << " at once, one shared store) and tasks.tsv; submit with: sbatch " << script << "\n";
+  } else {
+    std::cout << "wrote " << script << " (" << runs.size() << " array tasks, at most " << parallel
+              << " at once, a store each under " << (out / "tasks").string() << "), merge.sbatch and tasks.tsv; submit both with: "
+              << (abs_dir / "submit.sh").string() << "\n";
+  }
 }
 
 // The seconds a running train still needs, from the last progress line in its log ("... N s left").
@@ -572,7 +638,7 @@ int sweep_command(const std::vector<std::string>& args) {
     int jobs = cores, task = -1, parallel = 32;
     std::string tasks_text;
     double deadline_min = 0, throughput = 0;
-    bool status = false;
+    bool status = false, shared_store = false;
     std::vector<std::string> slurm_options;
     po::options_description desc("Options");
     desc.add_options()
@@ -585,7 +651,8 @@ int sweep_command(const std::vector<std::string>& args) {
         ("tasks", po::value(&tasks_text), "run only these tasks, e.g. 0-11 or 0,4,8-9: one part of the grid, with --out giving the part its own store (merge the parts with `starling merge`)")
         ("deadline", po::value(&deadline_min), "start no run that cannot finish within MINUTES from now (estimated from the store's completed runs of the same scenario and algorithm, else --throughput); the part then ends cleanly, the rest left pending")
         ("throughput", po::value(&throughput), "with --deadline: env steps per second to assume where the store has no completed train run of a scenario and algorithm yet")
-        ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run) and DIR/tasks.tsv, and exit")
+        ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run, each with its own store under <out>/tasks/), DIR/merge.sbatch (merges them into <out>/sweep.sqlite), DIR/submit.sh (submits both) and DIR/tasks.tsv, and exit")
+        ("slurm-shared-store", po::bool_switch(&shared_store), "with --emit-slurm: every array task writes to the grid's one store instead (no merge step; only on a file system with working locks, never NFS)")
         ("slurm-parallel", from_def(&parallel), "with --emit-slurm: array tasks running at once (--array=0-N%K)")
         ("slurm-option", po::value(&slurm_options)->composing(), "with --emit-slurm: an #SBATCH line, repeatable, e.g. --slurm-option=--partition=cpu --slurm-option=--time=24:00:00");
     po::positional_options_description positional;
@@ -629,9 +696,11 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     if (vm.count("throughput") && !vm.count("deadline")) throw InputError("--throughput only matters with --deadline; add --deadline MINUTES or drop it");
     if (!emit_dir.empty() && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
+    if (shared_store && emit_dir.empty()) throw InputError("--slurm-shared-store only matters with --emit-slurm DIR; add it or drop the flag");
     check_runs(g, runs);
     if (!emit_dir.empty()) {
-      emit_slurm(g, runs, emit_dir, std::min<int>(parallel, static_cast<int>(runs.size())), slurm_options, out_dir);
+      emit_slurm(g, runs, emit_dir, std::min<int>(parallel, static_cast<int>(runs.size())), slurm_options, out_dir,
+                 shared_store);
       return 0;
     }
     SweepDef def;

@@ -91,11 +91,15 @@ struct ExportStats {
 ExportStats export_compact(const std::string& src, const std::string& dst, int (*first_iteration)(int last_iteration));
 struct MergeStats {
   int added = 0, already = 0;  // runs copied; runs out already held (merging again changes nothing)
+  int updated = 0;             // runs out held in an earlier state (not completed, fewer rows), replaced
 };
 // Adds every run of each input to out (created when missing) with new run ids and its origin
 // (run_origins: the input's file name and run id, or the origin the input already recorded).
 // Refuses (InputError, out unchanged) an input of another schema, of another sweep or grid hash
 // than out's, or one whose run has the name and command of a different completed run in out.
+// A run out already holds (same command, name, start and configuration) is skipped, unless out's
+// copy is not completed and the input's is further along (another status, more rows): then the
+// input's rows replace it under out's run id (a part merged while it ran, merged again later).
 MergeStats merge_stores(const std::string& out, const std::vector<std::string>& inputs);
 
 class RunStore {

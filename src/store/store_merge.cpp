@@ -291,11 +291,44 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
                 runs.push_back({sqlite3_column_int64(st, 0), text(st, 1), text(st, 2), text(st, 3), text(st, 4), text(st, 5)});
               });
       const std::string origin = fs::path(in).filename().string();
+      // Every child row of src's run `from` under main's run `to`.
+      auto copy_children = [&](std::int64_t to, std::int64_t from) {
+        for (const char* table : kChildTables) {
+          const std::string cols = joined(columns(db, "main", table, true));
+          db.run(std::string("INSERT INTO main.") + table + " (run_id, " + cols + ") SELECT ?, " + cols + " FROM src." + table +
+                     " WHERE run_id = ?",
+                 {to, from});
+        }
+      };
       for (const SrcRun& r : runs) {
-        // The same run (merged before, or present in both inputs): nothing to do.
-        if (db.integer("SELECT COUNT(*) FROM main.runs WHERE command = ? AND run_name = ? AND started_at = ? AND config_ini = ?",
-                       {r.command, r.name, r.started, r.config}) > 0) {
-          ++stats.already;
+        // The same run (merged before, or present in both inputs): nothing to do, unless this
+        // input holds it further along (a part merged while the run ran, merged again after it
+        // ended or resumed): then its rows replace the older copy's, under the same run id.
+        std::int64_t existing = -1;
+        std::string existing_status;
+        db.rows("SELECT run_id, status FROM main.runs WHERE command = ? AND run_name = ? AND started_at = ? AND config_ini = ?",
+                {r.command, r.name, r.started, r.config}, [&](sqlite3_stmt* st) {
+                  existing = sqlite3_column_int64(st, 0);
+                  existing_status = text(st, 1);
+                });
+        if (existing >= 0) {
+          auto rows_of = [&](const std::string& schema, std::int64_t id) {
+            return db.integer("SELECT (SELECT COUNT(*) FROM " + schema + ".iterations WHERE run_id = ?1) +"
+                              " (SELECT COUNT(*) FROM " + schema + ".agent_episodes WHERE run_id = ?1)",
+                              {id});
+          };
+          const bool further = existing_status != "completed" &&
+                               (existing_status != r.status || rows_of("src", r.id) > rows_of("main", existing));
+          if (!further) {
+            ++stats.already;
+            continue;
+          }
+          for (const char* table : kChildTables) db.run(std::string("DELETE FROM main.") + table + " WHERE run_id = ?", {existing});
+          db.run("UPDATE main.runs SET (" + joined(run_cols) + ") = (SELECT " + joined(run_cols) +
+                     " FROM src.runs WHERE run_id = ?) WHERE run_id = ?",
+                 {r.id, existing});
+          copy_children(existing, r.id);
+          ++stats.updated;
           continue;
         }
         if (!r.name.empty() && r.status == "completed" &&
@@ -309,12 +342,7 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
         db.run("INSERT INTO main.runs (" + joined(run_cols) + ") SELECT " + joined(run_cols) + " FROM src.runs WHERE run_id = ?",
                {r.id});
         const std::int64_t id = sqlite3_last_insert_rowid(db.get());
-        for (const char* table : kChildTables) {
-          const std::string cols = joined(columns(db, "main", table, true));
-          db.run(std::string("INSERT INTO main.") + table + " (run_id, " + cols + ") SELECT ?, " + cols + " FROM src." + table +
-                     " WHERE run_id = ?",
-                 {id, r.id});
-        }
+        copy_children(id, r.id);
         // Provenance: where the run was first recorded.
         db.run("INSERT INTO main.run_origins SELECT ?1, COALESCE((SELECT origin_store FROM src.run_origins WHERE run_id = ?2), ?3),"
                " COALESCE((SELECT origin_run_id FROM src.run_origins WHERE run_id = ?2), ?2)",

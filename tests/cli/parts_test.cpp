@@ -51,7 +51,7 @@ TEST(Parts, TwoPartsMergedReportAsOnePartAndExportKeepsTheTables) {
   const std::string all = tmp / "all.sqlite";
   const Result m = run_starling({"merge", all, tmp / "p1/sweep.sqlite", tmp / "p2/sweep.sqlite"}, source_dir());
   ASSERT_EQ(m.exit_code, 0) << m;
-  EXPECT_NE(m.out.find("16 runs added, 0 already there"), std::string::npos) << m;
+  EXPECT_NE(m.out.find("16 runs added, 0 updated (further along than the copy there), 0 already there"), std::string::npos) << m;
   {
     Db db(all);
     EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE status = 'completed'"), "16");
@@ -66,7 +66,7 @@ TEST(Parts, TwoPartsMergedReportAsOnePartAndExportKeepsTheTables) {
   const std::uint64_t before = store_hash(all);
   const Result again = run_starling({"merge", all, tmp / "p2/sweep.sqlite", tmp / "p1/sweep.sqlite"}, source_dir());
   ASSERT_EQ(again.exit_code, 0) << again;
-  EXPECT_NE(again.out.find("0 runs added, 16 already there"), std::string::npos) << again;
+  EXPECT_NE(again.out.find("0 runs added, 0 updated (further along than the copy there), 16 already there"), std::string::npos) << again;
   EXPECT_EQ(store_hash(all), before);
   // A compact export: fewer agent-episodes, the same tables, one file.
   const std::string compact = tmp / "compact.sqlite";
@@ -131,6 +131,51 @@ TEST(Parts, MergeRefusesAnotherGridAndASecondRunUnderOneNameLeavingTheOutputUnch
     EXPECT_EQ(r.exit_code, 2) << r;
     EXPECT_TRUE(single_error_message(r.err)) << r;
   }
+  EXPECT_EQ(store_hash(out), before);
+}
+
+// A part merged while its train run was still running, merged again after the run ended: the
+// merged store takes the run's final state under the same run id (not the stale copy), and a
+// third merge changes nothing.
+TEST(Parts, MergingAgainAfterARunEndedTakesItsFinalState) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "a", "--tasks", "0"}, source_dir()).exit_code, 0);
+  const std::string final_store = tmp / "a/sweep.sqlite";
+  // The part as it was mid-run: the train run running after its first iteration, no eval yet.
+  const std::string early = tmp / "early.sqlite";
+  ASSERT_EQ(std::system(("sqlite3 '" + final_store + "' \"VACUUM INTO '" + early + "'\"").c_str()), 0);
+  ASSERT_EQ(std::system(("sqlite3 '" + early + "' \"UPDATE runs SET status = 'running', ended_at = NULL WHERE command = 'train';"
+                         " DELETE FROM iterations WHERE iteration > 1; DELETE FROM agent_episodes WHERE iteration > 1;"
+                         " DELETE FROM agent_episodes WHERE run_id IN (SELECT run_id FROM runs WHERE command = 'eval');"
+                         " DELETE FROM attack_steps WHERE run_id IN (SELECT run_id FROM runs WHERE command = 'eval');"
+                         " DELETE FROM runs WHERE command = 'eval'\"")
+                            .c_str()),
+            0);
+  const std::string out = tmp / "out.sqlite";
+  const Result first = run_starling({"merge", out, early}, source_dir());
+  ASSERT_EQ(first.exit_code, 0) << first;
+  EXPECT_NE(first.out.find("1 runs added, 0 updated"), std::string::npos) << first;
+  const std::string train_id = Db(out).one("SELECT run_id FROM runs WHERE command = 'train'");
+  const Result second = run_starling({"merge", out, final_store}, source_dir());
+  ASSERT_EQ(second.exit_code, 0) << second;
+  EXPECT_NE(second.out.find("1 runs added, 1 updated (further along than the copy there), 0 already there"), std::string::npos)
+      << second;
+  {
+    Db merged(out), part(final_store);
+    EXPECT_EQ(merged.one("SELECT run_id FROM runs WHERE command = 'train'"), train_id);
+    EXPECT_EQ(merged.one("SELECT status FROM runs WHERE command = 'train'"), "completed");
+    for (const char* q : {"SELECT COUNT(*) FROM iterations", "SELECT COUNT(*) FROM agent_episodes",
+                          "SELECT COUNT(*) FROM runs WHERE status = 'completed'", "SELECT SUM(success_rate) FROM iterations"}) {
+      EXPECT_EQ(merged.one(q), part.one(q)) << q;
+    }
+    EXPECT_EQ(merged.one("SELECT COUNT(*) FROM run_origins"), "2");
+  }
+  const std::uint64_t before = store_hash(out);
+  const Result third = run_starling({"merge", out, final_store, early}, source_dir());
+  ASSERT_EQ(third.exit_code, 0) << third;
+  EXPECT_NE(third.out.find("0 runs added, 0 updated (further along than the copy there), 3 already there"), std::string::npos)
+      << third;
   EXPECT_EQ(store_hash(out), before);
 }
 

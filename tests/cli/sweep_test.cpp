@@ -205,16 +205,68 @@ TEST(Sweep, EmitsASlurmArrayAndATaskRunsAloneAsAnArrayTaskWould) {
   EXPECT_NE(script.find("#SBATCH --array=0-2%2\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --partition=cpu\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --output=\"" + (tmp / "slurm/logs/%A_%a.out") + "\"\n"), std::string::npos) << script;
-  EXPECT_NE(script.find(" sweep '" + (tmp / "g.ini") + "' --task \"$SLURM_ARRAY_TASK_ID\"\n"), std::string::npos) << script;
+  // Per-task stores by default: each array task its own --out under <out>/tasks/.
+  EXPECT_NE(script.find(" sweep '" + (tmp / "g.ini") + "' --out '" + (tmp / "o/tasks") +
+                        "'/\"$SLURM_ARRAY_TASK_ID\" --task \"$SLURM_ARRAY_TASK_ID\"\n"),
+            std::string::npos)
+      << script;
+  const std::string merge = read_text(tmp / "slurm/merge.sbatch"), submit = read_text(tmp / "slurm/submit.sh");
+  EXPECT_NE(merge.find("#SBATCH --partition=cpu\n"), std::string::npos) << merge;
+  EXPECT_NE(submit.find("--dependency=afterany:"), std::string::npos) << submit;
+  for (const char* f : {"slurm/merge.sbatch", "slurm/submit.sh"}) {
+    EXPECT_EQ(std::system(("bash -n '" + tmp / f + "'").c_str()), 0) << f;
+  }
   EXPECT_EQ(lines_of(read_text(tmp / "slurm/tasks.tsv")).size(), 4u);
   EXPECT_EQ(lines_of(read_text(tmp / "slurm/tasks.tsv"))[2], "1\tintersection-ippo-local-benign-s2\t" +
                                                                  scenario("intersection") + "\tippo-local\tbenign\t2");
-  EXPECT_FALSE(fs::exists(tmp / "o/sweep.sqlite"));  // emitting starts nothing
+  EXPECT_FALSE(fs::exists(tmp / "o"));  // emitting starts nothing
+  // The merge step with no task run yet: a clear failure, nothing written.
+  EXPECT_NE(std::system(("bash '" + tmp / "slurm/merge.sbatch" + "' 2> '" + tmp / "merge0.err" + "'").c_str()), 0);
+  EXPECT_NE(read_text(tmp / "merge0.err").find("no task stores"), std::string::npos);
 
-  const Result task = run_starling({"sweep", tmp / "g.ini", "--task", "1"}, tmp.path());
-  ASSERT_EQ(task.exit_code, 0) << task;
-  Db db(tmp / "o/sweep.sqlite");
-  EXPECT_EQ(db.one("SELECT group_concat(run_name) FROM runs WHERE status = 'completed'"), "intersection-ippo-local-benign-s2");
+  // Two array tasks as Slurm runs them, then the merge step (a plain bash script once #SBATCH lines
+  // are comments): one store of both runs.
+  for (const char* t : {"1", "2"}) {
+    const Result task = run_starling({"sweep", tmp / "g.ini", "--out", tmp / "o/tasks/" + t, "--task", t}, tmp.path());
+    ASSERT_EQ(task.exit_code, 0) << task;
+  }
+  {
+    Db own(tmp / "o/tasks/1/sweep.sqlite");
+    EXPECT_EQ(own.one("SELECT group_concat(run_name) FROM runs WHERE status = 'completed'"), "intersection-ippo-local-benign-s2");
+  }
+  ASSERT_EQ(std::system(("bash '" + tmp / "slurm/merge.sbatch" + "' > '" + tmp / "merge.out" + "' 2>&1").c_str()), 0)
+      << read_text(tmp / "merge.out");
+  {
+    Db db(tmp / "o/sweep.sqlite");
+    EXPECT_EQ(db.one("SELECT group_concat(run_name) FROM (SELECT run_name FROM runs WHERE status = 'completed' ORDER BY run_name)"),
+              "intersection-ippo-local-benign-s2,intersection-ippo-local-benign-s3");
+  }
+  const Result st = run_starling({"sweep", tmp / "g.ini", "--status"}, tmp.path());
+  EXPECT_NE(st.out.find("done 2"), std::string::npos) << st;
+  // Merging again (a resubmission's merge step) changes nothing.
+  ASSERT_EQ(std::system(("bash '" + tmp / "slurm/merge.sbatch" + "' > '" + tmp / "merge2.out" + "' 2>&1").c_str()), 0);
+  EXPECT_NE(read_text(tmp / "merge2.out").find("0 runs added, 0 updated (further along than the copy there), 2 already there"),
+            std::string::npos)
+      << read_text(tmp / "merge2.out");
+
+  // --slurm-shared-store: every task writes the grid's one store, no merge step.
+  const Result shared = run_starling({"sweep", tmp / "g.ini", "--emit-slurm", tmp / "shared", "--slurm-shared-store"}, tmp.path());
+  ASSERT_EQ(shared.exit_code, 0) << shared;
+  EXPECT_NE(read_text(tmp / "shared/sweep.sbatch").find(" sweep '" + (tmp / "g.ini") + "' --task \"$SLURM_ARRAY_TASK_ID\"\n"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(tmp / "shared/merge.sbatch"));
+  const Result stray = run_starling({"sweep", tmp / "g.ini", "--slurm-shared-store"}, tmp.path());
+  EXPECT_EQ(stray.exit_code, 2) << stray;
+  EXPECT_TRUE(single_error_message(stray.err)) << stray;
+  // A grid that names its own store cannot have per-task stores: refused, nothing written.
+  write_text(tmp / "db.ini", tiny_grid(tmp / "o2", "1-2"));
+  replace_in(tmp / "db.ini", "[axes]", "db = " + tmp / "one.sqlite" + "\n[axes]");
+  const Result own_db = run_starling({"sweep", tmp / "db.ini", "--emit-slurm", tmp / "s2"}, tmp.path());
+  EXPECT_EQ(own_db.exit_code, 2) << own_db;
+  EXPECT_TRUE(single_error_message(own_db.err)) << own_db;
+  EXPECT_NE(own_db.err.find("--slurm-shared-store"), std::string::npos) << own_db;
+  EXPECT_FALSE(fs::exists(tmp / "s2"));
+
   const Result beyond = run_starling({"sweep", tmp / "g.ini", "--task", "3"}, tmp.path());
   EXPECT_EQ(beyond.exit_code, 2);
   EXPECT_NE(beyond.err.find("tasks 0..2"), std::string::npos) << beyond.err;
@@ -237,10 +289,15 @@ TEST(Sweep, SlurmScriptQuotesPathsAndRefusesBadOptionText) {
   write_text(tmp / "show.sh", "printf '%s\\n' " + exec_line.substr(exec_line.find(' ') + 1) + "\n");
   ASSERT_EQ(std::system(("SLURM_ARRAY_TASK_ID=1 bash '" + tmp / "show.sh" + "' > '" + words + "'").c_str()), 0);
   const auto w = lines_of(read_text(words));
-  ASSERT_EQ(w.size(), 5u) << read_text(words);
+  ASSERT_EQ(w.size(), 7u) << read_text(words);
   EXPECT_EQ(w[1], "sweep");
   EXPECT_EQ(w[2], dir + "/g.ini");
-  EXPECT_EQ(w[4], "1");
+  EXPECT_EQ(w[3], "--out");
+  EXPECT_EQ(w[4], tmp / "o/tasks/1");
+  EXPECT_EQ(w[6], "1");
+  for (const char* f : {"/slurm job/merge.sbatch", "/slurm job/submit.sh"}) {
+    EXPECT_EQ(std::system(("bash -n '" + dir + f + "'").c_str()), 0) << read_text(dir + f);
+  }
   for (const std::string bad : {"partition=cpu", "--time=1\n#SBATCH --mem=1"}) {
     const Result b = run_starling({"sweep", dir + "/g.ini", "--emit-slurm", tmp / "bad", "--slurm-option=" + bad}, tmp.path());
     EXPECT_EQ(b.exit_code, 2) << b;

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# One part of the study (issue 19), run from a build of the study's tagged commit, never from the
+# working tree: the tag named in results/study/TAG is checked out into a worktree of its own and built
+# there, the grid's tasks already completed in the committed parts (results/study/<sweep>/part-*.sqlite)
+# are skipped, the rest run with `starling sweep --tasks ... --deadline MINUTES` in a local part folder,
+# and at the end the part's completed runs are exported as one compact store beside the committed ones
+# (results/study/<sweep>/part-<id>.sqlite, commit it) and seed 1's final checkpoints are copied to
+# results/study/checkpoints/. Run it again in the same sitting and it resumes its own part (same folder,
+# same part file); in a later sitting, on any machine, it resumes from what is committed.
+#
+# Usage: tools/study_part.sh CONFIG.ini DEADLINE_MINUTES [TASKS]
+#   CONFIG.ini   the grid, e.g. configs/study_intersection.ini (read from the tag, not the working tree)
+#   DEADLINE     minutes from now; no run starts that cannot finish before then (starling sweep --deadline)
+#   TASKS        optional task list (0-11, 0,3,6,9) to restrict this part; done tasks are still skipped
+# Environment: STUDY_WORKTREE (default: ../starling-study-<tag> beside this checkout), STUDY_PART_DIR
+#   (default: results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
+#   scenario and algorithm has completed in the part; default 450, about CoPO's rate on the intersection; a completed run's own rate replaces it), STUDY_JOBS (default 1: one bf16
+#   --overlap run keeps both cores of a 2-core machine busy).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+die() { echo "study_part: $*" >&2; exit 2; }
+[ $# -ge 2 ] && [ $# -le 3 ] || die "usage: tools/study_part.sh CONFIG.ini DEADLINE_MINUTES [TASKS]"
+config=$1 deadline=$2 tasks_arg=${3:-}
+[[ $deadline =~ ^[0-9]+$ ]] && [ "$deadline" -gt 0 ] || die "DEADLINE_MINUTES '$deadline' must be a positive whole number of minutes"
+[ -f results/study/TAG ] || die "results/study/TAG is missing: it names the study's tagged commit (git tag NAME; echo NAME > results/study/TAG)"
+tag=$(tr -d '[:space:]' < results/study/TAG)
+git rev-parse -q --verify "refs/tags/$tag" > /dev/null || die "results/study/TAG names '$tag', which is not a tag of this repository (git tag --list)"
+
+wt=${STUDY_WORKTREE:-$(dirname "$repo")/starling-study-$tag}
+if [ ! -d "$wt" ]; then
+  echo "study_part: checking out $tag into $wt"
+  git worktree add --detach "$wt" "$tag" > /dev/null
+fi
+[ "$(git -C "$wt" rev-parse HEAD)" = "$(git rev-parse "$tag^{commit}")" ] || die "$wt is not at $tag; remove it (git worktree remove $wt) or set STUDY_WORKTREE"
+[ -z "$(git -C "$wt" status --porcelain)" ] || die "$wt has local changes; the study runs from the tag as committed (git -C $wt status)"
+[ -f "$wt/$config" ] || die "$config is not in the tag $tag (git show $tag --stat)"
+if [ ! -x "$wt/build/src/starling" ]; then
+  echo "study_part: building $tag in $wt (build log: $wt/build.log)"
+  "$wt/tools/build.sh" > /dev/null
+fi
+bin=$wt/build/src/starling
+export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
+
+name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*\([^[:space:]#;]*\).*/\1/p' "$wt/$config" | head -n 1)
+[ -n "$name" ] || die "$config has no [sweep] name"
+committed=results/study/$name
+mkdir -p "$committed" results/study/checkpoints
+
+# Tasks completed (train and eval) in the committed parts.
+done_tasks=""
+for part in "$committed"/part-*.sqlite; do
+  [ -f "$part" ] || continue
+  done_tasks+=" $(sqlite3 "file:$part?immutable=1" "
+    SELECT t.task FROM sweep_runs t JOIN sweeps w ON w.sweep_id = t.sweep_id
+    WHERE w.name = '$name'
+      AND EXISTS (SELECT 1 FROM runs r WHERE r.run_name = t.run_name AND r.command = 'train' AND r.status = 'completed')
+      AND EXISTS (SELECT 1 FROM runs r WHERE r.run_name = t.run_name AND r.command = 'eval' AND r.status = 'completed');" | tr '\n' ' ')"
+done
+# The grid's size, from the sweep itself (a store-less --status names it).
+probe=$(mktemp -d)
+total=$(cd "$wt" && "$bin" sweep "$config" --out "$probe/none" --status | sed -n 's/.*; \([0-9]*\) runs to do$/\1/p')
+rmdir "$probe"
+[ -n "$total" ] || die "could not read the number of tasks of $config from starling sweep --status"
+
+expand() {  # "0-2,5" -> "0 1 2 5"
+  local out="" item
+  IFS=, read -ra items <<< "$1"
+  for item in "${items[@]}"; do
+    if [[ $item =~ ^([0-9]+)-([0-9]+)$ ]]; then out+=" $(seq -s ' ' "${BASH_REMATCH[1]}" "${BASH_REMATCH[2]}")"
+    elif [[ $item =~ ^[0-9]+$ ]]; then out+=" $item"
+    else die "TASKS '$1': '$item' is neither an index nor a range like 0-11"; fi
+  done
+  echo "$out"
+}
+if [ -n "$tasks_arg" ]; then wanted=$(expand "$tasks_arg"); else wanted=$(seq -s ' ' 0 $((total - 1))); fi
+todo=""
+for t in $wanted; do
+  [[ " $done_tasks " == *" $t "* ]] || todo+="${todo:+,}$t"
+done
+echo "study_part: $name from $tag; committed parts hold $(wc -w <<< "$done_tasks") of $total tasks done"
+if [ -z "$todo" ]; then
+  echo "study_part: nothing left to run${tasks_arg:+ among tasks $tasks_arg}"
+  exit 0
+fi
+
+partdir=${STUDY_PART_DIR:-results/sweeps/$name-part}
+mkdir -p "$partdir"
+[ -f "$partdir/part-id" ] || date -u +%Y%m%dT%H%M%SZ > "$partdir/part-id"
+partfile=$committed/part-$(cat "$partdir/part-id").sqlite
+echo "study_part: tasks $todo, deadline $deadline min, part folder $partdir, compact store $partfile"
+status=0
+(cd "$wt" && "$bin" sweep "$config" --out "$repo/$partdir" --jobs "${STUDY_JOBS:-1}" --tasks "$todo" \
+    --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-450}") || status=$?
+
+completed=$(sqlite3 "$partdir/sweep.sqlite" "SELECT COUNT(*) FROM runs WHERE command = 'eval' AND status = 'completed'" 2>/dev/null || echo 0)
+if [ "$completed" -gt 0 ]; then
+  rm -f "$partfile.tmp"
+  "$bin" export --db "$partdir/sweep.sqlite" --out "$partfile.tmp"
+  mv "$partfile.tmp" "$partfile"
+  # Seed 1's final checkpoint of every evaluated cell (a reader evaluates or replays it without training).
+  for run in $(sqlite3 "$partdir/sweep.sqlite" "SELECT run_name FROM runs WHERE command = 'eval' AND status = 'completed' AND run_name LIKE '%-s1'"); do
+    for ck in "$partdir/runs/$run"/latest-*.ckpt; do
+      [ -f "$ck" ] && cp "$ck" "results/study/checkpoints/$run.ckpt"
+    done
+  done
+  echo "study_part: $completed evaluated runs in $partfile; commit results/study/"
+fi
+exit "$status"
