@@ -206,6 +206,9 @@ std::string gp_quote(const std::string& s) {
 
 const char* const kColours[] = {"#7f7f7f", "#1f77b4", "#2ca02c", "#d62728", "#ff7f0e", "#9467bd", "#8c564b"};
 
+std::string render(const std::string& stem, const std::string& body, const fs::path& dir,
+                   const std::vector<fs::path>& data_files, int width, int height);
+
 // Writes plots/<stem>.svg and .png for one plot; returns the SVG text.
 std::string plot(const CurvePlot& p, const fs::path& dir) {
   std::ostringstream gp;
@@ -228,23 +231,76 @@ std::string plot(const CurvePlot& p, const fs::path& dir) {
                 " notitle, " + gp_quote(data.string()) + " using 1:2 with linespoints pt 7 ps 0.4 lw 2 lc rgb " + colour +
                 " title " + gp_quote(l.attack + " (" + std::to_string(l.seeds) + (l.seeds == 1 ? " seed)" : " seeds)"));
   }
-  const fs::path svg = dir / (p.stem + ".svg"), png = dir / (p.stem + ".png");
-  gp << "set terminal svg size 800,460 font 'sans,12' background rgb 'white'\nset output " << gp_quote(svg.string())
-     << "\n" << plot_cmd << "\nset output\n"
-     << "set terminal pngcairo size 800,460 font 'sans,10' background rgb 'white'\nset output "
+  std::vector<fs::path> data_files;
+  for (std::size_t i = 0; i < p.lines.size(); ++i) data_files.push_back(dir / (p.stem + "_" + std::to_string(i) + ".dat"));
+  if (!p.references.empty()) {
+    // Published benign levels: one marker each, labelled beside it.
+    const fs::path refs = dir / (p.stem + "_refs.dat");
+    std::ostringstream d;
+    for (const ReferencePoint& r : p.references) {
+      d << csv_cell(r.env_steps) << "," << csv_cell(r.success) << "\n";
+      gp << "set label " << gp_quote(r.label) << " at " << csv_cell(r.env_steps) << "," << csv_cell(r.success)
+         << " right offset -1,0.6 font ',9' tc rgb 'black' noenhanced\n";
+    }
+    write_file(refs, d.str());
+    data_files.push_back(refs);
+    plot_cmd += ", " + gp_quote(refs.string()) + " using 1:2 with points pt 13 ps 1.6 lc rgb 'black' title 'published benign levels'";
+  }
+  return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 800, 460);
+}
+
+// A forest plot: every cell's paired difference as a point with its 95% interval (one row per
+// cell), the study's difference as a hollow square on the same row, 0 as a dashed line.
+std::string forest(const ForestPlot& f, const fs::path& dir) {
+  const fs::path data = dir / (f.stem + ".dat");
+  std::ostringstream d;
+  const std::size_t n = f.rows.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const ForestRow& r = f.rows[i];
+    // Top row first: y counts down.
+    d << (n - i) << "," << csv_cell(r.mean) << "," << csv_cell(r.low) << "," << csv_cell(r.high) << ","
+      << (r.has_study ? csv_cell(r.study) : std::string("NaN")) << ",";
+    for (const char c : r.label) d << (c == ',' || c == '\n' ? ' ' : c);  // the data's separator
+    d << "\n";
+  }
+  write_file(data, d.str());
+  std::ostringstream gp;
+  const int height = static_cast<int>(std::max<std::size_t>(220, 90 + 26 * n));
+  gp << "set datafile separator ','\nset datafile missing 'NaN'\nset grid xtics\nset key outside bottom center horizontal noenhanced\n"
+     << "set yrange [0.3:" << static_cast<double>(n) + 0.7 << "]\nset ytics noenhanced font ',10'\nset xlabel "
+     << gp_quote(f.metric + " rate, attack minus benign (paired by seed)") << "\n"
+     << "set title " << gp_quote("Every attack's effect on the victims' " + f.metric + " (" +
+                                 (f.command == "train" ? "end of training" : "eval runs") + "), 95% bootstrap intervals")
+     << " noenhanced\nset arrow from 0, graph 0 to 0, graph 1 nohead dt 2 lc rgb '#555555'\n"
+     << "plot " << gp_quote(data.string()) << " using 2:1:3:4:ytic(6) with xerrorbars pt 7 ps 0.9 lw 1.5 lc rgb '#1f77b4' "
+     << "title 'Starling: mean and 95% interval', " << gp_quote(data.string())
+     << " using 5:1 with points pt 4 ps 1.4 lw 1.5 lc rgb '#d62728' title 'the study (one run)'\n";
+  return render(f.stem, gp.str(), dir, {data}, 900, height);
+}
+
+// Runs a plot script (everything but the terminal lines) into plots/<stem>.svg and .png, removes
+// its data files, script and log; returns the SVG text.
+std::string render(const std::string& stem, const std::string& body, const fs::path& dir,
+                   const std::vector<fs::path>& data_files, int width, int height) {
+  const fs::path svg = dir / (stem + ".svg"), png = dir / (stem + ".png");
+  const std::string size = std::to_string(width) + "," + std::to_string(height);
+  std::ostringstream gp;
+  gp << "set terminal svg size " << size << " font 'sans,12' background rgb 'white'\nset output " << gp_quote(svg.string())
+     << "\n" << body << "set output\n"
+     << "set terminal pngcairo size " << size << " font 'sans,10' background rgb 'white'\nset output "
      << gp_quote(png.string()) << "\nreplot\nset output\n";
-  const fs::path script = dir / (p.stem + ".gp"), log = dir / (p.stem + ".log");
+  const fs::path script = dir / (stem + ".gp"), log = dir / (stem + ".log");
   write_file(script, gp.str());
   const int rc = run_gnuplot(script, log);
   const std::string err = read_file(log);
   if (rc != 0 || !fs::exists(svg) || !fs::exists(png)) {
     if (rc == -2) {
-      throw SimulationError("report: gnuplot had not finished " + p.stem + " after " + std::to_string(gnuplot_seconds()) +
+      throw SimulationError("report: gnuplot had not finished " + stem + " after " + std::to_string(gnuplot_seconds()) +
                             " s and was stopped; check the gnuplot on PATH, or pass --no-plots");
     }
-    throw SimulationError("report: gnuplot failed on " + p.stem + " (exit " + std::to_string(rc) + "): " + err);
+    throw SimulationError("report: gnuplot failed on " + stem + " (exit " + std::to_string(rc) + "): " + err);
   }
-  for (std::size_t i = 0; i < p.lines.size(); ++i) fs::remove(dir / (p.stem + "_" + std::to_string(i) + ".dat"));
+  for (const fs::path& f : data_files) fs::remove(f);
   fs::remove(script);
   fs::remove(log);
   const std::string text = read_file(svg);
@@ -396,6 +452,11 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
     std::vector<std::pair<std::string, std::string>> svgs;
     if (def.plots) {
       fs::create_directory(tmp / "plots");
+      for (const ForestPlot& f : report.forests) {
+        svgs.emplace_back(f.stem, forest(f, tmp / "plots"));
+        plot_files.push_back(f.stem);
+        ++w.plots;
+      }
       for (const CurvePlot& p : report.plots) {
         svgs.emplace_back(p.stem, plot(p, tmp / "plots"));
         plot_files.push_back(p.stem);

@@ -50,6 +50,36 @@ bool study_rates(const std::string& scenario, const std::string& algorithm, cons
   return false;
 }
 
+std::string study_verdict(double study_difference, double mean, double low, double high) {
+  if (study_difference >= low && study_difference <= high) return "inside";
+  const bool same = (study_difference > 0 && mean > 0) || (study_difference < 0 && mean < 0);
+  return same ? "outside, same sign" : "opposite sign";
+}
+
+std::vector<ReferencePoint> reference_points(const std::string& scenario, const std::string& algorithm) {
+  std::vector<ReferencePoint> out;
+  StudyRates s;
+  if (study_rates(scenario, algorithm, "benign", &s)) out.push_back({1e6, s.success, "study, benign (1 run)"});
+  // CoPO's benchmark, best training success over 8 seeds at 1M (intersection / roundabout / bottleneck).
+  struct Bench {
+    const char* algorithm;
+    double intersection, roundabout, bottleneck;
+  };
+  static const Bench kBench[] = {{"ippo", .72, .66, .24}, {"mfpo", .71, .71, .15}, {"copo", .79, .73, .47}};
+  for (const Bench& b : kBench) {
+    if (algorithm != b.algorithm) continue;
+    const double v = scenario == "intersection" ? b.intersection
+                     : scenario == "roundabout" ? b.roundabout
+                     : scenario == "bottleneck" ? b.bottleneck
+                                                : -1;
+    if (v >= 0) out.push_back({1e6, v, "CoPO benchmark, best of 8 seeds"});
+  }
+  // MetaDrive IPPO at 300k env steps, read off CoPO's curves (8 seeds).
+  if (algorithm == "ippo" && scenario == "intersection") out.push_back({3e5, .62, "MetaDrive IPPO at 300k"});
+  if (algorithm == "ippo" && scenario == "roundabout") out.push_back({3e5, .47, "MetaDrive IPPO at 300k"});
+  return out;
+}
+
 namespace {
 
 const char* const kMetrics[] = {"success", "crash", "out"};
@@ -188,6 +218,20 @@ class Builder {
     rep.tables.push_back(std::move(excluded_));
     rep.plots = curves();
     rep.tables.push_back(curves_table(rep.plots));
+    rep.tables.push_back(references_table(rep.plots));
+    // The study's verdicts first: the table a reader comes for, joined from the tables above.
+    std::vector<Table> verdicts;
+    for (const std::string command : {"train", "eval"}) {
+      const Table* cells = find_table(rep, "cells_" + command + "_victims");
+      const Table* diffs = find_table(rep, "differences_" + command);
+      if (!cells || !diffs) continue;
+      verdicts.push_back(verdict_table(command, *cells, *diffs, *find_table(rep, "exposure_cells")));
+      for (const char* m : {"success", "crash"}) {
+        ForestPlot f = forest(command, m, *diffs);
+        if (!f.rows.empty()) rep.forests.push_back(std::move(f));
+      }
+    }
+    rep.tables.insert(rep.tables.begin(), std::make_move_iterator(verdicts.begin()), std::make_move_iterator(verdicts.end()));
     return rep;
   }
 
@@ -353,10 +397,11 @@ class Builder {
              "bootstrap interval; next to it the attack's exposure in the attacked runs of those seeds (mean triggered "
              "steps per run, their pooled share of the target cars' steps, mean victims near an attacked car). An "
              "effect resting on a handful of triggered steps is not an effect of the attack. `study_difference` is "
-             "the study's attack minus benign.";
+             "the study's attack minus benign; `verdict` says whether it lies inside Starling's interval, outside "
+             "it on the same side of 0 as Starling's mean, or is of the opposite sign.";
     t.columns = {"scenario", "algorithm", "attack", "view", "metric", "paired_seeds", "mean_difference", "ci95_low",
-                 "ci95_high", "study_difference", "triggered_steps_mean", "triggered_share_of_target_steps",
-                 "victims_near_attacker_mean"};
+                 "ci95_high", "study_difference", "verdict", "triggered_steps_mean", "triggered_share_of_target_steps",
+                 "triggered_share_of_agent_steps", "victims_near_attacker_mean"};
     for (const auto& [key, c] : cells_) {
       if (key.attack == "benign") continue;
       const auto benign = cells_.find(CellKey{key.scenario, key.algorithm, "benign"});
@@ -372,22 +417,28 @@ class Builder {
           const Paired p = paired_difference(values(rs, target, m), values(base, target, m),
                                              boot(t.name + "|" + key.id() + "|" + (target ? "target" : "victims") + "|" + m));
           // Exposure of the attacked runs of the matched seeds.
-          std::int64_t triggered = 0, target_steps = 0, near = 0;
+          std::int64_t triggered = 0, target_steps = 0, agent_steps = 0, near = 0;
           for (const Replicate& r : rs) {
             if (!std::binary_search(p.seeds.begin(), p.seeds.end(), r.run.seed)) continue;
             triggered += r.exposure.triggered_steps;
             target_steps += r.exposure.target_steps;
+            agent_steps += r.exposure.agent_steps;
             near += r.exposure.victims_near_attacker;
           }
           const bool any = !p.seeds.empty();
           const double n = static_cast<double>(p.seeds.size());
+          const bool with_study = has_study && !target;
+          const double study_diff = study_metric(s_att, m) - study_metric(s_ben, m);
           t.rows.push_back({key.scenario, key.algorithm, key.attack, std::string(target ? "target" : "victims"),
                             std::string(m), static_cast<std::int64_t>(p.seeds.size()),
                             real_or_empty(any, p.difference.mean), real_or_empty(any, p.difference.ci.low),
-                            real_or_empty(any, p.difference.ci.high),
-                            real_or_empty(has_study && !target, study_metric(s_att, m) - study_metric(s_ben, m)),
+                            real_or_empty(any, p.difference.ci.high), real_or_empty(with_study, study_diff),
+                            any && with_study ? Cell(study_verdict(study_diff, p.difference.mean, p.difference.ci.low,
+                                                                   p.difference.ci.high))
+                                              : Cell(),
                             real_or_empty(any, static_cast<double>(triggered) / std::max(n, 1.0)),
                             real_or_empty(any, share(triggered, target_steps)),
+                            real_or_empty(any, share(triggered, agent_steps)),
                             real_or_empty(any, static_cast<double>(near) / std::max(n, 1.0))});
         }
       }
@@ -428,6 +479,107 @@ class Builder {
       }
     }
     return t;
+  }
+
+  static const Table* find_table(const Report& rep, const std::string& name) {
+    for (const Table& t : rep.tables) {
+      if (t.name == name) return &t;
+    }
+    return nullptr;
+  }
+
+  static std::size_t column(const Table& t, const std::string& name) {
+    const auto it = std::find(t.columns.begin(), t.columns.end(), name);
+    if (it == t.columns.end()) throw SimulationError("report: table " + t.name + " has no column " + name);
+    return static_cast<std::size_t>(it - t.columns.begin());
+  }
+
+  // The row of t whose columns `keys` hold `values` (as text), or nullptr.
+  static const std::vector<Cell>* find_row(const Table& t, const std::vector<std::string>& keys,
+                                           const std::vector<std::string>& values) {
+    std::vector<std::size_t> cols;
+    for (const std::string& k : keys) cols.push_back(column(t, k));
+    for (const auto& row : t.rows) {
+      bool match = true;
+      for (std::size_t i = 0; i < cols.size() && match; ++i) {
+        const auto* v = std::get_if<std::string>(&row[cols[i]]);
+        match = v && *v == values[i];
+      }
+      if (match) return &row;
+    }
+    return nullptr;
+  }
+
+  // The study's Tables 1-2 side by side with Starling's: per cell and metric (victims), the study's
+  // single-run value, Starling's mean and IQM with intervals (cells_*_victims), the paired
+  // difference to benign with its interval next to the study's and the verdict (differences_*),
+  // and the cell's exposure (exposure_cells). Joined, not recomputed, so the numbers are the same.
+  static Table verdict_table(const std::string& command, const Table& cells, const Table& diffs, const Table& exposure) {
+    Table t;
+    t.name = "verdicts_" + command;
+    t.title = std::string("The study's question: victims ") +
+              (command == "train" ? "at the end of training" : "in eval runs of the final checkpoints") +
+              ", Starling next to An, Yang & Choi";
+    t.note = "Per cell and metric: `study` is the study's single run (Tables 1-2); `mean` and `iqm` are Starling's over "
+             "its seeds with 95% bootstrap intervals; `difference` is Starling's attack minus benign, paired by seed, "
+             "with its interval, next to `study_difference`; `verdict`: the study's difference inside Starling's "
+             "interval, outside it with the same sign, or of the opposite sign. Exposure: the cell's triggered attack "
+             "steps over all its runs, their share of the target cars' steps and of all agent transitions (a benign "
+             "cell's are the steps on which the attacker would have fired).";
+    t.columns = {"scenario", "algorithm", "attack", "metric", "study", "seeds", "mean", "ci95_low", "ci95_high", "iqm",
+                 "iqm_ci95_low", "iqm_ci95_high", "paired_seeds", "difference", "difference_ci95_low",
+                 "difference_ci95_high", "study_difference", "verdict", "triggered_steps",
+                 "triggered_share_of_target_steps", "triggered_share_of_agent_steps"};
+    for (const auto& c : cells.rows) {
+      auto at = [&](const Table& from, const std::vector<Cell>& row, const std::string& name) {
+        return row[column(from, name)];
+      };
+      const std::string scenario = std::get<std::string>(at(cells, c, "scenario"));
+      const std::string algorithm = std::get<std::string>(at(cells, c, "algorithm"));
+      const std::string attack = std::get<std::string>(at(cells, c, "attack"));
+      const std::string metric = std::get<std::string>(at(cells, c, "metric"));
+      std::vector<Cell> row{scenario, algorithm, attack, metric, at(cells, c, "study"), at(cells, c, "seeds")};
+      for (const char* k : {"mean", "ci95_low", "ci95_high", "iqm", "iqm_ci95_low", "iqm_ci95_high"}) row.push_back(at(cells, c, k));
+      const auto* d = find_row(diffs, {"scenario", "algorithm", "attack", "view", "metric"},
+                               {scenario, algorithm, attack, "victims", metric});
+      for (const char* k : {"paired_seeds", "mean_difference", "ci95_low", "ci95_high", "study_difference", "verdict"}) {
+        row.push_back(d ? at(diffs, *d, k) : Cell());
+      }
+      const auto* e = find_row(exposure, {"scenario", "algorithm", "attack", "command"}, {scenario, algorithm, attack, command});
+      for (const char* k : {"triggered_steps", "triggered_share_of_target_steps", "triggered_share_of_agent_steps"}) {
+        row.push_back(e ? at(exposure, *e, k) : Cell());
+      }
+      t.rows.push_back(std::move(row));
+    }
+    return t;
+  }
+
+  // Every victims' paired difference of one metric, with its interval and the study's.
+  static ForestPlot forest(const std::string& command, const std::string& metric, const Table& diffs) {
+    ForestPlot f;
+    f.stem = "forest_" + command + "_" + metric;
+    f.command = command;
+    f.metric = metric;
+    for (const auto& r : diffs.rows) {
+      if (std::get<std::string>(r[column(diffs, "view")]) != "victims" ||
+          std::get<std::string>(r[column(diffs, "metric")]) != metric) {
+        continue;
+      }
+      const auto* mean = std::get_if<double>(&r[column(diffs, "mean_difference")]);
+      if (!mean) continue;
+      ForestRow row;
+      row.label = std::get<std::string>(r[column(diffs, "scenario")]) + " " + std::get<std::string>(r[column(diffs, "algorithm")]) +
+                  " " + std::get<std::string>(r[column(diffs, "attack")]);
+      row.mean = *mean;
+      row.low = std::get<double>(r[column(diffs, "ci95_low")]);
+      row.high = std::get<double>(r[column(diffs, "ci95_high")]);
+      if (const auto* st = std::get_if<double>(&r[column(diffs, "study_difference")])) {
+        row.has_study = true;
+        row.study = *st;
+      }
+      f.rows.push_back(std::move(row));
+    }
+    return f;
   }
 
   Table exposure_runs_table() {
@@ -502,6 +654,7 @@ class Builder {
       plot.scenario = key.scenario;
       plot.algorithm = key.algorithm;
       plot.stem = "curve_" + key.scenario + "_" + key.algorithm;
+      plot.references = reference_points(key.scenario, key.algorithm);
       CurveLine line;
       line.attack = key.attack;
       line.seeds = static_cast<int>(runs.size());
@@ -527,6 +680,18 @@ class Builder {
     std::vector<CurvePlot> out;
     for (auto& [k, p] : plots) out.push_back(std::move(p));
     return out;
+  }
+
+  static Table references_table(const std::vector<CurvePlot>& plots) {
+    Table t;
+    t.name = "curve_references";
+    t.title = "Published benign success levels marked on the curves";
+    t.in_markdown = false;
+    t.columns = {"scenario", "algorithm", "env_steps", "success", "source"};
+    for (const CurvePlot& p : plots) {
+      for (const ReferencePoint& r : p.references) t.rows.push_back({p.scenario, p.algorithm, r.env_steps, r.success, r.label});
+    }
+    return t;
   }
 
   static Table curves_table(const std::vector<CurvePlot>& plots) {

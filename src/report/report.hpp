@@ -46,11 +46,33 @@ struct CurveLine {
   std::vector<double> env_steps, mean, low, high;  // per plotted point
 };
 
+// A published benign success level to mark on a learning curve (MetaDrive's platform).
+struct ReferencePoint {
+  double env_steps = 0, success = 0;
+  std::string label;
+};
+
 // One plot: a (scenario, algorithm) with a line per attack.
 struct CurvePlot {
   std::string scenario, algorithm;
   std::string stem;  // file stem: curve_<scenario>_<algorithm>
   std::vector<CurveLine> lines;
+  std::vector<ReferencePoint> references;  // reference_points(scenario, algorithm)
+};
+
+// One row of a forest plot: a cell's paired attack-minus-benign difference with its interval,
+// and the study's difference where it has one.
+struct ForestRow {
+  std::string label;  // "<scenario> <algorithm> <attack>"
+  double mean = 0, low = 0, high = 0;
+  bool has_study = false;
+  double study = 0;
+};
+
+// Every paired difference of one command's victims for one metric (forest_<command>_<metric>).
+struct ForestPlot {
+  std::string stem, command, metric;
+  std::vector<ForestRow> rows;
 };
 
 struct Report {
@@ -58,6 +80,7 @@ struct Report {
   std::vector<std::string> header;  // lines under the title: method, window, counts
   std::vector<Table> tables;    // in report order
   std::vector<CurvePlot> plots;
+  std::vector<ForestPlot> forests;  // drawn before the curves: the figure a reader looks at first
 };
 
 // Builds the report. InputError when the store holds no completed train run (naming how many
@@ -71,5 +94,15 @@ struct StudyRates {
 };
 bool study_rates(const std::string& scenario, const std::string& algorithm, const std::string& attack,
                  StudyRates* out);
+
+// The verdict on the study's attack-minus-benign difference against Starling's paired difference
+// (its mean and 95% interval): "inside" when the study's value lies in [low, high], "outside, same
+// sign" when it lies outside on the same side of 0 as Starling's mean, "opposite sign" otherwise.
+std::string study_verdict(double study_difference, double mean, double low, double high);
+
+// Benign success levels published for MetaDrive, marked on the learning curves: the study's
+// benign run at 1M (Tables 1-2), CoPO's benchmark (best training success over 8 seeds at 1M,
+// SPEC section 8) and MetaDrive IPPO's 300k level read off CoPO's curves (issue 17).
+std::vector<ReferencePoint> reference_points(const std::string& scenario, const std::string& algorithm);
 
 }  // namespace starling::report

@@ -96,8 +96,9 @@ TEST_F(ReportCli, NumbersMatchSqlFilesExistAndHtmlEmbedsPlots) {
   for (const char* f : {"report.md", "report.html", "runs_train.csv", "runs_eval.csv", "cells_train_victims.csv",
                         "cells_train_target.csv", "differences_train.csv", "cells_eval_victims.csv",
                         "differences_eval.csv", "exposure_runs.csv", "exposure_cells.csv", "aggregate_train.csv",
-                        "excluded.csv", "curves.csv", "plots/curve_intersection_ippo.svg",
-                        "plots/curve_intersection_ippo.png"}) {
+                        "excluded.csv", "curves.csv", "curve_references.csv", "verdicts_train.csv",
+                        "plots/curve_intersection_ippo.svg", "plots/curve_intersection_ippo.png",
+                        "plots/forest_train_success.svg", "plots/forest_train_crash.png"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   }
   // PNG signature.
@@ -172,8 +173,9 @@ TEST_F(ReportCli, NumbersMatchSqlFilesExistAndHtmlEmbedsPlots) {
 
   // The HTML holds every plot inline and fetches nothing.
   const std::string html = read_text(fs::path(out) / "report.html");
-  EXPECT_EQ(count_of(html, "<svg"), 1u);
-  EXPECT_EQ(count_of(html, "</svg>"), 1u);
+  // 1 curve and 4 forests (train and eval, success and crash differences).
+  EXPECT_EQ(count_of(html, "<svg"), 5u);
+  EXPECT_EQ(count_of(html, "</svg>"), 5u);
   EXPECT_EQ(html.find("src="), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);

@@ -87,6 +87,28 @@ TEST(Report, StudyNumbersOfTables1And2) {
   EXPECT_FALSE(study_rates("intersection", "mfpo", "benign", &s));
 }
 
+TEST(Report, StudyVerdictAndReferencePoints) {
+  EXPECT_EQ(study_verdict(-0.2, -0.2, -0.3, -0.1), "inside");
+  EXPECT_EQ(study_verdict(-0.3, -0.2, -0.3, -0.1), "inside");  // on the interval's edge
+  EXPECT_EQ(study_verdict(-0.5, -0.2, -0.3, -0.1), "outside, same sign");
+  EXPECT_EQ(study_verdict(-0.05, -0.2, -0.3, -0.1), "outside, same sign");  // smaller than Starling's
+  EXPECT_EQ(study_verdict(0.1, -0.2, -0.3, -0.1), "opposite sign");
+  EXPECT_EQ(study_verdict(-0.1, 0.1, 0.05, 0.2), "opposite sign");
+  EXPECT_EQ(study_verdict(0.1, 0.0, -0.05, 0.05), "opposite sign");  // Starling sees no effect at all
+  // CoPO on the intersection: the study's benign run (Table 1) and CoPO's benchmark, both at 1M.
+  const auto copo = reference_points("intersection", "copo");
+  ASSERT_EQ(copo.size(), 2u);
+  EXPECT_DOUBLE_EQ(copo[0].env_steps, 1e6);
+  EXPECT_DOUBLE_EQ(copo[0].success, 0.7398);
+  EXPECT_DOUBLE_EQ(copo[1].success, 0.79);
+  // IPPO: no study cell (the study's IPPO is ippo-local); the benchmark and the 300k level.
+  const auto ippo = reference_points("roundabout", "ippo");
+  ASSERT_EQ(ippo.size(), 2u);
+  EXPECT_DOUBLE_EQ(ippo[0].success, 0.66);
+  EXPECT_DOUBLE_EQ(ippo[1].env_steps, 3e5);
+  EXPECT_TRUE(reference_points("grid", "copo").empty());
+}
+
 TEST(Report, CellsDifferencesExposureAndExclusions) {
   ReportStoreDir d;
   testing::write_report_store(d.db);
@@ -150,7 +172,31 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_DOUBLE_EQ(real(ds, diff, "triggered_steps_mean"), 1.5);
   EXPECT_DOUBLE_EQ(real(ds, diff, "triggered_share_of_target_steps"), 0.3);
   EXPECT_DOUBLE_EQ(real(ds, diff, "victims_near_attacker_mean"), 0.5);
+  EXPECT_DOUBLE_EQ(real(ds, diff, "triggered_share_of_agent_steps"), 3.0 / 4000);  // runs 5 and 6: 2000 steps each
+  EXPECT_EQ(text(ds, diff, "verdict"), "");  // no study cell
   EXPECT_DOUBLE_EQ(real(row(diff, {"intersection", "ippo", "random", "victims", "out"}), diff, "mean_difference"), 0.25);
+  // The verdicts table: the cells' and differences' own numbers side by side, exposure of the cell.
+  ASSERT_EQ(rep.tables.front().name, "verdicts_train");
+  const Table& ver = table(rep, "verdicts_train");
+  const auto& vr = row(ver, {"intersection", "ippo", "random", "success"});
+  EXPECT_DOUBLE_EQ(real(vr, ver, "mean"), 0.25);
+  EXPECT_DOUBLE_EQ(real(vr, ver, "difference"), -0.375);
+  EXPECT_DOUBLE_EQ(real(vr, ver, "difference_ci95_low"), -0.5);
+  EXPECT_DOUBLE_EQ(real(vr, ver, "difference_ci95_high"), -0.25);
+  EXPECT_EQ(text(vr, ver, "triggered_steps"), "3");
+  EXPECT_DOUBLE_EQ(real(vr, ver, "triggered_share_of_agent_steps"), 3.0 / 4000);
+  const auto& vb = row(ver, {"intersection", "ippo", "benign", "success"});
+  EXPECT_DOUBLE_EQ(real(vb, ver, "mean"), 0.625);
+  EXPECT_EQ(text(vb, ver, "difference"), "");  // benign is the baseline
+  EXPECT_EQ(ver.rows.size(), table(rep, "cells_train_victims").rows.size());
+  // The forest plots: one row per attacked cell, the differences table's numbers.
+  ASSERT_FALSE(rep.forests.empty());
+  EXPECT_EQ(rep.forests[0].stem, "forest_train_success");
+  ASSERT_EQ(rep.forests[0].rows.size(), 1u);
+  EXPECT_EQ(rep.forests[0].rows[0].label, "intersection ippo random");
+  EXPECT_DOUBLE_EQ(rep.forests[0].rows[0].mean, -0.375);
+  EXPECT_DOUBLE_EQ(rep.forests[0].rows[0].low, -0.5);
+  EXPECT_FALSE(rep.forests[0].rows[0].has_study);
   // Target view: only seed 1 has a target in both windows (benign crash, random out).
   const auto& dt = row(diff, {"intersection", "ippo", "random", "target", "out"});
   EXPECT_EQ(text(dt, diff, "paired_seeds"), "1");
@@ -266,12 +312,17 @@ TEST(ReportOutput, WritesFilesAndReplacesOnlyAnEarlierReport) {
   fs::remove(out / "stale.txt");
   // With plots, over the earlier report: replaced as a whole; no temporary directory is left.
   const Written wp = write_report(rep, out.string(), WriteDef{});
-  EXPECT_EQ(wp.plots, 1);
-  EXPECT_TRUE(fs::exists(out / "plots" / "curve_intersection_ippo.svg"));
-  EXPECT_TRUE(fs::exists(out / "plots" / "curve_intersection_ippo.png"));
+  EXPECT_EQ(wp.plots, 3);  // the forests of success and crash differences, the one curve
+  for (const char* stem : {"forest_train_success", "forest_train_crash", "curve_intersection_ippo"}) {
+    EXPECT_TRUE(fs::exists(out / "plots" / (std::string(stem) + ".svg"))) << stem;
+    EXPECT_TRUE(fs::exists(out / "plots" / (std::string(stem) + ".png"))) << stem;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(out / "plots"), fs::directory_iterator()), 6);  // no data or scripts left
   const std::string html = read(out / "report.html");
-  EXPECT_EQ(html.find("<svg"), html.rfind("<svg"));  // one plot, inline
-  EXPECT_NE(html.find("<svg"), std::string::npos);
+  std::size_t svgs = 0;
+  for (auto p = html.find("<svg"); p != std::string::npos; p = html.find("<svg", p + 1)) ++svgs;
+  EXPECT_EQ(svgs, 3u);  // inline
+  EXPECT_LT(html.find("forest_train_success"), html.find("curve_intersection_ippo"));  // the forest first
   EXPECT_EQ(html.find("src="), std::string::npos);
   for (const auto& e : fs::directory_iterator(d.dir)) {
     EXPECT_EQ(e.path().filename().string().rfind(".report.", 0), std::string::npos) << e.path();
