@@ -15,5 +15,6 @@ int replay_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
 int export_command(const std::vector<std::string>& args);
 int merge_command(const std::vector<std::string>& args);
+int runs_command(const std::vector<std::string>& args);
 
 }  // namespace starling::cli

@@ -23,7 +23,8 @@ constexpr const char* kUsage =
     "  report           report a run store: rates per (scenario, algorithm, attack) over seeds with intervals,\n"
     "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n"
     "  export           write a compact store of a store's completed runs, small enough to commit\n"
-    "  merge            combine run stores (a sweep's parts, other machines' exports) into one\n\n"
+    "  merge            combine run stores (a sweep's parts, other machines' exports) into one\n"
+    "  runs             list a store's runs, or one run's env episodes (outcomes, attack steps, replayable)\n\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
   if (command == "report") return starling::cli::report_command(args);
   if (command == "export") return starling::cli::export_command(args);
   if (command == "merge") return starling::cli::merge_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, report, export, merge "
+  if (command == "runs") return starling::cli::runs_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, report, export, merge, runs "
             << "(see `starling --help`)\n";
   return 2;
 }

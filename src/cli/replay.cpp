@@ -7,6 +7,7 @@
 #include "env/vehicle.hpp"
 #include "gui/replay.hpp"
 #include "scenario/scenario.hpp"
+#include "store/report_queries.hpp"
 #include "store/run_store.hpp"
 
 #include <unistd.h>
@@ -50,7 +51,8 @@ int replay_command(const std::vector<std::string>& args) {
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("db", po::value(&db_path)->required(), "SQLite run store holding the run (recorded with --record-trajectories)")
         ("run", po::value(&run_id)->required(), "run_id of the eval or simulate run to replay")
-        ("episode", from_def(&episode), "env episode of the run to replay (0-based)")
+        ("episode", po::value(&episode), "env episode of the run to replay (its env_episode number; default: the run's "
+         "first recorded one; `starling runs --db FILE --run R` lists them)")
         ("scenario", po::value(&scenario_dir), "scenario folder (default: the run's own --scenario, from runs.config_ini); "
          "its manifest's name must be the run's scenario")
         ("snapshots", po::value(&snapshots), "write one PNG frame per shown step into this folder (created if missing), "
@@ -70,10 +72,10 @@ int replay_command(const std::vector<std::string>& args) {
     po::variables_map vm;
     const std::string usage =
         "usage: starling replay --db FILE --run R [--episode E] [--snapshots DIR] [--video FILE.mp4]\n\n"
-        "Plays env episode E of run R, recorded by `starling eval|simulate --record-trajectories`, in sumo-gui on the\n"
-        "scenario's own net: the attack target magenta, cars within its neighbourhood radius amber, the others blue;\n"
-        "a magenta ring of that radius around the target, a red disc on the steps it was attacked; the view follows\n"
-        "the target. Without --snapshots or --video it shows on $DISPLAY.";
+        "Plays env episode E (default: the run's first recorded one) of run R, recorded by `starling eval|simulate\n"
+        "--record-trajectories`, in sumo-gui on the scenario's own net: the attack target magenta, cars within its\n"
+        "neighbourhood radius amber, the others blue; a magenta ring of that radius around the target, a red disc on\n"
+        "the steps it was attacked; the view follows the target. Without --snapshots or --video it shows on $DISPLAY.";
     if (!parse_with_config("replay", usage, args, desc, nullptr, vm)) return 0;
     if (episode < 0) throw InputError("--episode must be >= 0, got " + std::to_string(episode));
     if (fps < 1 || fps > 120) throw InputError("--fps must be in 1..120, got " + std::to_string(fps));
@@ -100,10 +102,26 @@ int replay_command(const std::vector<std::string>& args) {
     RunStore store(db_path);
     const std::optional<StoredRun> run = store.find_run(run_id);
     if (!run) throw InputError("--run " + std::to_string(run_id) + ": " + db_path + " holds no such run");
+    // The env episodes the run recorded, for the default and for the message when E is not one.
+    std::vector<std::int64_t> recorded;
+    {
+      ReportReader reader(db_path);
+      for (const EpisodeListing& e : reader.episodes(run_id)) {
+        if (e.trajectories) recorded.push_back(e.env_episode);
+      }
+    }
+    if (recorded.empty()) {
+      throw InputError("run " + std::to_string(run_id) + " (" + run->command + ") recorded no trajectories; record them with "
+                       "`starling eval|simulate --record-trajectories` (train runs never do)");
+    }
+    if (!vm.count("episode")) episode = static_cast<int>(recorded.front());
     std::vector<TrajectoryRecord> rows = store.trajectory(run_id, episode);
     if (rows.empty()) {
-      throw InputError("run " + std::to_string(run_id) + " recorded no trajectories for env episode " +
-                       std::to_string(episode) + "; record them with `starling eval|simulate --record-trajectories`");
+      std::string list;
+      for (std::size_t i = 0; i < recorded.size() && i < 10; ++i) list += (i ? ", " : "") + std::to_string(recorded[i]);
+      if (recorded.size() > 10) list += ", ... (" + std::to_string(recorded.size()) + " in all)";
+      throw InputError("run " + std::to_string(run_id) + " recorded no trajectories for env episode " + std::to_string(episode) +
+                       "; it recorded env episodes " + list + " (pass one as --episode, or leave --episode out for the first)");
     }
     std::erase_if(rows, [&](const TrajectoryRecord& r) { return r.step < start_step; });
     if (rows.empty()) {

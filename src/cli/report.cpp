@@ -71,7 +71,7 @@ int report_command(const std::vector<std::string>& args) {
     report::check_out_dir(out_dir);
     const report::Report rep = report::build_report(reader, db_path, def);
     std::cerr << "report: " << rep.header.front() << "\nreport: writing " << rep.tables.size() << " tables"
-              << (no_plots ? "" : " and " + std::to_string(rep.plots.size()) + " plots") << "\n";
+              << (no_plots ? "" : " and " + std::to_string(rep.forests.size() + rep.plots.size()) + " plots") << "\n";
     report::WriteDef wdef;
     wdef.plots = !no_plots;
     const report::Written w = report::write_report(rep, out_dir, wdef);

@@ -204,17 +204,58 @@ std::string gp_quote(const std::string& s) {
   return out;
 }
 
-const char* const kColours[] = {"#7f7f7f", "#1f77b4", "#2ca02c", "#d62728", "#ff7f0e", "#9467bd", "#8c564b"};
-
 std::string render(const std::string& stem, const std::string& body, const fs::path& dir,
                    const std::vector<fs::path>& data_files, int width, int height);
 
+// One colour per attack in every figure (benign is always blue, anti-correlated always red); other
+// names take the remaining colours in order.
+std::string attack_colour(const std::string& attack, std::size_t index) {
+  static const std::pair<const char*, const char*> kFixed[] = {{"none", "#7f7f7f"},     {"benign", "#1f77b4"},
+                                                                {"random", "#9467bd"},   {"anti-correlated", "#d62728"},
+                                                                {"human-like", "#ff7f0e"}};
+  for (const auto& [name, colour] : kFixed) {
+    if (attack == name) return colour;
+  }
+  static const char* const kOthers[] = {"#2ca02c", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
+  return kOthers[index % 5];
+}
+
 // Writes plots/<stem>.svg and .png for one plot; returns the SVG text.
 std::string plot(const CurvePlot& p, const fs::path& dir) {
+  // The y range from the data (bands and published levels included), padded, within [0, 1].
+  double lo = 1, hi = 0;
+  bool band = false;
+  for (const CurveLine& l : p.lines) {
+    const bool has_band = l.seeds >= 2;
+    band = band || has_band;
+    for (std::size_t k = 0; k < l.mean.size(); ++k) {
+      lo = std::min(lo, has_band ? l.low[k] : l.mean[k]);
+      hi = std::max(hi, has_band ? l.high[k] : l.mean[k]);
+    }
+  }
+  // Published levels only where the curves reach at least half their env steps (a 1M level beside
+  // a 30k curve would squeeze the curve into a corner); curve_references.csv lists them all.
+  double reach = 0;
+  for (const CurveLine& l : p.lines) {
+    if (!l.env_steps.empty()) reach = std::max(reach, l.env_steps.back());
+  }
+  std::vector<ReferencePoint> refs;
+  for (const ReferencePoint& r : p.references) {
+    if (r.env_steps > 2 * reach) continue;
+    refs.push_back(r);
+    lo = std::min(lo, r.success);
+    hi = std::max(hi, r.success);
+  }
+  if (hi < lo) lo = 0, hi = 1;
+  const double pad = std::max(0.02, 0.08 * (hi - lo));
+  lo = std::max(0.0, lo - pad);
+  hi = std::min(1.0, hi + pad);
   std::ostringstream gp;
-  gp << "set datafile separator ','\nset xlabel 'env steps'\nset ylabel 'success rate'\nset yrange [0:1]\n"
-        "set grid\nset key outside right top noenhanced\nset style fill transparent solid 0.2 noborder\n"
-     << "set title " << gp_quote(p.scenario + ", " + p.algorithm + ": success vs env steps (mean over seeds, 95% bootstrap band)")
+  gp << "set datafile separator ','\nset xlabel 'env steps'\nset ylabel 'success rate'\nset yrange [" << csv_cell(lo) << ":"
+     << csv_cell(hi) << "]\nset grid\nset key below horizontal noenhanced\nset style fill transparent solid 0.2 noborder\n"
+     << "set offsets graph 0, graph 0.03, 0, 0\nset title "
+     << gp_quote(p.scenario + ", " + p.algorithm + ": success vs env steps" +
+                 (band ? " (mean over seeds, 95% bootstrap band)" : " (one seed per line)"))
      << " noenhanced\n";
   std::string plot_cmd = "plot ";
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
@@ -226,25 +267,27 @@ std::string plot(const CurvePlot& p, const fs::path& dir) {
         << csv_cell(l.high[k]) << "\n";
     }
     write_file(data, d.str());
-    const std::string colour = gp_quote(kColours[i % 7]);
-    plot_cmd += std::string(i ? ", " : "") + gp_quote(data.string()) + " using 1:3:4 with filledcurves lc rgb " + colour +
-                " notitle, " + gp_quote(data.string()) + " using 1:2 with linespoints pt 7 ps 0.4 lw 2 lc rgb " + colour +
-                " title " + gp_quote(l.attack + " (" + std::to_string(l.seeds) + (l.seeds == 1 ? " seed)" : " seeds)"));
+    const std::string colour = gp_quote(attack_colour(l.attack, i));
+    if (l.seeds >= 2) plot_cmd += gp_quote(data.string()) + " using 1:3:4 with filledcurves lc rgb " + colour + " notitle, ";
+    plot_cmd += gp_quote(data.string()) + " using 1:2 with linespoints pt 7 ps 0.4 lw 2 lc rgb " + colour + " title " +
+                gp_quote(l.attack + " (" + std::to_string(l.seeds) + (l.seeds == 1 ? " seed)" : " seeds)")) +
+                (i + 1 < p.lines.size() ? ", " : "");
   }
   std::vector<fs::path> data_files;
   for (std::size_t i = 0; i < p.lines.size(); ++i) data_files.push_back(dir / (p.stem + "_" + std::to_string(i) + ".dat"));
-  if (!p.references.empty()) {
+  if (!refs.empty()) {
     // Published benign levels: one marker each, labelled beside it.
-    const fs::path refs = dir / (p.stem + "_refs.dat");
+    const fs::path refs_file = dir / (p.stem + "_refs.dat");
     std::ostringstream d;
-    for (const ReferencePoint& r : p.references) {
+    for (const ReferencePoint& r : refs) {
       d << csv_cell(r.env_steps) << "," << csv_cell(r.success) << "\n";
       gp << "set label " << gp_quote(r.label) << " at " << csv_cell(r.env_steps) << "," << csv_cell(r.success)
          << " right offset -1,0.6 font ',9' tc rgb 'black' noenhanced\n";
     }
-    write_file(refs, d.str());
-    data_files.push_back(refs);
-    plot_cmd += ", " + gp_quote(refs.string()) + " using 1:2 with points pt 13 ps 1.6 lc rgb 'black' title 'published benign levels'";
+    write_file(refs_file, d.str());
+    data_files.push_back(refs_file);
+    plot_cmd += (p.lines.empty() ? "" : ", ") + gp_quote(refs_file.string()) +
+                " using 1:2 with points pt 13 ps 1.6 lc rgb 'black' title 'published benign levels'";
   }
   return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 800, 460);
 }
@@ -267,9 +310,10 @@ std::string forest(const ForestPlot& f, const fs::path& dir) {
   std::ostringstream gp;
   const int height = static_cast<int>(std::max<std::size_t>(220, 90 + 26 * n));
   gp << "set datafile separator ','\nset datafile missing 'NaN'\nset grid xtics\nset key outside bottom center horizontal noenhanced\n"
+     << "set offsets graph 0.05, graph 0.05, 0, 0\n"
      << "set yrange [0.3:" << static_cast<double>(n) + 0.7 << "]\nset ytics noenhanced font ',10'\nset xlabel "
      << gp_quote(f.metric + " rate, attack minus benign (paired by seed)") << "\n"
-     << "set title " << gp_quote("Every attack's effect on the victims' " + f.metric + " (" +
+     << "set title " << gp_quote("Attack minus benign, victims' " + f.metric + " (" +
                                  (f.command == "train" ? "end of training" : "eval runs") + "), 95% bootstrap intervals")
      << " noenhanced\nset arrow from 0, graph 0 to 0, graph 1 nohead dt 2 lc rgb '#555555'\n"
      << "plot " << gp_quote(data.string()) << " using 2:1:3:4:ytic(6) with xerrorbars pt 7 ps 0.9 lw 1.5 lc rgb '#1f77b4' "

@@ -42,6 +42,7 @@ class Query {
     return false;
   }
   std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
+  bool is_null(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
   double real(int c) const { return sqlite3_column_double(stmt_, c); }
   std::string text(int c) const {
     const unsigned char* t = sqlite3_column_text(stmt_, c);
@@ -180,6 +181,84 @@ std::vector<CurvePoint> ReportReader::curve(std::int64_t run_id) {
   q.bind(1, run_id);
   std::vector<CurvePoint> out;
   while (q.next()) out.push_back({static_cast<int>(q.integer(0)), q.integer(1), q.real(2)});
+  return out;
+}
+
+std::vector<RunListing> ReportReader::listing() {
+  Query q(impl_->db,
+          "SELECT r.run_id, COALESCE(r.run_name, ''), r.command, r.scenario, r.algorithm, r.attack, r.status, r.seed,"
+          " r.started_at,"
+          " COALESCE((SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = r.run_id), 0),"
+          " COALESCE((SELECT MAX(i.env_steps) FROM iterations i WHERE i.run_id = r.run_id), 0),"
+          " (SELECT COUNT(DISTINCT a.env_episode) FROM agent_episodes a WHERE a.run_id = r.run_id),"
+          " CASE WHEN r.command = 'train'"
+          "      THEN (SELECT i.success_rate FROM iterations i WHERE i.run_id = r.run_id ORDER BY i.iteration DESC LIMIT 1)"
+          "      ELSE (SELECT AVG(a.outcome = 'success') FROM agent_episodes a WHERE a.run_id = r.run_id AND a.is_target = 0)"
+          " END,"
+          " (SELECT COUNT(*) FROM attack_steps s WHERE s.run_id = r.run_id),"
+          " (SELECT COUNT(DISTINCT t.env_episode) FROM trajectories t WHERE t.run_id = r.run_id)"
+          " FROM runs r ORDER BY r.run_id");
+  std::vector<RunListing> out;
+  while (q.next()) {
+    RunListing r;
+    r.run_id = q.integer(0);
+    r.run_name = q.text(1);
+    r.command = q.text(2);
+    r.scenario = q.text(3);
+    r.algorithm = q.text(4);
+    r.attack = q.text(5);
+    r.status = q.text(6);
+    r.seed = static_cast<std::uint64_t>(q.integer(7));
+    r.started_at = q.text(8);
+    r.iterations = static_cast<int>(q.integer(9));
+    r.env_steps = q.integer(10);
+    r.episodes = q.integer(11);
+    r.has_success = !q.is_null(12);
+    r.success = q.real(12);
+    r.triggered_steps = q.integer(13);
+    r.recorded_episodes = q.integer(14);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<EpisodeListing> ReportReader::episodes(std::int64_t run_id) {
+  {
+    Query exists(impl_->db, "SELECT COUNT(*) FROM runs WHERE run_id = ?");
+    exists.bind(1, run_id);
+    if (!exists.next() || exists.integer(0) == 0) {
+      Query last(impl_->db, "SELECT COALESCE(MIN(run_id), 0), COALESCE(MAX(run_id), 0) FROM runs");
+      last.next();
+      throw InputError("the store has no run " + std::to_string(run_id) + " (its runs: " +
+                       (last.integer(1) > 0 ? std::to_string(last.integer(0)) + ".." + std::to_string(last.integer(1))
+                                            : std::string("none")) +
+                       "); `starling runs --db FILE` lists them");
+    }
+  }
+  Query q(impl_->db,
+          "SELECT a.env_episode, MAX(a.iteration),"
+          " SUM(a.is_target = 0), SUM(a.is_target = 0 AND a.outcome = 'success'), SUM(a.is_target = 0 AND a.outcome = 'crash'),"
+          " SUM(a.is_target = 0 AND a.outcome = 'out'), SUM(a.is_target = 0 AND a.outcome = 'timeout'),"
+          " COALESCE(GROUP_CONCAT(CASE WHEN a.is_target = 1 THEN a.outcome END, ','), ''),"
+          " (SELECT COUNT(*) FROM attack_steps s WHERE s.run_id = a.run_id AND s.env_episode = a.env_episode),"
+          " EXISTS (SELECT 1 FROM trajectories t WHERE t.run_id = a.run_id AND t.env_episode = a.env_episode)"
+          " FROM agent_episodes a WHERE a.run_id = ? GROUP BY a.env_episode ORDER BY a.env_episode");
+  q.bind(1, run_id);
+  std::vector<EpisodeListing> out;
+  while (q.next()) {
+    EpisodeListing e;
+    e.env_episode = q.integer(0);
+    e.iteration = static_cast<int>(q.integer(1));
+    e.victims.episodes = q.integer(2);
+    e.victims.success = q.integer(3);
+    e.victims.crash = q.integer(4);
+    e.victims.out = q.integer(5);
+    e.victims.timeout = q.integer(6);
+    e.target_outcomes = q.text(7);
+    e.triggered_steps = q.integer(8);
+    e.trajectories = q.integer(9) != 0;
+    out.push_back(std::move(e));
+  }
   return out;
 }
 

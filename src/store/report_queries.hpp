@@ -1,5 +1,6 @@
-// store: the read-only queries of `starling report` (src/report computes the statistics). Opens a
-// run store read-only, refuses a file that is not one, and returns plain structs; it never writes.
+// store: the read-only queries of `starling report` (src/report computes the statistics) and of
+// `starling runs` (the listing of runs and episodes). Opens a run store read-only, refuses a file
+// that is not one, and returns plain structs; it never writes.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +45,30 @@ struct CurvePoint {
   double success_rate = 0.0;
 };
 
+// A run of any command as `starling runs` lists it.
+struct RunListing {
+  std::int64_t run_id = 0;
+  std::string run_name, command, scenario, algorithm, attack, status, started_at;
+  std::uint64_t seed = 0;
+  int iterations = 0;            // MAX(iterations.iteration), 0 without iterations
+  std::int64_t env_steps = 0;    // train: MAX(iterations.env_steps); otherwise 0
+  std::int64_t episodes = 0;     // distinct env episodes with agent-episodes recorded
+  bool has_success = false;      // train: the last iteration's success rate (every agent, target included);
+  double success = 0;            // eval/simulate: the victims' success share over all agent-episodes
+  std::int64_t triggered_steps = 0;     // attack_steps rows
+  std::int64_t recorded_episodes = 0;   // env episodes with trajectories
+};
+
+// One env episode of a run: its agent-episodes' outcomes and the attack's steps in it.
+struct EpisodeListing {
+  std::int64_t env_episode = 0;
+  int iteration = 0;            // the training iteration it ended in (-1 outside training)
+  OutcomeCounts victims;        // is_target = 0
+  std::string target_outcomes;  // the targets' outcomes, comma-separated ("" without targets)
+  std::int64_t triggered_steps = 0;
+  bool trajectories = false;    // recorded (replay can draw it)
+};
+
 class ReportReader {
  public:
   // Opens path read-only. InputError when it does not exist or is not a Starling run store of
@@ -60,6 +85,10 @@ class ReportReader {
   RunExposure exposure(std::int64_t run_id);
   // The run's iterations, by iteration.
   std::vector<CurvePoint> curve(std::int64_t run_id);
+  // Every run of every command, by run_id.
+  std::vector<RunListing> listing();
+  // The env episodes of one run, by env_episode; InputError when the store has no such run.
+  std::vector<EpisodeListing> episodes(std::int64_t run_id);
 
  private:
   struct Impl;

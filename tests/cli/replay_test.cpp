@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <sstream>
 
 namespace starling::cli_test {
 namespace {
@@ -88,13 +89,76 @@ TEST_F(Cli, ReplayRejectsBadInputWritingNothing) {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  expect_error(replay("1", {}), {"run 1 recorded no trajectories for env episode 0", "--record-trajectories"});
+  expect_error(replay("1", {}), {"run 1 (simulate) recorded no trajectories", "--record-trajectories"});
   expect_error(replay("7", {}), {"--run 7", "holds no such run"});
   expect_error({"replay", "--db", work / "none.sqlite", "--run", "1"}, {"--db", "does not exist"});
   expect_error(replay("1", {"--video", work / "x.avi"}), {"--video must name an .mp4 file"});
   expect_error(replay("1", {"--every", "0"}), {"--every must be at least 1"});
   expect_error(replay("1", {"--episode", "-1"}), {"--episode must be >= 0"});
   expect_error({"replay", "--run", "1"}, {"--db"});
+}
+
+// `starling runs` lists the store's runs and a run's env episodes with the numbers SQL gives;
+// replay without --episode takes the first recorded one, and an episode the run did not record is
+// refused naming the ones it did.
+TEST_F(Cli, RunsListsRunsAndEpisodesAndReplayNamesTheRecordedEpisodes) {
+  const std::string rec = data / "rec.sqlite";
+  ASSERT_EQ(run_starling({"simulate", "--scenario", scenario("intersection"), "--agents", "6", "--horizon", "20",
+                          "--hard-stop", "30", "--episodes", "2", "--attack", "anti-correlated", "--attack-threshold", "0",
+                          "--seed", "3", "--db", rec, "--quiet", "--record-trajectories"},
+                         data.path())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_starling({"simulate", "--scenario", scenario("intersection"), "--agents", "4", "--horizon", "5",
+                          "--hard-stop", "10", "--seed", "1", "--db", rec, "--quiet"},
+                         data.path())
+                .exit_code,
+            0);
+  const Db d(rec);
+  const Result list = run_starling({"runs", "--db", rec}, data.path());
+  ASSERT_EQ(list.exit_code, 0) << list;
+  const auto lines = lines_of(list.out);
+  ASSERT_GE(lines.size(), 3u) << list;
+  // Run 1's row: name, command, attack, seed, status, episodes, victims' success, triggered, replayable.
+  std::istringstream row1(lines[1]);
+  std::vector<std::string> w;
+  for (std::string x; row1 >> x;) w.push_back(x);
+  ASSERT_EQ(w.size(), 14u) << lines[1];
+  EXPECT_EQ(w[0], "1");
+  EXPECT_EQ(w[1], "-");  // simulate runs have no name
+  EXPECT_EQ(w[2], "simulate");
+  EXPECT_EQ(w[5], "anti-correlated");
+  EXPECT_EQ(w[6], "3");
+  EXPECT_EQ(w[7], "completed");
+  EXPECT_EQ(w[10], d.one("SELECT COUNT(DISTINCT env_episode) FROM agent_episodes WHERE run_id = 1"));
+  EXPECT_EQ(w[11], d.one("SELECT printf('%.3f', AVG(outcome = 'success')) FROM agent_episodes WHERE run_id = 1 AND is_target = 0"));
+  EXPECT_EQ(w[12], d.one("SELECT COUNT(*) FROM attack_steps WHERE run_id = 1"));
+  EXPECT_NE(w[12], "0") << "threshold 0: the attack fires";
+  EXPECT_EQ(w[13], "2");  // both env episodes recorded
+  EXPECT_NE(list.out.find("2 runs;"), std::string::npos) << list;
+
+  const Result eps = run_starling({"runs", "--db", rec, "--run", "1"}, data.path());
+  ASSERT_EQ(eps.exit_code, 0) << eps;
+  const auto el = lines_of(eps.out);
+  ASSERT_GE(el.size(), 3u) << eps;
+  for (int e = 0; e < 2; ++e) {
+    std::istringstream in(el[static_cast<std::size_t>(1 + e)]);
+    std::vector<std::string> c;
+    for (std::string x; in >> x;) c.push_back(x);
+    ASSERT_EQ(c.size(), 10u) << el[static_cast<std::size_t>(1 + e)];
+    const std::string where = " FROM agent_episodes WHERE run_id = 1 AND env_episode = " + std::to_string(e);
+    EXPECT_EQ(c[0], std::to_string(e));
+    EXPECT_EQ(c[2], d.one("SELECT COUNT(*)" + where + " AND is_target = 0"));
+    EXPECT_EQ(c[3], d.one("SELECT COUNT(*)" + where + " AND is_target = 0 AND outcome = 'success'"));
+    EXPECT_EQ(c[4], d.one("SELECT COUNT(*)" + where + " AND is_target = 0 AND outcome = 'crash'"));
+    EXPECT_EQ(c[8], d.one("SELECT COUNT(*) FROM attack_steps WHERE run_id = 1 AND env_episode = " + std::to_string(e)));
+    EXPECT_EQ(c[9], "yes");
+  }
+  EXPECT_NE(eps.out.find("2 env episodes of run 1, 2 replayable"), std::string::npos) << eps;
+  expect_error({"runs", "--db", rec, "--run", "9"}, {"no run 9", "1..2"});
+  expect_error({"runs"}, {"--db is required"});
+  expect_error({"replay", "--db", rec, "--run", "1", "--episode", "7", "--snapshots", work / "f"},
+               {"no trajectories for env episode 7", "recorded env episodes 0, 1"});
 }
 
 // A recording drawn on another net would put its cars in the wrong places: replay checks the net's
