@@ -60,7 +60,6 @@ int simulate_command(const std::vector<std::string>& args) {
     install_interrupt_handlers();
     const std::int64_t run_id = store.begin_run(info);
     OutcomeTally victims, targets;
-    std::int64_t attack_steps = 0;
     try {
       AttackedEnv seam(env, attacker.get());
       if (record_trajectories) {
@@ -86,7 +85,6 @@ int simulate_command(const std::vector<std::string>& args) {
             (rec.is_target ? targets : victims).add(rec.outcome);
           }
           for (const AttackStepRecord& rec : seam.attack_log()) store.add(rec);
-          attack_steps += static_cast<std::int64_t>(seam.attack_log().size());
         }
         store.flush();
         if (!quiet) {
@@ -109,7 +107,7 @@ int simulate_command(const std::vector<std::string>& args) {
     std::cout << "run " << run_id << " (" << info.scenario << ", driver " << driver_name << ", attack " << attack.action
               << ", " << episodes << " episode" << (episodes > 1 ? "s" : "") << ", seed " << env_def.seed << ")\n";
     print_summary(std::cout, victims, targets, attacker != nullptr);
-    if (attacker) std::cout << "triggered attack steps: " << attack_steps << "\n";
+    if (attacker) print_exposure(std::cout, db_path, run_id, attack.def.threshold, attack.def.radius_m, attack.action == "benign");
     std::cout << "recorded in " << db_path << " (run_id " << run_id << "); see docs/results-schema.md for queries\n";
     return 0;
   });

@@ -1,5 +1,7 @@
 #include "cli/summary.hpp"
 
+#include "store/report_queries.hpp"
+
 #include <cstdio>
 
 namespace starling::cli {
@@ -27,6 +29,26 @@ void print_summary(std::ostream& out, const OutcomeTally& victims, const Outcome
     row("all", all);
   } else {
     row("all", victims);
+  }
+}
+
+void print_exposure(std::ostream& out, const std::string& db, std::int64_t run_id, int threshold, double radius_m,
+                    bool benign) {
+  ReportReader reader(db);
+  const RunExposure e = reader.exposure(run_id);
+  char buf[320];
+  const auto share = [](std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  std::snprintf(buf, sizeof buf, "%s: %lld (%.2f%% of the targets' %lld steps, %.4f%% of all %lld agent steps)\n",
+                benign ? "attack trigger met (benign: logged, not applied)" : "triggered attack steps",
+                static_cast<long long>(e.triggered_steps), 100 * share(e.triggered_steps, e.target_steps),
+                static_cast<long long>(e.target_steps), 100 * share(e.triggered_steps, e.agent_steps),
+                static_cast<long long>(e.agent_steps));
+  out << buf;
+  if (e.triggered_steps == 0) {
+    std::snprintf(buf, sizeof buf, "%g", radius_m);
+    out << "warning: the attack never fired: no target had more than " << threshold << " neighbours within " << buf
+        << " m on any step; for a larger dose lower --attack-threshold (0: whenever it has a neighbour), widen "
+           "--attack-radius, add --attackers, or use --attack-target persistent (every car after the target's end)\n";
   }
 }
 

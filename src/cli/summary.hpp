@@ -4,6 +4,7 @@
 #include "core/types.hpp"
 
 #include <array>
+#include <cstdint>
 #include <ostream>
 #include <string>
 
@@ -18,5 +19,12 @@ struct OutcomeTally {
 };
 
 void print_summary(std::ostream& out, const OutcomeTally& victims, const OutcomeTally& targets, bool attacked);
+
+// The attack's exposure in a finished run, read back from its store: triggered steps, their share of
+// the target cars' steps and of all agent steps; when the trigger never fired, a warning that says
+// why (the targets never had more than `threshold` neighbours within `radius_m`) and which settings
+// raise the dose. `benign`: the attacker only logged when it would have fired.
+void print_exposure(std::ostream& out, const std::string& db, std::int64_t run_id, int threshold, double radius_m,
+                    bool benign);
 
 }  // namespace starling::cli

@@ -363,6 +363,7 @@ int train_command(const std::vector<std::string>& args) {
     }
     std::cout << "run " << run_id << " trained " << algo << " on " << info.scenario << " (attack " << attack.action
               << "); checkpoint " << latest << "; records in " << db_path << "\n";
+    if (attacker) print_exposure(std::cout, db_path, run_id, attack.def.threshold, attack.def.radius_m, attack.action == "benign");
     return 0;
   });
 }
@@ -454,6 +455,9 @@ int eval_command(const std::vector<std::string>& args) {
     }
     std::cout << "run " << run_id << " evaluated " << checkpoint << " on " << info.scenario << " (attack " << attack.action << ")\n";
     print_summary(std::cout, victims, targets, attacker != nullptr);
+    if (attacker) print_exposure(std::cout, db_path, run_id, attack.def.threshold, attack.def.radius_m, attack.action == "benign");
+    std::cout << "recorded in " << db_path << " (run_id " << run_id << "); `starling runs --db " << db_path << " --run "
+              << run_id << "` lists its env episodes\n";
     return 0;
   });
 }

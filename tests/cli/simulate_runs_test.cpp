@@ -127,8 +127,21 @@ TEST_F(Cli, SummaryMatchesDatabase) {
       EXPECT_TRUE(has_line(targets)) << "expected '" << targets << "'\n" << r;
       EXPECT_GT(d.number("SELECT count(*) FROM agent_episodes WHERE is_target = 1 AND run_id = " + std::to_string(run)), 0);
       const std::string steps = d.one("SELECT count(*) FROM attack_steps WHERE run_id = " + std::to_string(run));
-      EXPECT_TRUE(has_line("triggered attack steps: " + steps)) << "expected " << steps << " attack steps\n" << r;
+      const std::string rs = std::to_string(run);
+      const std::string target_steps = d.one("SELECT SUM(length_steps) FROM agent_episodes WHERE is_target = 1 AND run_id = " + rs);
+      const std::string all_steps = d.one("SELECT SUM(length_steps) FROM agent_episodes WHERE run_id = " + rs);
+      char share[32];
+      std::snprintf(share, sizeof share, "%.2f%%", 100.0 * std::stod(steps) / std::stod(target_steps));
+      EXPECT_TRUE(has_line("triggered attack steps: " + steps + " (" + share + " of the targets' " + target_steps + " steps, " +
+                           [&] {
+                             char b[32];
+                             std::snprintf(b, sizeof b, "%.4f%%", 100.0 * std::stod(steps) / std::stod(all_steps));
+                             return std::string(b);
+                           }() +
+                           " of all " + all_steps + " agent steps)"))
+          << "expected " << steps << " attack steps\n" << r;
       EXPECT_NE(steps, "0");
+      EXPECT_EQ(r.out.find("the attack never fired"), std::string::npos) << r;
     } else {
       EXPECT_EQ(r.out.find("victims"), std::string::npos) << r;
       EXPECT_EQ(r.out.find("triggered attack steps"), std::string::npos) << r;
@@ -142,6 +155,21 @@ TEST_F(Cli, SummaryMatchesDatabase) {
     const double k = d.number("SELECT count(*) FROM agent_episodes WHERE outcome = 'success' AND is_target = 0 AND run_id = " + run_s);
     EXPECT_DOUBLE_EQ(s, k / n);
   }
+}
+
+// An attack whose trigger never fires says so, why, and what raises the dose (issue 21): 6 cars
+// can never give a target more than 30 neighbours.
+TEST_F(Cli, AnAttackThatNeverFiresEndsWithAWarningThatSaysWhy) {
+  const Result r = run_starling({"simulate", "--scenario", scenario("intersection"), "--db", db, "--driver", "lane-keeper",
+                                 "--episodes", "1", "--horizon", "30", "--agents", "6", "--seed", "2", "--attack",
+                                 "anti-correlated", "--attack-threshold", "30"},
+                                work.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(Db(db).one("SELECT COUNT(*) FROM attack_steps"), "0");
+  EXPECT_NE(r.out.find("triggered attack steps: 0 (0.00% of the targets'"), std::string::npos) << r;
+  EXPECT_NE(r.out.find("warning: the attack never fired: no target had more than 30 neighbours within 10 m"), std::string::npos)
+      << r;
+  EXPECT_NE(r.out.find("lower --attack-threshold"), std::string::npos) << r;
 }
 
 TEST_F(Cli, ConfigFileValuesUsedAndFlagsOverride) {
