@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "report/output.hpp"
 #include "report/report.hpp"
 #include "store/report_queries.hpp"
@@ -74,7 +75,15 @@ int report_command(const std::vector<std::string>& args) {
               << (no_plots ? "" : " and " + std::to_string(rep.forests.size() + rep.plots.size()) + " plots") << "\n";
     report::WriteDef wdef;
     wdef.plots = !no_plots;
-    const report::Written w = report::write_report(rep, out_dir, wdef);
+    // From here a SIGTERM, SIGINT or SIGHUP stops the write between files and leaves nothing.
+    install_interrupt_handlers();
+    report::Written w;
+    try {
+      w = report::write_report(rep, out_dir, wdef);
+    } catch (const Interrupted& e) {
+      std::cerr << "starling report: " << e.what() << "; nothing written (" << out_dir << " is as it was)\n";
+      return 128 + e.signal();
+    }
     std::cout << "report written to " << out_dir << ": report.md, report.html, " << w.csv_files << " CSV files";
     if (wdef.plots) std::cout << ", " << w.plots << " plots (plots/*.svg, *.png)";
     std::cout << "\n";

@@ -2,6 +2,7 @@
 #include "report/output.hpp"
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -155,8 +156,8 @@ std::string html(const Report& r, const std::vector<std::pair<std::string, std::
 }
 
 // Runs `gnuplot script`; its stderr goes to log. Returns the exit status (-1 if it did not run,
-// -2 if it had not ended after gnuplot_seconds() and was killed: a gnuplot that never returns, say
-// one waiting on a terminal, must not hang the report).
+// -2 if it had not ended after gnuplot_seconds(), or a handled signal arrived, and it was killed: a
+// gnuplot that never returns, say one waiting on a terminal, must not hang the report).
 int gnuplot_seconds() {
   // STARLING_GNUPLOT_TIMEOUT (seconds, default 60): for a slow machine, and for the test of the limit.
   const char* v = std::getenv("STARLING_GNUPLOT_TIMEOUT");
@@ -182,7 +183,8 @@ int run_gnuplot(const fs::path& script, const fs::path& log) {
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) return -1;
-    if (waited_ms >= limit_s * 1000) {
+    // A handled signal (SIGTERM to this process alone): stop gnuplot now, the caller throws.
+    if (waited_ms >= limit_s * 1000 || interrupt_signal() != 0) {
       ::kill(pid, SIGKILL);
       while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
       }
@@ -336,6 +338,8 @@ std::string render(const std::string& stem, const std::string& body, const fs::p
   const fs::path script = dir / (stem + ".gp"), log = dir / (stem + ".log");
   write_file(script, gp.str());
   const int rc = run_gnuplot(script, log);
+  // A signal to the process group stops gnuplot too: that is the interruption, not a gnuplot fault.
+  throw_if_interrupted("while drawing " + stem);
   const std::string err = read_file(log);
   if (rc != 0 || !fs::exists(svg) || !fs::exists(png)) {
     if (rc == -2) {
@@ -488,7 +492,10 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
   const fs::path tmp = sibling_temp(out, "tmp");
   Written w;
   try {
+    // A handled signal (the CLI installs the handlers) stops the write between files; the
+    // temporary folder is removed below, so nothing is left behind.
     for (const Table& t : report.tables) {
+      throw_if_interrupted("while writing " + t.name + ".csv");
       write_file(tmp / (t.name + ".csv"), csv_text(t));
       ++w.csv_files;
     }
@@ -507,6 +514,7 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
         ++w.plots;
       }
     }
+    throw_if_interrupted("before writing report.md");
     write_file(tmp / "report.md", markdown(report, plot_files));
     write_file(tmp / "report.html", html(report, svgs));
     {
@@ -524,6 +532,7 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
       fs::permissions(tmp, static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
       if (fs::exists(tmp / "plots")) fs::permissions(tmp / "plots", static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
     }
+    throw_if_interrupted("before moving the report into place");
     // Into place: an earlier report moves aside first and is removed once the new one is there.
     fs::path old;
     if (fs::exists(out)) {

@@ -6,8 +6,10 @@
 #include "cli/cli_support.hpp"
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <map>
+#include <thread>
 
 namespace starling::cli_test {
 namespace {
@@ -274,6 +276,31 @@ TEST_F(ReportCli, AGnuplotThatNeverReturnsDoesNotHangTheReport) {
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find("--no-plots"), std::string::npos) << r;
   EXPECT_LT(secs, 30.0);
+  EXPECT_FALSE(fs::exists(work / "rep"));
+  for (const std::string& f : listing(work.path())) EXPECT_EQ(f.find(".rep."), std::string::npos) << f;
+}
+
+// SIGTERM while the report draws its plots (a gnuplot that sleeps, so the signal lands mid-write):
+// exit 143 at once, saying nothing was written; no report, no temporary folder left.
+TEST_F(ReportCli, ASigtermDuringTheWriteLeavesNothing) {
+  make_store();
+  write_text(data.path() / "gnuplot", "#!/bin/sh\nsleep 600\n");
+  fs::permissions(data.path() / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", (data.path().string() + ":" + path).c_str(), 1);
+  const Child c = start_starling({"report", "--db", store, "--out", work / "rep"}, work.path(), work / "r.out", work / "r.err");
+  ::setenv("PATH", path.c_str(), 1);
+  for (int i = 0; i < 600 && read_text(work / "r.err").find("report: writing") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the first plot
+  const auto t0 = std::chrono::steady_clock::now();
+  ::kill(c.pid, SIGTERM);
+  const Result r = wait_starling(c);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 143) << r;
+  EXPECT_NE(r.err.find("nothing written"), std::string::npos) << r;
+  EXPECT_LT(secs, 10.0);
   EXPECT_FALSE(fs::exists(work / "rep"));
   for (const std::string& f : listing(work.path())) EXPECT_EQ(f.find(".rep."), std::string::npos) << f;
 }
