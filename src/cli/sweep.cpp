@@ -138,6 +138,8 @@ void check_runs(const Grid& g, const std::vector<GridRun>& runs) {
 
 // The sweep's own lock (one local sweep per out folder): an exclusive flock held for the life
 // of the process.
+std::string shell_quoted(const std::string& s);
+
 // One sweep process per run store at a time, whatever its --out: the lock lives beside the store
 // (<db>.sweep.lock), so two sweeps of one grid writing to one store never train a run twice.
 int take_sweep_lock(const Grid& g) {
@@ -147,7 +149,7 @@ int take_sweep_lock(const Grid& g) {
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd);
     throw InputError("another `starling sweep` writes to the store " + g.db + " now (lock " + path +
-                     "); wait for it, or watch it with `starling sweep " + g.file + " --status`");
+                     "); wait for it, or watch it with `starling sweep " + g.file + " --out " + shell_quoted(g.out) + " --status`");
   }
   return fd;
 }
@@ -574,7 +576,7 @@ int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<
       if (!busy.empty()) std::cerr << ", " << busy.size() << " running in another process";
       if (!deferred.empty()) std::cerr << ", " << deferred.size() << " left for a later part (they would not finish before the --deadline)";
       std::cerr << " (" << duration_text(std::chrono::duration<double>(now - t0).count()) << "); `starling sweep " << g.file
-                << " --status` lists them\n";
+                << " --out " << shell_quoted(g.out) << " --status` lists them\n";
       for (int task : gave_up) {
         std::cerr << "  gave up: " << runs[static_cast<std::size_t>(task)].name << " (log " << runs[static_cast<std::size_t>(task)].log
                   << ")\n";

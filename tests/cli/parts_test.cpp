@@ -42,6 +42,8 @@ TEST(Parts, TwoPartsMergedReportAsOnePartAndExportKeepsTheTables) {
   const Result p1 = run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "p1", "--tasks", "0-3"}, source_dir());
   ASSERT_EQ(p1.exit_code, 0) << p1;
   EXPECT_NE(p1.err.find("4 of 8 runs (--tasks 0-3)"), std::string::npos) << p1;
+  // Its closing hint names the part's own folder, so following it lists this part, not "not started".
+  EXPECT_NE(p1.err.find(" --out '" + (tmp / "p1") + "' --status` lists them"), std::string::npos) << p1;
   ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "p2", "--tasks", "4-7"}, source_dir()).exit_code, 0);
   {
     Db a(tmp / "p1/sweep.sqlite"), b(tmp / "p2/sweep.sqlite");
