@@ -140,7 +140,8 @@ void add_learning_options(po::options_description& desc, TrainDef& t) {
   learn::LcfDef& l = t.lcf;
   desc.add_options()
       ("lr", from_def(&p.lr), "Adam learning rate of policy and value nets, in (0, 1]")
-      ("lr-anneal", po::bool_switch(&p.lr_anneal), "decay the learning rate linearly to 0 over the run")
+      ("lr-anneal", from_def(&p.lr_anneal), "true: decay the learning rate linearly to 0 over the run (CleanRL's default; "
+       "kept learning from falling after its peak at 1M env steps, docs/learning.md); false: constant, as RLlib and CoPO")
       ("adam-eps", from_def(&p.adam_eps), "Adam epsilon, in (0, 1]")
       ("gamma", from_def(&p.gamma), "discount of the own / local / neighbourhood reward, in (0, 1]")
       ("gae-lambda", from_def(&p.lambda), "GAE lambda of every value head, in [0, 1]")

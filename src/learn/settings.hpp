@@ -12,7 +12,8 @@ struct PpoDef {
   double gamma = 0.99;          // discount of the own / neighbourhood / local-mean reward
   double lambda = 0.95;         // GAE lambda (all heads)
   double lr = 3e-4;             // Adam learning rate of policy and value nets
-  bool lr_anneal = false;       // linear decay of lr to 0 over the run (progress 0 -> 1)
+  bool lr_anneal = true;        // linear decay of lr to 0 over the run (progress 0 -> 1); on since the
+                                // 1M runs of issue 17 (docs/learning.md, "Learning that holds to 1M")
   double adam_eps = 1e-5;       // Adam epsilon
   double clip = 0.2;            // surrogate ratio clip (RLlib TF default 0.3)
   double dual_clip = 3.0;       // dual clip (Ye et al. 2020): a negative-advantage sample's term is
