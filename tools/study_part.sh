@@ -35,11 +35,13 @@ fi
 [ "$(git -C "$wt" rev-parse HEAD)" = "$(git rev-parse "$tag^{commit}")" ] || die "$wt is not at $tag; remove it (git worktree remove $wt) or set STUDY_WORKTREE"
 [ -z "$(git -C "$wt" status --porcelain)" ] || die "$wt has local changes; the study runs from the tag as committed (git -C $wt status)"
 [ -f "$wt/$config" ] || die "$config is not in the tag $tag (git show $tag --stat)"
-if [ ! -x "$wt/build/src/starling" ]; then
-  echo "study_part: building $tag in $wt (build log: $wt/build.log)"
-  "$wt/tools/build.sh" > /dev/null
-fi
+# Always (incrementally) built: a worktree moved to a new tag must not run its old binary.
+echo "study_part: building $tag in $wt (build log: $wt/build.log)"
+"$wt/tools/build.sh" > /dev/null
 bin=$wt/build/src/starling
+want="#define STARLING_GIT_COMMIT \"$(git rev-parse --short=12 "$tag^{commit}")\""
+grep -qxF "$want" "$wt/build/generated/git_commit.hpp" ||
+  die "the build in $wt records $(sed -n 's/^#define STARLING_GIT_COMMIT //p' "$wt/build/generated/git_commit.hpp"), not $tag's clean commit"
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 
 name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*\([^[:space:]#;]*\).*/\1/p' "$wt/$config" | head -n 1)
@@ -89,21 +91,42 @@ mkdir -p "$partdir"
 [ -f "$partdir/part-id" ] || date -u +%Y%m%dT%H%M%SZ > "$partdir/part-id"
 partfile=$committed/part-$(cat "$partdir/part-id").sqlite
 echo "study_part: tasks $todo, deadline $deadline min, part folder $partdir, compact store $partfile"
-status=0
-(cd "$wt" && "$bin" sweep "$config" --out "$repo/$partdir" --jobs "${STUDY_JOBS:-1}" --tasks "$todo" \
-    --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-450}") || status=$?
-
-completed=$(sqlite3 "$partdir/sweep.sqlite" "SELECT COUNT(*) FROM runs WHERE command = 'eval' AND status = 'completed'" 2>/dev/null || echo 0)
-if [ "$completed" -gt 0 ]; then
+partabs=$(realpath -m "$partdir")
+# The part's completed runs (train and eval done) into its compact store and seed 1's checkpoints
+# beside it: after every run that completes, so a part cut short (a session's end) loses at most
+# the run in progress. Written to a temporary name and renamed: a reader never sees half a store.
+exported=0
+export_part() {
+  local completed
+  completed=$(sqlite3 "file:$partabs/sweep.sqlite?mode=ro" "SELECT COUNT(*) FROM runs WHERE command = 'eval' AND status = 'completed'" 2>/dev/null || echo 0)
+  [ "$completed" -gt "$exported" ] || return 0
+  # Not while a completed train waits for its eval: a part file with the train but not the eval
+  # would make a later part train that task again, and the two could not be merged.
+  local trained
+  trained=$(sqlite3 "file:$partabs/sweep.sqlite?mode=ro" "SELECT COUNT(DISTINCT run_name) FROM runs WHERE command = 'train' AND status = 'completed'" 2>/dev/null || echo 0)
+  [ "$trained" -eq "$completed" ] || return 0
   rm -f "$partfile.tmp"
-  "$bin" export --db "$partdir/sweep.sqlite" --out "$partfile.tmp"
+  "$bin" export --db "$partabs/sweep.sqlite" --out "$partfile.tmp" > /dev/null
   mv "$partfile.tmp" "$partfile"
-  # Seed 1's final checkpoint of every evaluated cell (a reader evaluates or replays it without training).
-  for run in $(sqlite3 "$partdir/sweep.sqlite" "SELECT run_name FROM runs WHERE command = 'eval' AND status = 'completed' AND run_name LIKE '%-s1'"); do
-    for ck in "$partdir/runs/$run"/latest-*.ckpt; do
+  local run ck
+  for run in $(sqlite3 "file:$partabs/sweep.sqlite?mode=ro" "SELECT run_name FROM runs WHERE command = 'eval' AND status = 'completed' AND run_name LIKE '%-s1'"); do
+    for ck in "$partabs/runs/$run"/latest-*.ckpt; do
       [ -f "$ck" ] && cp "$ck" "results/study/checkpoints/$run.ckpt"
     done
   done
-  echo "study_part: $completed evaluated runs in $partfile; commit results/study/"
-fi
+  exported=$completed
+  echo "study_part: [$(date -u +%H:%M)] $completed evaluated runs exported to $partfile; commit results/study/"
+}
+status=0
+(cd "$wt" && exec "$bin" sweep "$config" --out "$partabs" --jobs "${STUDY_JOBS:-1}" --tasks "$todo" \
+    --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-450}") &
+sweep_pid=$!
+trap 'kill -TERM "$sweep_pid" 2>/dev/null' TERM INT HUP
+while kill -0 "$sweep_pid" 2>/dev/null; do
+  sleep 30
+  export_part
+done
+wait "$sweep_pid" || status=$?
+export_part
+[ "$exported" -gt 0 ] || echo "study_part: no run of this part completed; nothing to commit"
 exit "$status"

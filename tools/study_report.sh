@@ -17,6 +17,7 @@ for dir in results/study/*/; do
   [ ${#parts[@]} -gt 0 ] || continue
   name=$(basename "$dir")
   grids+=("$name")
+  dir=${dir%/}
   merged="$dir/merged.sqlite"
   rm -f "$merged"
   "$bin" merge "$merged" "${parts[@]}"
