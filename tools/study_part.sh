@@ -14,8 +14,9 @@
 #   TASKS        optional task list (0-11, 0,3,6,9) to restrict this part; done tasks are still skipped
 # Environment: STUDY_WORKTREE (default: ../starling-study-<tag> beside this checkout), STUDY_PART_DIR
 #   (default: results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
-#   scenario and algorithm has completed in the part; default 450, about CoPO's rate on the intersection; a completed run's own rate replaces it), STUDY_JOBS (default 1: one bf16
-#   --overlap run keeps both cores of a 2-core machine busy).
+#   scenario and algorithm has completed in the part; default 300, about a 1M fp32 ippo-local run on one
+#   of two busy cores; a completed run's own rate replaces it), STUDY_JOBS (default 2: the study's runs
+#   are fp32 synchronous with one LibTorch thread, one core each).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -118,8 +119,8 @@ export_part() {
   echo "study_part: [$(date -u +%H:%M)] $completed evaluated runs exported to $partfile; commit results/study/"
 }
 status=0
-(cd "$wt" && exec "$bin" sweep "$config" --out "$partabs" --jobs "${STUDY_JOBS:-1}" --tasks "$todo" \
-    --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-450}") &
+(cd "$wt" && exec "$bin" sweep "$config" --out "$partabs" --jobs "${STUDY_JOBS:-2}" --tasks "$todo" \
+    --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-300}") &
 sweep_pid=$!
 trap 'kill -TERM "$sweep_pid" 2>/dev/null' TERM INT HUP
 while kill -0 "$sweep_pid" 2>/dev/null; do
