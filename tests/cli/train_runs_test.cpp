@@ -84,14 +84,21 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
   ASSERT_EQ(ra.iterations.size(), 6u);
   ASSERT_GT(ra.attacks.size(), 0u);
 
-  // B: stopped at iteration 2, resumed.
-  train_ok(*this, train_args("ippo", 2 * 64, b, work / "cb"));
+  // B: stopped at iteration 2 (a budget of 2 iterations), resumed with the budget grown to 6. The
+  // learning-rate decay reads the budget, so a grown budget equals an uninterrupted run only with
+  // it off (docs/learning.md section 5): B and its reference A0 run with --lr-anneal false.
+  const std::string a0 = work / "a0.sqlite";
+  const std::vector<std::string> constant_lr{"--lr-anneal", "false"};
+  train_ok(*this, train_args("ippo", kSteps, a0, work / "ca0", constant_lr));
+  const Recorded ra0 = recorded(a0);
+  EXPECT_NE(ra0.iterations[1], ra.iterations[1]) << "the decay (on by default) changes the second iteration's update";
+  train_ok(*this, train_args("ippo", 2 * 64, b, work / "cb", constant_lr));
   {
     Db d(b);
     EXPECT_EQ(d.one("SELECT count(*) FROM iterations"), "2");
     EXPECT_EQ(d.one("SELECT status FROM runs"), "completed");
   }
-  const Result rb = run_starling(train_args("ippo", kSteps, b, work / "cb", {"--resume"}), work.path());
+  const Result rb = run_starling(train_args("ippo", kSteps, b, work / "cb", {"--resume", "--lr-anneal", "false"}), work.path());
   ASSERT_EQ(rb.exit_code, 0) << rb;
   EXPECT_NE(rb.err.find("resuming run 1 at iteration 2/6 (128 env steps)"), std::string::npos) << rb;
   // The resumed process's progress lines count on from iteration 3 with the run's totals.
@@ -102,9 +109,9 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
     EXPECT_EQ(d.one("SELECT count(*) FROM runs"), "1") << "the resumed process continues run 1";
     EXPECT_EQ(d.one("SELECT status || ' ' || (ended_at IS NOT NULL) FROM runs"), "completed 1");
   }
-  expect_same(ra, recorded(b));
+  expect_same(ra0, recorded(b));
 
-  // C: SIGKILL once iteration 3 is flushed (the checkpoint of iteration 2 written; a fresh run
+  // C (the defaults, decay on): SIGKILL once iteration 3 is flushed (the checkpoint of iteration 2 written; a fresh run
   // also writes one of iteration 0 before it starts), then resume.
   const Child child = start_starling(train_args("ippo", kSteps, c, work / "cc"), work.path(), work / "c.out", work / "c.err");
   bool exited = false;
