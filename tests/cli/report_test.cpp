@@ -49,6 +49,16 @@ class ReportCli : public Cli {
  public:
   std::string store = data / "runs.sqlite";
 
+  // A stand-in gnuplot that never returns (a script that sleeps), first on PATH; returns the PATH
+  // to restore.
+  std::string put_sleeping_gnuplot_first_on_path() {
+    write_text(data.path() / "gnuplot", "#!/bin/sh\nsleep 600\n");
+    fs::permissions(data.path() / "gnuplot", fs::perms::owner_all);
+    const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", (data.path().string() + ":" + path).c_str(), 1);
+    return path;
+  }
+
   void make_store() {
     for (const std::string attack : {"benign", "random"}) {
       for (const std::string seed : {"1", "2"}) {
@@ -263,10 +273,7 @@ TEST_F(ReportCli, AStoreOnAReadOnlyFilesystemIsReported) {
 // temporary folder left.
 TEST_F(ReportCli, AGnuplotThatNeverReturnsDoesNotHangTheReport) {
   make_store();
-  write_text(data.path() / "gnuplot", "#!/bin/sh\nsleep 600\n");
-  fs::permissions(data.path() / "gnuplot", fs::perms::owner_all);
-  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
-  ::setenv("PATH", (data.path().string() + ":" + path).c_str(), 1);
+  const std::string path = put_sleeping_gnuplot_first_on_path();
   ::setenv("STARLING_GNUPLOT_TIMEOUT", "1", 1);
   const auto t0 = std::chrono::steady_clock::now();
   const Result r = run_starling({"report", "--db", store, "--out", work / "rep"}, work.path());
@@ -284,10 +291,7 @@ TEST_F(ReportCli, AGnuplotThatNeverReturnsDoesNotHangTheReport) {
 // exit 143 at once, saying nothing was written; no report, no temporary folder left.
 TEST_F(ReportCli, ASigtermDuringTheWriteLeavesNothing) {
   make_store();
-  write_text(data.path() / "gnuplot", "#!/bin/sh\nsleep 600\n");
-  fs::permissions(data.path() / "gnuplot", fs::perms::owner_all);
-  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
-  ::setenv("PATH", (data.path().string() + ":" + path).c_str(), 1);
+  const std::string path = put_sleeping_gnuplot_first_on_path();
   const Child c = start_starling({"report", "--db", store, "--out", work / "rep"}, work.path(), work / "r.out", work / "r.err");
   ::setenv("PATH", path.c_str(), 1);
   for (int i = 0; i < 600 && read_text(work / "r.err").find("report: writing") == std::string::npos; ++i) {
