@@ -5,7 +5,7 @@
 # are skipped, the rest run with `starling sweep --tasks ... --deadline MINUTES` in a local part folder,
 # and at the end the part's completed runs are exported as one compact store beside the committed ones
 # (results/study/<sweep>/part-<id>.sqlite, commit it) and seed 1's final checkpoints are copied to
-# results/study/checkpoints/. Run it again in the same sitting and it resumes its own part (same folder,
+# results/study/checkpoints/<sweep>/. Run it again in the same sitting and it resumes its own part (same folder,
 # same part file); in a later sitting, on any machine, it resumes from what is committed.
 #
 # Usage: tools/study_part.sh CONFIG.ini DEADLINE_MINUTES [TASKS]
@@ -13,7 +13,7 @@
 #   DEADLINE     minutes from now; no run starts that cannot finish before then (starling sweep --deadline)
 #   TASKS        optional task list (0-11, 0,3,6,9) to restrict this part; done tasks are still skipped
 # Environment: STUDY_WORKTREE (default: ../starling-study-<tag> beside this checkout), STUDY_PART_DIR
-#   (default: results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
+#   (default: the worktree's results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
 #   scenario and algorithm has completed in the part; default 300, about a 1M fp32 ippo-local run on one
 #   of two busy cores; a completed run's own rate replaces it), STUDY_JOBS (default 2: the study's runs
 #   are fp32 synchronous with one LibTorch thread, one core each).
@@ -48,7 +48,7 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*\([^[:space:]#;]*\).*/\1/p' "$wt/$config" | head -n 1)
 [ -n "$name" ] || die "$config has no [sweep] name"
 committed=results/study/$name
-mkdir -p "$committed" results/study/checkpoints
+mkdir -p "$committed" "results/study/checkpoints/$name"
 
 # Tasks completed (train and eval) in the committed parts.
 done_tasks=""
@@ -87,12 +87,16 @@ if [ -z "$todo" ]; then
   exit 0
 fi
 
-partdir=${STUDY_PART_DIR:-results/sweeps/$name-part}
+# The part folder lives in the worktree (ignored there) and the sweep runs there with a relative
+# --out, so the runs' recorded configurations name repository-relative paths, not this machine's.
+partdir=${STUDY_PART_DIR:-$wt/results/sweeps/$name-part}
 mkdir -p "$partdir"
 [ -f "$partdir/part-id" ] || date -u +%Y%m%dT%H%M%SZ > "$partdir/part-id"
 partfile=$committed/part-$(cat "$partdir/part-id").sqlite
 echo "study_part: tasks $todo, deadline $deadline min, part folder $partdir, compact store $partfile"
 partabs=$(realpath -m "$partdir")
+sweep_out=$partabs
+case $partabs in "$(realpath -m "$wt")"/*) sweep_out=${partabs#"$(realpath -m "$wt")"/} ;; esac
 # The part's completed runs (train and eval done) into its compact store and seed 1's checkpoints
 # beside it: after every run that completes, so a part cut short (a session's end) loses at most
 # the run in progress. Written to a temporary name and renamed: a reader never sees half a store.
@@ -112,14 +116,14 @@ export_part() {
   local run ck
   for run in $(sqlite3 "file:$partabs/sweep.sqlite?mode=ro" "SELECT run_name FROM runs WHERE command = 'eval' AND status = 'completed' AND run_name LIKE '%-s1'"); do
     for ck in "$partabs/runs/$run"/latest-*.ckpt; do
-      [ -f "$ck" ] && cp "$ck" "results/study/checkpoints/$run.ckpt"
+      [ -f "$ck" ] && cp "$ck" "results/study/checkpoints/$name/$run.ckpt"
     done
   done
   exported=$completed
   echo "study_part: [$(date -u +%H:%M)] $completed evaluated runs exported to $partfile; commit results/study/"
 }
 status=0
-(cd "$wt" && exec "$bin" sweep "$config" --out "$partabs" --jobs "${STUDY_JOBS:-2}" --tasks "$todo" \
+(cd "$wt" && exec "$bin" sweep "$config" --out "$sweep_out" --jobs "${STUDY_JOBS:-2}" --tasks "$todo" \
     --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-300}") &
 sweep_pid=$!
 trap 'kill -TERM "$sweep_pid" 2>/dev/null' TERM INT HUP
