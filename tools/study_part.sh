@@ -24,9 +24,18 @@ die() { echo "study_part: $*" >&2; exit 2; }
 [ $# -ge 2 ] && [ $# -le 3 ] || die "usage: tools/study_part.sh CONFIG.ini DEADLINE_MINUTES [TASKS]"
 config=$1 deadline=$2 tasks_arg=${3:-}
 [[ $deadline =~ ^[0-9]+$ ]] && [ "$deadline" -gt 0 ] || die "DEADLINE_MINUTES '$deadline' must be a positive whole number of minutes"
-[ -f results/study/TAG ] || die "results/study/TAG is missing: it names the study's tagged commit (git tag NAME; echo NAME > results/study/TAG)"
-tag=$(tr -d '[:space:]' < results/study/TAG)
-git rev-parse -q --verify "refs/tags/$tag" > /dev/null || die "results/study/TAG names '$tag', which is not a tag of this repository (git tag --list)"
+[ -f results/study/TAG ] || die "results/study/TAG is missing: it names the study's tagged commit (git tag NAME; echo \"NAME \$(git rev-parse NAME)\" > results/study/TAG)"
+# TAG holds the tag's name and its commit: a clone that did not fetch the tag gets it back.
+read -r tag tag_commit _ < results/study/TAG || true
+[ -n "${tag:-}" ] || die "results/study/TAG is empty; it holds 'NAME COMMIT' of the study's tag"
+if ! git rev-parse -q --verify "refs/tags/$tag" > /dev/null; then
+  [ -n "${tag_commit:-}" ] && git cat-file -e "$tag_commit^{commit}" 2>/dev/null ||
+    die "results/study/TAG names '$tag' (commit ${tag_commit:-none}), which this repository has neither as a tag nor as a commit (git fetch --tags)"
+  git tag "$tag" "$tag_commit"
+  echo "study_part: tag $tag was missing here; made it again at $tag_commit (results/study/TAG)"
+fi
+[ -z "${tag_commit:-}" ] || [ "$(git rev-parse "$tag^{commit}")" = "$(git rev-parse "$tag_commit^{commit}")" ] ||
+  die "tag $tag is at $(git rev-parse --short "$tag^{commit}"), but results/study/TAG says $tag_commit; the study's runs come from one commit"
 
 wt=${STUDY_WORKTREE:-$(dirname "$repo")/starling-study-$tag}
 if [ ! -d "$wt" ]; then
