@@ -260,9 +260,11 @@ std::string plot(const CurvePlot& p, const fs::path& dir) {
                  (band ? " (mean over seeds, 95% bootstrap band)" : " (one seed per line)"))
      << " noenhanced\n";
   std::string plot_cmd = "plot ";
+  std::vector<fs::path> data_files;
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
     const CurveLine& l = p.lines[i];
     const fs::path data = dir / (p.stem + "_" + std::to_string(i) + ".dat");
+    data_files.push_back(data);
     std::ostringstream d;
     for (std::size_t k = 0; k < l.mean.size(); ++k) {
       d << csv_cell(l.env_steps[k]) << "," << csv_cell(l.mean[k]) << "," << csv_cell(l.low[k]) << ","
@@ -275,8 +277,6 @@ std::string plot(const CurvePlot& p, const fs::path& dir) {
                 gp_quote(l.attack + " (" + std::to_string(l.seeds) + (l.seeds == 1 ? " seed)" : " seeds)")) +
                 (i + 1 < p.lines.size() ? ", " : "");
   }
-  std::vector<fs::path> data_files;
-  for (std::size_t i = 0; i < p.lines.size(); ++i) data_files.push_back(dir / (p.stem + "_" + std::to_string(i) + ".dat"));
   if (!refs.empty()) {
     // Published benign levels: one marker each, labelled beside it.
     const fs::path refs_file = dir / (p.stem + "_refs.dat");

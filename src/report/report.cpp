@@ -530,10 +530,8 @@ class Builder {
                  "iqm_ci95_low", "iqm_ci95_high", "paired_seeds", "difference", "difference_ci95_low",
                  "difference_ci95_high", "study_difference", "verdict", "triggered_steps",
                  "triggered_share_of_target_steps", "triggered_share_of_agent_steps"};
+    auto at = [](const Table& from, const std::vector<Cell>& row, const std::string& name) { return row[column(from, name)]; };
     for (const auto& c : cells.rows) {
-      auto at = [&](const Table& from, const std::vector<Cell>& row, const std::string& name) {
-        return row[column(from, name)];
-      };
       const std::string scenario = std::get<std::string>(at(cells, c, "scenario"));
       const std::string algorithm = std::get<std::string>(at(cells, c, "algorithm"));
       const std::string attack = std::get<std::string>(at(cells, c, "attack"));
