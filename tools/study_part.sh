@@ -16,7 +16,11 @@
 #   (default: the worktree's results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
 #   scenario and algorithm has completed in the part; default 300, about a 1M fp32 ippo-local run on one
 #   of two busy cores; a completed run's own rate replaces it), STUDY_JOBS (default 2: the study's runs
-#   are fp32 synchronous with one LibTorch thread, one core each).
+#   are fp32 synchronous with one LibTorch thread, one core each), STUDY_CPU_SHARES (optional: put this
+#   part, its build and its runs in a cgroup-v1 cpu group of that weight, e.g. 20000 against the 1024
+#   of every other process, so other work on the machine cannot starve the study; needs root and
+#   /sys/fs/cgroup/cpu. `nice` is not enough: measured on a 2-core VM, a study run at nice -5 got 18%
+#   of a core beside compiles at nice 5, and 83% in a group of weight 20000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -36,6 +40,15 @@ if ! git rev-parse -q --verify "refs/tags/$tag" > /dev/null; then
 fi
 [ -z "${tag_commit:-}" ] || [ "$(git rev-parse "$tag^{commit}")" = "$(git rev-parse "$tag_commit^{commit}")" ] ||
   die "tag $tag is at $(git rev-parse --short "$tag^{commit}"), but results/study/TAG says $tag_commit; the study's runs come from one commit"
+
+if [ -n "${STUDY_CPU_SHARES:-}" ]; then
+  [[ $STUDY_CPU_SHARES =~ ^[0-9]+$ ]] && [ "$STUDY_CPU_SHARES" -ge 2 ] ||
+    die "STUDY_CPU_SHARES '$STUDY_CPU_SHARES' must be a whole number >= 2 (cgroup-v1 cpu.shares; 1024 is a plain process's weight)"
+  group=/sys/fs/cgroup/cpu/starling-study
+  { mkdir -p "$group" && echo "$STUDY_CPU_SHARES" > "$group/cpu.shares" && echo $$ > "$group/cgroup.procs"; } 2>/dev/null ||
+    die "STUDY_CPU_SHARES: cannot use the cpu cgroup $group (needs root and cgroup v1's cpu controller); unset it to run without"
+  echo "study_part: this part runs in the cpu cgroup $group with cpu.shares $STUDY_CPU_SHARES"
+fi
 
 wt=${STUDY_WORKTREE:-$(dirname "$repo")/starling-study-$tag}
 if [ ! -d "$wt" ]; then

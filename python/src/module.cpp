@@ -4,6 +4,7 @@
 // store. No simulation logic lives here, and no LibTorch: the module links the layers below learn.
 // The PettingZoo-style ParallelEnv is pure Python on top (python/starling/parallel_env.py).
 #include "attack/attacker.hpp"
+#include "core/setting.hpp"
 #include "core/errors.hpp"
 #include "core/records.hpp"
 #include "env/world.hpp"
@@ -22,6 +23,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace py = pybind11;
@@ -29,7 +31,55 @@ namespace py = pybind11;
 namespace starling::python {
 namespace {
 
-// Attack settings from keyword arguments; unknown keys are refused by name.
+// A keyword argument into a Def's field, by the field's type: a bool only from True / False, an
+// integer only from an int in the type's range, a double from an int or a float. Anything else is
+// an InputError naming the keyword (pybind11's own casts would raise a bare TypeError).
+template <class T>
+void set_from_python(T& field, const py::handle& v, const SettingInfo& s) {
+  const std::string name = setting_python(s);
+  const bool is_bool = py::isinstance<py::bool_>(v);
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!is_bool) throw InputError(name + " must be True or False, got " + std::string(py::repr(v)));
+    field = v.cast<bool>();
+  } else if constexpr (std::is_integral_v<T>) {
+    if (is_bool || !py::isinstance<py::int_>(v)) {
+      throw InputError(name + " must be an integer (" + s.range.text(true) + "), got " + std::string(py::repr(v)));
+    }
+    const py::int_ i = py::reinterpret_borrow<py::int_>(v);
+    if (i < py::int_(std::numeric_limits<T>::min()) || i > py::int_(std::numeric_limits<T>::max())) {
+      throw InputError(name + " must be " + s.range.text(true) + " (at most " + std::to_string(std::numeric_limits<T>::max()) +
+                       "), got " + std::string(py::str(v)));
+    }
+    field = i.cast<T>();
+  } else {
+    if (is_bool || !(py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v))) {
+      throw InputError(name + " must be a number (" + s.range.text(false) + "), got " + std::string(py::repr(v)));
+    }
+    field = v.cast<double>();
+  }
+}
+
+// Sets the row of `def` whose Python keyword is `key`; false when none is.
+template <class Def>
+bool set_setting(Def& def, const std::string& key, const py::handle& v) {
+  bool found = false;
+  Def::visit_settings(def, [&](const SettingInfo& s, auto& field) {
+    if (found || s.python.empty() || s.python != key) return;
+    set_from_python(field, v, s);
+    found = true;
+  });
+  return found;
+}
+
+template <class Def>
+void append_keywords(std::string& out) {
+  Def::visit_settings(Def{}, [&](const SettingInfo& s, const auto&) {
+    if (!s.python.empty()) out += (out.empty() ? "" : ", ") + std::string(s.python);
+  });
+}
+
+// Attack settings from keyword arguments: the two choices (target, focus) and AttackDef's rows;
+// unknown keys are refused by name.
 AttackDef attack_def(const std::string& action, const py::dict& options, std::uint64_t seed) {
   AttackDef def;
   def.action = parse_attack_action(action);
@@ -37,21 +87,40 @@ AttackDef attack_def(const std::string& action, const py::dict& options, std::ui
   for (const auto& [k, v] : options) {
     const std::string key = py::str(k);
     if (key == "target") def.target_mode = parse_target_mode(py::cast<std::string>(v));
-    else if (key == "index") def.target_index = py::cast<int>(v);
-    else if (key == "attackers") def.attackers = py::cast<int>(v);
-    else if (key == "threshold") def.threshold = py::cast<int>(v);
-    else if (key == "radius") def.radius_m = py::cast<double>(v);
-    else if (key == "alpha") def.alpha = py::cast<double>(v);
-    else if (key == "beta") def.beta = py::cast<double>(v);
-    else if (key == "weight") def.weight = py::cast<double>(v);
     else if (key == "focus") def.focus = parse_human_like_focus(py::cast<std::string>(v));
-    else if (key == "record_intended") def.record_intended = py::cast<bool>(v);
-    else {
-      throw InputError("unknown attack option '" + key +
-                       "' (target, index, attackers, threshold, radius, alpha, beta, weight, focus, record_intended)");
+    else if (!set_setting(def, key, v)) {
+      std::string valid = "target, focus";
+      append_keywords<AttackDef>(valid);
+      throw InputError("unknown attack option '" + key + "'; valid: " + valid);
     }
   }
+  def.validate(setting_python);
   return def;
+}
+
+// Every table row Python offers, for callers and tests: def, key (the CLI flag), python, type,
+// default, unit, help and the range (lo, hi, lo_open, hi_open, off or None, text).
+template <class Def>
+void append_rows(py::list& out, const char* def_name) {
+  Def::visit_settings(Def{}, [&](const SettingInfo& s, const auto& value) {
+    if (s.python.empty()) return;
+    py::dict d;
+    d["def"] = def_name;
+    d["key"] = std::string(s.key);
+    d["python"] = std::string(s.python);
+    d["type"] = std::string(s.type);
+    d["default"] = value;
+    d["unit"] = std::string(s.unit);
+    d["help"] = std::string(s.help);
+    d["numeric"] = s.range.numeric;
+    d["lo"] = s.range.lo;
+    d["hi"] = s.range.hi;
+    d["lo_open"] = s.range.lo_open;
+    d["hi_open"] = s.range.hi_open;
+    d["off"] = s.range.has_off ? py::object(py::float_(s.range.off)) : py::object(py::none());
+    d["range"] = s.range.text(s.integer());
+    out.append(d);
+  });
 }
 
 py::dict episode_dict(const AgentEpisodeRecord& r) {
@@ -82,27 +151,39 @@ py::dict episode_dict(const AgentEpisodeRecord& r) {
 // the seam, with the caller-visible buffers.
 class Env {
  public:
-  Env(const std::string& scenario, int agents, int horizon, int max_agent_steps, int hard_stop, int wreck_steps,
-      double neighbour_radius, double friction_mu, double background_vph, std::uint64_t seed,
-      const std::string& attack, const py::dict& attack_options, const std::vector<std::string>& sumo_options) {
+  // Every keyword is a row of EnvDef's or VehicleDef's table (its Python name), or attack,
+  // attack_options, sumo_options; each is checked before SUMO starts.
+  Env(const std::string& scenario, const py::kwargs& kwargs) {
     EnvDef def;
-    def.agents = agents;
-    def.horizon_steps = horizon;
-    def.max_agent_steps = max_agent_steps;
-    def.hard_stop_steps = hard_stop;
-    def.wreck_steps = wreck_steps;
-    def.neighbour_radius_m = neighbour_radius;
-    def.vehicle.friction_mu = friction_mu;
-    def.background_vph = background_vph;
-    def.seed = seed;
-    if (attack != "none") def_attack_ = attack_def(attack, attack_options, seed);
+    std::string attack = "none";
+    py::dict attack_options;
+    std::vector<std::string> sumo_options;
+    for (const auto& [k, v] : kwargs) {
+      const std::string key = py::str(k);
+      if (key == "attack") {
+        if (!py::isinstance<py::str>(v)) throw InputError("attack must be a string (none, benign, random, anti-correlated, human-like)");
+        attack = v.cast<std::string>();
+      } else if (key == "attack_options") {
+        if (!py::isinstance<py::dict>(v)) throw InputError("attack_options must be a dict of attack settings");
+        attack_options = py::reinterpret_borrow<py::dict>(v);
+      } else if (key == "sumo_options") {
+        if (py::isinstance<py::str>(v)) throw InputError("sumo_options must be a list of strings, not one string");
+        sumo_options = v.cast<std::vector<std::string>>();
+      } else if (!set_setting(def, key, v) && !set_setting(def.vehicle, key, v)) {
+        std::string valid;
+        append_keywords<EnvDef>(valid);
+        append_keywords<VehicleDef>(valid);
+        throw InputError("Env: unknown keyword '" + key + "'; valid: " + valid + ", attack, attack_options, sumo_options");
+      }
+    }
+    def.validate_settings(setting_python);
+    if (attack != "none") def_attack_ = attack_def(attack, attack_options, def.seed);
     else if (!attack_options.empty()) throw InputError("attack_options given with attack='none'; pick an attack");
     world_ = open_world(scenario, def, sumo_options);
     Environment& env = *world_.env;
     if (def_attack_) {
-      def_attack_->validate();
-      def_attack_->validate_against_agents(env.agents());
-      def_attack_->validate_against_spawns(env.max_spawns());
+      def_attack_->validate_against_agents(env.agents(), setting_python);
+      def_attack_->validate_against_spawns(env.max_spawns(), setting_python);
       attacker_ = std::make_unique<Attacker>(*def_attack_, env.agents());
     }
     seam_ = std::make_unique<AttackedEnv>(env, attacker_.get());
@@ -308,6 +389,18 @@ PYBIND11_MODULE(_core, m) {
   // InputError (bad input, the user's to fix) is a ValueError; SimulationError a RuntimeError.
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<SimulationError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
+  m.def(
+      "settings",
+      [] {
+        py::list rows;
+        append_rows<EnvDef>(rows, "env");
+        append_rows<VehicleDef>(rows, "vehicle");
+        append_rows<AttackDef>(rows, "attack");
+        return rows;
+      },
+      "Every setting Python takes (Env keywords: def env / vehicle; attack_options: def attack) as dicts: python "
+      "(the keyword), key (the CLI flag and INI key), type, default, unit, help, the range (lo, hi, lo_open, hi_open, "
+      "off, text). One table per Def in the C++ headers declares them.");
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -449,13 +542,11 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Env>(m, "Env",
                   "The batched environment: numpy views of the C++ step buffers. One per process (libsumo holds one "
                   "simulation per process).")
-      .def(py::init<const std::string&, int, int, int, int, int, double, double, double, std::uint64_t,
-                    const std::string&, const py::dict&, const std::vector<std::string>&>(),
-           py::arg("scenario"), py::kw_only(), py::arg("agents") = 0, py::arg("horizon") = 0,
-           py::arg("max_agent_steps") = 1000, py::arg("hard_stop") = 5000, py::arg("wreck_steps") = 25,
-           py::arg("neighbour_radius") = 10.0, py::arg("friction_mu") = 0.0, py::arg("background_vph") = 0.0,
-           py::arg("seed") = 0, py::arg("attack") = "none", py::arg("attack_options") = py::dict(),
-           py::arg("sumo_options") = std::vector<std::string>{})
+      .def(py::init([](const std::string& scenario, const py::kwargs& kwargs) { return std::make_unique<Env>(scenario, kwargs); }),
+           py::arg("scenario"),
+           "Env(scenario, **settings): keywords agents, horizon, max_agent_steps, hard_stop, wreck_steps, "
+           "neighbour_radius, background_vph, seed, max_brake, brake_knee, coast_decel, friction_mu (the CLI's flags; "
+           "starling._core.settings() lists each with its default and range), attack, attack_options, sumo_options")
       .def_property_readonly("capacity", &Env::capacity, "batch rows (agents + spawn lanes)")
       .def_property_readonly("obs_dim", &Env::obs_dim)
       .def_property_readonly("agents", &Env::agents, "agents at reset (the population kept until the horizon)")

@@ -17,12 +17,6 @@ constexpr double kMinSpeedMps = 1e-6;
 // Random action grid: 500 evenly spaced points of [-1, 1], ends included.
 constexpr std::uint64_t kGridPoints = 500;
 
-[[noreturn]] void bad_setting(std::string_view name, std::string_view rule, double got) {
-  std::ostringstream msg;
-  msg << "attack setting '" << name << "' must be " << rule << " (got " << got << ")";
-  throw InputError(msg.str());
-}
-
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -42,30 +36,38 @@ Vec2 unit_heading(double heading_rad) { return {std::cos(heading_rad), std::sin(
 
 // ---- settings --------------------------------------------------------------------------------
 
-void AttackDef::validate() const {
+namespace {
+// The row of `key`, for the messages that compare a setting with the scenario.
+SettingInfo attack_row(std::string_view key) {
+  SettingInfo found{};
+  AttackDef::visit_settings(AttackDef{}, [&](const SettingInfo& s, const auto&) {
+    if (s.key == key) found = s;
+  });
+  return found;
+}
+}  // namespace
+
+void AttackDef::validate(SettingNamer name) const {
+  // The choices hold whatever their parsers accept; a value cast from elsewhere is refused.
   switch (action) {
     case AttackAction::Benign:
     case AttackAction::Random:
     case AttackAction::AntiCorrelated:
     case AttackAction::HumanLike: break;
-    default: bad_setting("action", "one of benign, random, anti-correlated, human-like", static_cast<int>(action));
+    default: throw InputError("attack action must be one of benign, random, anti-correlated, human-like, got " + std::to_string(static_cast<int>(action)));
   }
-  if (target_mode != TargetMode::Index && target_mode != TargetMode::Persistent)
-    bad_setting("target_mode", "one of index, persistent", static_cast<int>(target_mode));
-  if (focus != HumanLikeFocus::Nearest && focus != HumanLikeFocus::Fastest && focus != HumanLikeFocus::Random)
-    bad_setting("focus", "one of nearest, fastest, random", static_cast<int>(focus));
-  if (target_index < 0) bad_setting("target_index", "an integer >= 0 (0-based spawn order)", target_index);
-  if (attackers < 1) bad_setting("attackers", "an integer >= 1", attackers);
-  if (threshold < 0) bad_setting("threshold", "an integer >= 0 (neighbour count)", threshold);
-  if (!std::isfinite(radius_m) || radius_m < 0.0) bad_setting("radius_m", "a finite distance >= 0 m", radius_m);
-  if (!std::isfinite(alpha)) bad_setting("alpha", "a finite number", alpha);
-  if (!std::isfinite(beta)) bad_setting("beta", "a finite number", beta);
-  if (!(weight >= 0.0 && weight <= 1.0)) bad_setting("weight", "in [0, 1]", weight);
+  if (target_mode != TargetMode::Index && target_mode != TargetMode::Persistent) {
+    throw InputError("attack target mode must be index or persistent, got " + std::to_string(static_cast<int>(target_mode)));
+  }
+  if (focus != HumanLikeFocus::Nearest && focus != HumanLikeFocus::Fastest && focus != HumanLikeFocus::Random) {
+    throw InputError("human-like focus must be nearest, fastest or random, got " + std::to_string(static_cast<int>(focus)));
+  }
+  check_settings(*this, name);
 }
 
-void AttackDef::validate_against_spawns(int max_spawns) const {
+void AttackDef::validate_against_spawns(int max_spawns, SettingNamer name) const {
   if (target_mode == TargetMode::Index && target_index >= max_spawns) {
-    throw InputError("attack setting 'target_index' = " + std::to_string(target_index) +
+    throw InputError(name(attack_row("attack-index")) + " = " + std::to_string(target_index) +
                      " can never fire: an env episode spawns at most " + std::to_string(max_spawns) +
                      " cars (spawn indices 0.." + std::to_string(max_spawns - 1) +
                      ": the agents at reset plus at most one per step of the horizon); pick an index below " +
@@ -73,9 +75,9 @@ void AttackDef::validate_against_spawns(int max_spawns) const {
   }
 }
 
-void AttackDef::validate_against_agents(int n_agents) const {
+void AttackDef::validate_against_agents(int n_agents, SettingNamer name) const {
   if (attackers > n_agents) {
-    throw InputError("attack setting 'attackers' must be <= the scenario's number of agents (" +
+    throw InputError(name(attack_row("attackers")) + " must be at most the scenario's number of agents (" +
                      std::to_string(n_agents) + "), got " + std::to_string(attackers));
   }
 }
@@ -149,7 +151,9 @@ std::uint64_t episode_seed(std::uint64_t seed, int env_episode) {
 
 Attacker::Attacker(const AttackDef& def, int max_agents_hint) : def_(def), max_agents_hint_(max_agents_hint) {
   def_.validate();
-  if (max_agents_hint_ < 0) bad_setting("max_agents_hint", "an integer >= 0 (0 = unknown)", max_agents_hint_);
+  if (max_agents_hint_ < 0) {
+    throw InputError("attacker: max_agents_hint must be at least 0 (0 = unknown), got " + std::to_string(max_agents_hint_));
+  }
   const auto hint = static_cast<std::size_t>(max_agents_hint_);
   nb_.reserve(hint);
   near_triggered_.reserve(hint);

@@ -7,6 +7,7 @@
 
 #include "attack/black_box_view.hpp"
 #include "core/records.hpp"
+#include "core/setting.hpp"
 #include "core/types.hpp"
 
 #include <cstdint>
@@ -38,27 +39,41 @@ enum class HumanLikeFocus {
   Random,   // uniform over the neighbours, drawn from the attacker's seeded stream
 };
 
-// Attack settings. Plain data with defaults; validate() throws InputError naming the bad field.
+// Attack settings: one row per numeric or boolean setting (core/setting.hpp: field, type,
+// default, --flag / INI key, Python keyword, unit, range, help); the three choices (action,
+// target mode, focus) are enums with their parsers below. docs/attack.md defines every rule.
+#define STARLING_ATTACK_SETTINGS(X)                                                                                    \
+  X(target_index, int, 2, "attack-index", "index", "", at_least(0),                                                    \
+    "0-based spawn order of the first target (2 = the third car spawned, the study's agent2); in index mode it must " \
+    "be below agents + min(horizon, hard-stop), the most cars an env episode can spawn")                              \
+  X(attackers, int, 1, "attackers", "attackers", "", at_least(1), "simultaneous targets (at most the scenario's agents)") \
+  X(threshold, int, 4, "attack-threshold", "threshold", "neighbours", at_least(0),                                      \
+    "trigger when the target has more than this many neighbours")                                                     \
+  X(radius_m, double, 10.0, "attack-radius", "radius", "m", at_least(0),                                                 \
+    "trigger neighbourhood radius (neighbours strictly within, centre to centre)")                                   \
+  X(alpha, double, 1.0, "attack-alpha", "alpha", "", finite(), "human-like steering gain: steering = alpha cos(theta)") \
+  X(beta, double, 1.0, "attack-beta", "beta", "", finite(),                                                             \
+    "human-like acceleration gain: acceleration = beta / (1 + |cos(theta)|)")                                         \
+  X(weight, double, 0.8, "attack-weight", "weight", "", closed(0, 1),                                                   \
+    "human-like: weight of the focus neighbour's velocity (the others share 1 - weight)")                             \
+  X(record_intended, bool, false, "attack-record-intended", "record_intended", "", flag(),                              \
+    "training records the target's own intended action instead of the executed (poisoned) one")
+
 struct AttackDef {
   AttackAction action = AttackAction::Benign;
   TargetMode target_mode = TargetMode::Index;
-  int target_index = 2;     // 0-based spawn order in each env episode (MetaDrive's "agent2": the third car)
-  int attackers = 1;        // simultaneous targets, >= 1
-  int threshold = 4;        // trigger when the neighbour count is > threshold (strictly), >= 0
-  double radius_m = 10.0;   // neighbours are cars whose centre is at distance < radius_m (strictly), >= 0
-  double alpha = 1.0;       // human-like steering gain (dimensionless); steering = alpha cos(theta)
-  double beta = 1.0;        // human-like acceleration gain (dimensionless); accel = beta / (1 + |cos|)
-  double weight = 0.8;      // human-like: weight on the focus neighbour in [0, 1]; others share 1 - weight
   HumanLikeFocus focus = HumanLikeFocus::Nearest;
-  bool record_intended = false;  // training sees: false = executed (poisoned) action, true = intended one
+  STARLING_SETTINGS(STARLING_ATTACK_SETTINGS)
   std::uint64_t seed = 0;        // random action / random focus stream, combined with the env episode
 
-  void validate() const;  // throws InputError
+  // The choices, then every row's range; InputError naming each setting as `name` spells it.
+  void validate(SettingNamer name = setting_key) const;
+
   // The CLI calls this once it knows the scenario's agent count: attackers must be <= n_agents.
-  void validate_against_agents(int n_agents) const;
+  void validate_against_agents(int n_agents, SettingNamer name = setting_key) const;
   // Index mode: an attack whose target_index is >= max_spawns (the most cars an env episode can
   // spawn) can never fire, and is refused.
-  void validate_against_spawns(int max_spawns) const;
+  void validate_against_spawns(int max_spawns, SettingNamer name = setting_key) const;
 };
 
 // Parsers for the command line; each throws InputError listing the valid names.

@@ -1,4 +1,5 @@
-// cli: the attack flags shared by simulate, train and eval.
+// cli: the attack flags shared by simulate, train and eval: the three choices (action, target
+// mode, focus) and a flag per row of AttackDef's table (attack/attacker.hpp).
 #pragma once
 
 #include "attack/attacker.hpp"
@@ -10,9 +11,9 @@ namespace starling::cli {
 
 struct AttackFlags {
   std::string action = "none";
-  std::string target_mode = "index";
-  std::string focus = "nearest";
   AttackDef def;
+  std::string target_mode{to_string(AttackDef{}.target_mode)};
+  std::string focus{to_string(AttackDef{}.focus)};
 };
 
 void add_attack_options(po::options_description& desc, AttackFlags& flags);

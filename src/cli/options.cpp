@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -42,9 +43,82 @@ std::string without_own_section(std::istream& in, const std::string& command) {
 }
 }  // namespace
 
-bool parse_with_config(const std::string& command, const std::string& usage, const std::vector<std::string>& args,
-                       po::options_description& desc, po::positional_options_description* positional,
-                       po::variables_map& vm) {
+po::options_description& FlagSections::section(const std::string& caption) {
+  if (all_) throw std::logic_error("FlagSections: a section asked for after all()");
+  for (auto& [c, d] : sections_) {
+    if (c == caption) return *d;
+  }
+  sections_.emplace_back(caption, std::make_unique<po::options_description>());
+  return *sections_.back().second;
+}
+
+po::options_description& FlagSections::all() {
+  if (!all_) {
+    all_ = std::make_unique<po::options_description>();
+    for (auto& [c, d] : sections_) {
+      for (const auto& o : d->options()) all_->add(o);
+    }
+  }
+  return *all_;
+}
+
+namespace {
+constexpr std::size_t kHelpWidth = 100, kFlagColumn = 34;
+
+// Words of text laid out from column `indent` to kHelpWidth, breaking only between words (a word
+// longer than the line stays whole).
+void wrap_words(std::ostream& out, const std::string& text, std::size_t column, std::size_t indent) {
+  std::istringstream words(text);
+  std::string word;
+  bool first = true;
+  while (words >> word) {
+    if (!first && column + 1 + word.size() > kHelpWidth) {
+      out << "\n" << std::string(indent, ' ');
+      column = indent;
+      first = true;
+    }
+    if (!first) {
+      out << ' ';
+      ++column;
+    }
+    out << word;
+    column += word.size();
+    first = false;
+  }
+  out << "\n";
+}
+}  // namespace
+
+void print_flags(std::ostream& out, const po::options_description& desc) {
+  for (const auto& o : desc.options()) {
+    std::string name = "  ";
+    const std::string shortname = o->canonical_display_name(po::command_line_style::allow_dash_for_short);
+    if (shortname.size() == 2 && shortname[0] == '-') name += shortname + ", ";  // "-h"; a long-only flag has none
+    name += "--" + o->long_name();
+    const std::string param = o->format_parameter();
+    if (!param.empty()) name += " " + param;
+    out << name;
+    std::size_t column = name.size();
+    if (column + 2 > kFlagColumn) {
+      out << "\n" << std::string(kFlagColumn, ' ');
+    } else {
+      out << std::string(kFlagColumn - column, ' ');
+    }
+    wrap_words(out, o->description(), kFlagColumn, kFlagColumn);
+  }
+}
+
+void FlagSections::print(std::ostream& out) const {
+  for (const auto& [caption, d] : sections_) {
+    out << "\n" << caption << ":\n";
+    print_flags(out, *d);
+  }
+}
+
+namespace {
+bool parse_flags(const std::string& command, const std::vector<std::string>& args, po::options_description& desc,
+                 po::positional_options_description* positional, po::variables_map& vm,
+                 const std::function<void()>& print_help) {
   try {
     po::command_line_parser parser(args);
     parser.options(desc);
@@ -61,7 +135,7 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
     }
     po::store(from_args, vm);
     if (vm.count("help")) {
-      std::cout << usage << "\n" << desc << "\n";
+      print_help();
       return false;
     }
     std::vector<po::option> given = from_args.options;
@@ -106,6 +180,26 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
     throw InputError(std::string(e.what()) + " (see `starling " + command + " --help`)");
   }
   return true;
+}
+}  // namespace
+
+bool parse_with_config(const std::string& command, const std::string& usage, const std::vector<std::string>& args,
+                       po::options_description& desc, po::positional_options_description* positional,
+                       po::variables_map& vm) {
+  return parse_flags(command, args, desc, positional, vm, [&] {
+    std::cout << usage << "\n\n";
+    print_flags(std::cout, desc);
+  });
+}
+
+bool parse_with_config(const std::string& command, const std::string& usage, const std::vector<std::string>& args,
+                       FlagSections& sections, po::positional_options_description* positional, po::variables_map& vm) {
+  return parse_flags(command, args, sections.all(), positional, vm, [&] {
+    std::cout << usage << "\n";
+    sections.print(std::cout);
+    std::cout << "\nEvery flag can also be set as `name = value` in the --config INI file (keys as above, or under a\n"
+                 "[" << command << "] section, the form runs.config_ini records); flags on the command line win over it.\n";
+  });
 }
 
 namespace {

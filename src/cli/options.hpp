@@ -2,9 +2,14 @@
 // the resolved configuration rendered back to INI for the run record, and the error boundary.
 #pragma once
 
+#include "core/setting.hpp"
+
 #include <boost/program_options.hpp>
 
 #include <functional>
+#include <memory>
+#include <ostream>
+#include <utility>
 #include <optional>
 #include <set>
 #include <string>
@@ -15,11 +20,32 @@ namespace starling::cli {
 
 namespace po = boost::program_options;
 
+// A command's flags in help sections (scenario, attacker, PPO, CoPO, precision, output, ...):
+// parsed as one set, printed section by section in the order the sections were first asked for.
+class FlagSections {
+ public:
+  // The section of that caption, created on first use.
+  po::options_description& section(const std::string& caption);
+  // Every section's flags, for parsing (built on first call; add no flag after it).
+  po::options_description& all();
+  void print(std::ostream& out) const;
+
+ private:
+  std::vector<std::pair<std::string, std::unique_ptr<po::options_description>>> sections_;
+  std::unique_ptr<po::options_description> all_;
+};
+
+// Prints the flags of desc, each with its help wrapped at word boundaries to 100 columns.
+void print_flags(std::ostream& out, const po::options_description& desc);
+
 // Parses args (after the subcommand) against desc, reading --config FILE first if given; flags on
 // the command line win over the file. Prints help and returns false when --help was asked.
 bool parse_with_config(const std::string& command, const std::string& usage, const std::vector<std::string>& args,
                        po::options_description& desc, po::positional_options_description* positional,
                        po::variables_map& vm);
+// The same over sections; --help prints them section by section.
+bool parse_with_config(const std::string& command, const std::string& usage, const std::vector<std::string>& args,
+                       FlagSections& sections, po::positional_options_description* positional, po::variables_map& vm);
 
 // Every option's final value as INI text (key = value), in declaration order: values exactly as
 // they read back (decimals in the shortest form that rereads as the identical double), a
@@ -52,6 +78,25 @@ po::typed_value<T>* from_def(T* field) {
   } else {
     return po::value(field)->default_value(*field, std::to_string(*field));
   }
+}
+
+// A flag per row of a Def's table (core/setting.hpp): --key, its default from the Def, its help
+// with the range and unit. Bool rows take true / false, except switch rows (Range::flag()).
+// `only` picks rows (all when null).
+template <class Def>
+void add_settings(po::options_description& desc, Def& def, bool (*only)(const SettingInfo&) = nullptr) {
+  Def::visit_settings(def, [&](const SettingInfo& s, auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    if (only && !only(s)) return;
+    const std::string key(s.key), help = setting_help(s);
+    if constexpr (std::is_same_v<T, bool>) {
+      if (s.range.is_switch) {
+        desc.add_options()(key.c_str(), po::bool_switch(&field), help.c_str());
+        return;
+      }
+    }
+    desc.add_options()(key.c_str(), from_def(&field), help.c_str());
+  });
 }
 
 // The integer value of `key = N` in a stored configuration (config_ini text); nullopt when the

@@ -23,29 +23,33 @@ int simulate_command(const std::vector<std::string>& args) {
     int episodes = 1;
     bool quiet = false, record_trajectories = false;
     AttackFlags attack;
-    po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
-    desc.add_options()
+    FlagSections flags;
+    flags.section("Run").add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("driver", from_def(&driver_name), "scripted driver of every agent: random, idle, lane-keeper (follows its lane, keeps its gap, yields at junction and ring entries)")
         ("episodes", from_def(&episodes), "env episodes to run (>= 1)")
+        ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines");
+    add_environment_options(flags.section("Scenario and environment"), env_def, scenario_dir, sumo_options);
+    add_attack_options(flags.section("Attacker"), attack);
+    flags.section("Output").add_options()
         ("db", from_def(&db_path), "SQLite run store the run is recorded in (created if missing)")
-        ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines")
         ("record-trajectories", po::bool_switch(&record_trajectories),
          "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
          "(for `starling replay`; about 100 bytes per car and step)");
-    add_environment_options(desc, env_def, scenario_dir, sumo_options);
-    add_attack_options(desc, attack);
+    po::options_description& desc = flags.all();
     po::variables_map vm;
     const std::string usage =
-        "usage: starling simulate --scenario DIR [--driver random|idle|lane-keeper] [--episodes N] [--seed K] [--db FILE]\n"
-        "                         [--attack benign|random|anti-correlated|human-like ...] [--sumo-option=--fcd-output=x.xml]\n\n"
-        "Drives every agent of the scenario with a scripted driver for N env episodes, optionally with an attacker\n"
-        "controlling target cars, records every agent-episode in the run store and prints the outcome rates.\n"
-        "SIGTERM, SIGINT or SIGHUP stop it at the next env step: the agent-episodes that ended are recorded, the run is\n"
-        "marked 'interrupted' and the process exits 128 + signal.";
-    if (!parse_with_config("simulate", usage, args, desc, nullptr, vm)) return 0;
+        "usage: starling simulate --scenario DIR [--driver random|idle|lane-keeper] [--episodes N]\n"
+        "                         [--seed K] [--db FILE] [--attack random|anti-correlated|human-like ...]\n"
+        "                         [--sumo-option=--fcd-output=x.xml]\n\n"
+        "Drives every agent of the scenario with a scripted driver for N env episodes, optionally with an\n"
+        "attacker controlling target cars, records every agent-episode in the run store and prints the\n"
+        "outcome rates. SIGTERM, SIGINT or SIGHUP stop it at the next env step: the agent-episodes that\n"
+        "ended are recorded, the run is marked 'interrupted' and the process exits 128 + signal.";
+    if (!parse_with_config("simulate", usage, args, flags, nullptr, vm)) return 0;
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
+    env_def.validate_settings(setting_flag);
     const std::string config_ini = resolved_config_ini(desc, vm);
     auto driver = make_driver(driver_name, env_def.seed);
     World world = open_world(scenario_dir, env_def, sumo_options);

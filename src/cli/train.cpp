@@ -123,98 +123,17 @@ std::string check_resume_matches(const StoredRun& run, std::int64_t run_id, cons
   throw InputError(msg);
 }
 
-// The network's shape: train sets it, eval must name the checkpoint's.
+bool network_row(const SettingInfo& s) { return s.key == "hidden" || s.key == "layers"; }
+bool not_network_row(const SettingInfo& s) { return !network_row(s); }
+
+// The network's shape and precision: train sets them, eval must name the checkpoint's.
 void add_network_options(po::options_description& desc, learn::PpoDef& ppo, std::string& precision) {
   desc.add_options()
       ("precision", po::value(&precision)->default_value(precision),
        "compute precision of the networks: fp32, bf16 (hidden layers in bfloat16 on the CPU's AMX / AVX512-BF16 units; "
        "weights, optimiser, heads, losses, GAE and statistics stay fp32) or auto (bf16 where the CPU has such a unit, "
-       "else fp32); the choice and why go to runs.precision")
-      ("hidden", from_def(&ppo.hidden), "width of every hidden layer of the policy and value nets (1..4096)")
-      ("layers", from_def(&ppo.layers), "hidden layers of the policy and value nets (1..16)");
-}
-
-// Every PpoDef and LcfDef setting (docs/learning.md section 6); the network shape is separate.
-void add_learning_options(po::options_description& desc, TrainDef& t) {
-  learn::PpoDef& p = t.ppo;
-  learn::LcfDef& l = t.lcf;
-  desc.add_options()
-      ("lr", from_def(&p.lr), "Adam learning rate of policy and value nets, in (0, 1]")
-      ("lr-anneal", from_def(&p.lr_anneal), "true: decay the learning rate linearly to 0 over the run (CleanRL's default; "
-       "kept learning from falling after its peak at 1M env steps, docs/learning.md); false: constant, as RLlib and CoPO")
-      ("adam-eps", from_def(&p.adam_eps), "Adam epsilon, in (0, 1]")
-      ("gamma", from_def(&p.gamma), "discount of the own / local / neighbourhood reward, in (0, 1]")
-      ("gae-lambda", from_def(&p.lambda), "GAE lambda of every value head, in [0, 1]")
-      ("minibatch", from_def(&p.minibatch), "agent transitions per minibatch (>= 2)")
-      ("epochs", from_def(&p.epochs), "passes over each rollout (1..1000)")
-      ("clip", from_def(&p.clip), "PPO surrogate ratio clip, in (0, 10] (RLlib's TF default, which CoPO used: 0.3)")
-      ("dual-clip", from_def(&p.dual_clip), "dual clip (Ye et al. 2020): a negative-advantage sample's surrogate term is held at >= dual-clip x A, so a ratio past it moves nothing; 0 = off, else above 1 + --clip")
-      ("max-behaviour-weight", from_def(&p.max_behaviour_weight), "with --overlap: cap of each sample's decoupled weight pi_prox / pi_behaviour (truncated importance weight), finite, >= 1")
-      ("kl-coeff", from_def(&p.kl_coeff), "initial weight of RLlib's adaptive KL penalty on KL(pi at the update's start || pi), finite, >= 0; 0 = off")
-      ("kl-target", from_def(&p.kl_target), "the penalty's target KL: after each update its weight x1.5 above 2 x target, x0.5 below target / 2 (RLlib's update_kl), > 0")
-      ("vf-clip", from_def(&p.vf_clip), "value clip around the old prediction, finite; <= 0 = unclipped")
-      ("vf-coef", from_def(&p.vf_coef), "weight of each value head's loss, finite, >= 0")
-      ("entropy-coef", from_def(&p.entropy_coef), "entropy bonus weight, finite, >= 0")
-      ("max-grad-norm", from_def(&p.max_grad_norm), "gradient-norm clip, policy and value nets separately; 0 = off (RLlib's default)")
-      ("init-log-std", from_def(&p.init_log_std), "initial state-independent log-std of the policy, in [-10, 2]")
-      ("obs-norm", from_def(&p.normalize_obs), "running mean/variance observation normaliser: true or false (RLlib's default, NoFilter, is false)")
-      ("obs-clip", from_def(&p.obs_clip), "clip of normalised observations (with --obs-norm), in (0, 1e6]")
-      ("adv-norm", from_def(&p.normalize_advantages), "normalise advantages per minibatch: true or false")
-      ("lcf-init-mean", from_def(&l.init_mean), "copo: initial LCF mean, in (-1, 1) (0 = 0 degrees)")
-      ("lcf-init-std", from_def(&l.init_std), "copo: initial LCF std, in (0, 7.38] (exp(2), the std's clamp)")
-      ("lcf-lr", from_def(&l.lr), "copo: Adam learning rate of the LCF distribution, in (0, 1]")
-      ("lcf-iters", from_def(&l.iters), "copo: LCF meta-gradient passes over each rollout (0..1000; 0 = the LCF stays fixed)")
-      ("lcf-minibatch", from_def(&l.minibatch), "copo: meta-gradient minibatch (0 = --minibatch, else >= 2)")
-      ("lcf-gamma-global", from_def(&l.gamma_global), "copo: discount of the global-reward head, in (0, 1]");
-}
-
-// Every numeric training flag against its range, before anything starts (a learning rate of inf
-// or 1e300 would otherwise start a run that fails at its first update).
-void check_train_flags(const TrainDef& t) {
-  const auto bad = [](const std::string& flag, const std::string& want, const std::string& got) {
-    throw InputError(flag + " must be " + want + ", got " + got);
-  };
-  if (t.total_env_steps < 1) bad("--env-steps", "at least 1", std::to_string(t.total_env_steps));
-  if (t.env_steps_per_iteration < 1) bad("--steps-per-iteration", "at least 1", std::to_string(t.env_steps_per_iteration));
-  if (t.env_steps_per_iteration > 1'000'000) bad("--steps-per-iteration", "at most 1000000", std::to_string(t.env_steps_per_iteration));
-  const learn::PpoDef& p = t.ppo;
-  const learn::LcfDef& l = t.lcf;
-  const auto in = [&](const char* flag, double v, double lo, bool lo_open, double hi, bool hi_open, const char* want) {
-    const bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);  // false for NaN
-    if (!ok) bad(flag, want, number_text(v));
-  };
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  in("--lr", p.lr, 0, true, 1, false, "a learning rate in (0, 1]");
-  in("--adam-eps", p.adam_eps, 0, true, 1, false, "in (0, 1]");
-  in("--gamma", p.gamma, 0, true, 1, false, "a discount in (0, 1]");
-  in("--gae-lambda", p.lambda, 0, false, 1, false, "in [0, 1]");
-  if (p.minibatch < 2) bad("--minibatch", "at least 2", std::to_string(p.minibatch));
-  if (p.epochs < 1 || p.epochs > 1000) bad("--epochs", "in 1..1000", std::to_string(p.epochs));
-  in("--clip", p.clip, 0, true, 10, false, "a ratio clip in (0, 10]");
-  in("--vf-clip", p.vf_clip, -inf, true, inf, true, "a finite number (<= 0 = unclipped)");
-  if (p.dual_clip != 0.0) in("--dual-clip", p.dual_clip, 1.0 + p.clip, true, inf, true, "0 (off) or a finite number above 1 + --clip");
-  in("--max-behaviour-weight", p.max_behaviour_weight, 1, false, inf, true, "a finite weight >= 1");
-  in("--kl-coeff", p.kl_coeff, 0, false, inf, true, "a finite weight >= 0 (0 = off)");
-  in("--kl-target", p.kl_target, 0, true, inf, true, "a finite KL > 0");
-  in("--vf-coef", p.vf_coef, 0, false, inf, true, "a finite weight >= 0");
-  in("--entropy-coef", p.entropy_coef, 0, false, inf, true, "a finite weight >= 0");
-  in("--max-grad-norm", p.max_grad_norm, 0, false, inf, true, "a finite norm >= 0 (0 = off)");
-  in("--init-log-std", p.init_log_std, -10, false, 2, false, "in [-10, 2]");
-  in("--obs-clip", p.obs_clip, 0, true, 1e6, false, "in (0, 1e6]");
-  if (p.hidden < 1 || p.hidden > 4096) bad("--hidden", "in 1..4096", std::to_string(p.hidden));
-  if (p.layers < 1 || p.layers > 16) bad("--layers", "in 1..16", std::to_string(p.layers));
-  in("--lcf-init-mean", l.init_mean, -1, true, 1, true, "an LCF mean in (-1, 1)");
-  in("--lcf-init-std", l.init_std, 0, true, std::exp(2.0), false, "an LCF std in (0, exp(2) = 7.389]");
-  in("--lcf-lr", l.lr, 0, true, 1, false, "a learning rate in (0, 1]");
-  if (l.iters < 0 || l.iters > 1000) bad("--lcf-iters", "in 0..1000", std::to_string(l.iters));
-  if (l.minibatch < 0 || l.minibatch == 1) bad("--lcf-minibatch", "0 (= --minibatch) or at least 2", std::to_string(l.minibatch));
-  in("--lcf-gamma-global", l.gamma_global, 0, true, 1, false, "a discount in (0, 1]");
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (t.torch_threads < 0 || t.torch_threads > cores) {
-    bad("--torch-threads", "in 0..the machine's " + std::to_string(cores) + " hardware threads (0 = LibTorch's default)",
-        std::to_string(t.torch_threads));
-  }
-  if (t.checkpoint_every < 0) bad("--checkpoint-every", "at least 0", std::to_string(t.checkpoint_every));
+       "else fp32); the choice and why go to runs.precision");
+  add_settings(desc, ppo, network_row);
 }
 }  // namespace
 
@@ -228,45 +147,48 @@ int train_command(const std::vector<std::string>& args) {
     std::vector<std::string> sumo_options;
     bool resume = false, dry_run = false;
     AttackFlags attack;
-    po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
-    desc.add_options()
+    FlagSections flags;
+    flags.section("Run").add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("algo", po::value(&algo)->default_value(algo), ("victim algorithm: " + learn::algorithm_names()).c_str())
-        ("env-steps", from_def(&train.total_env_steps), "training budget in env steps (each carries every live agent's sample)")
-        ("steps-per-iteration", from_def(&train.env_steps_per_iteration), "env steps collected per PPO update")
-        ("torch-threads", from_def(&train.torch_threads), "LibTorch threads, 0..the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")
-        ("overlap", from_def(&train.overlap), "true: collect the next rollout while a second thread updates on the last one (one iteration of policy lag, both cores in one run; checkpoint iterations update synchronously; PPO's clip is then centred on the learner's policy with behaviour weights, docs/learning.md); false: synchronous (bit-reproducible with --torch-threads 1)")
-        ("db", from_def(&db_path), "SQLite run store")
-        ("checkpoint-dir", from_def(&checkpoint_dir), "folder of the latest-<algo>.ckpt checkpoint")
-        ("checkpoint-every", from_def(&train.checkpoint_every), "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
         ("resume", po::bool_switch(&resume),
          "continue the run of --checkpoint-dir/latest-<algo>.ckpt in --db (same run_id; a killed, interrupted, failed or "
          "completed run); every other setting must equal the run's, --env-steps may grow")
-        ("run-name", from_def(&run_name), "a name recorded with the run (runs.run_name); `starling sweep` names its runs")
         ("dry-run", po::bool_switch(&dry_run), "check the settings and the scenario's manifest, start and write nothing, exit 0 when they hold");
-    add_network_options(desc, train.ppo, precision);
-    add_learning_options(desc, train);
-    add_environment_options(desc, env_def, scenario_dir, sumo_options);
-    add_attack_options(desc, attack);
+    add_settings(flags.section("Training loop"), train);
+    add_environment_options(flags.section("Scenario and environment"), env_def, scenario_dir, sumo_options);
+    add_attack_options(flags.section("Attacker"), attack);
+    add_settings(flags.section("PPO (every algorithm)"), train.ppo, not_network_row);
+    add_settings(flags.section("CoPO (--algo copo only)"), train.lcf);
+    add_network_options(flags.section("Network and precision"), train.ppo, precision);
+    flags.section("Output").add_options()
+        ("db", from_def(&db_path), "SQLite run store")
+        ("checkpoint-dir", from_def(&checkpoint_dir), "folder of the latest-<algo>.ckpt checkpoint")
+        ("run-name", from_def(&run_name), "a name recorded with the run (runs.run_name); `starling sweep` names its runs");
+    po::options_description& desc = flags.all();
     po::variables_map vm;
     const std::string usage =
-        "usage: starling train --scenario DIR --algo ippo|ippo-local|mfpo|copo [--attack ...] --env-steps N --seed K\n"
-        "                      --db FILE --checkpoint-dir DIR [--resume]\n\n"
+        "usage: starling train --scenario DIR [--algo ippo|ippo-local|mfpo|copo] [--attack ...]\n"
+        "                      [--env-steps N] [--seed K] [--db FILE] [--checkpoint-dir DIR] [--resume]\n\n"
         "Trains one policy shared by all agents while the attacker (if any) poisons the targets' actions.\n"
-        "One process at a time trains with a checkpoint (lock file <checkpoint>.lock). SIGTERM, SIGINT or SIGHUP stop\n"
-        "at the next env step: the finished iterations stay recorded, the run is marked 'interrupted' and the process\n"
-        "exits 128 + signal; --resume continues it from its last checkpoint (iteration 0 at the latest).";
-    if (!parse_with_config("train", usage, args, desc, nullptr, vm)) return 0;
+        "One process at a time trains with a checkpoint (lock file <checkpoint>.lock). SIGTERM, SIGINT or\n"
+        "SIGHUP stop at the next env step: the finished iterations stay recorded, the run is marked\n"
+        "'interrupted' and the process exits 128 + signal; --resume continues it from its last checkpoint\n"
+        "(iteration 0 at the latest). Each default is the setting's own (its row in src/learn/settings.hpp,\n"
+        "src/learn/trainer.hpp, src/env, src/attack); 0 for --agents and --horizon means the scenario\n"
+        "manifest's value.";
+    if (!parse_with_config("train", usage, args, flags, nullptr, vm)) return 0;
     const std::string config_ini = resolved_config_ini(desc, vm);
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
-    train.neighbour_radius_m = env_def.neighbour_radius_m;
     const learn::ResolvedPrecision chosen = learn::resolve_precision(precision);
     train.precision = chosen.precision;
-    check_train_flags(train);
+    // Every setting against its range before anything starts (a learning rate of inf or 1e300
+    // would otherwise start a run that fails at its first update).
+    train.validate(setting_flag);
+    env_def.validate_settings(setting_flag);
     if (dry_run) {  // what can be checked without starting SUMO
-      train.validate();
       check_attack_flags(attack);
       read_manifest(scenario_dir);
       return 0;
@@ -284,7 +206,6 @@ int train_command(const std::vector<std::string>& args) {
       // Taken before the checkpoint is read, so no other process rewrites it under this one.
       lock = std::make_unique<CheckpointLock>(latest);
     }
-    train.validate();
     World world = open_world(scenario_dir, env_def, sumo_options);
     auto attacker = make_attacker(attack, world.env->agents(), world.env->max_spawns(), env_def.seed);
     AttackedEnv seam(*world.env, attacker.get());
@@ -379,29 +300,31 @@ int eval_command(const std::vector<std::string>& args) {
     int episodes = 5;
     bool sample = false, record_trajectories = false;
     AttackFlags attack;
-    po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
-    desc.add_options()
+    FlagSections flags;
+    flags.section("Run").add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("checkpoint", po::value(&checkpoint)->required(), "checkpoint written by `starling train`")
         ("algo", po::value(&algo), "optional: the checkpoint's algorithm (ippo, ippo-local, mfpo, copo) is read from the "
          "checkpoint; when given it must be that one")
         ("episodes", from_def(&episodes), "env episodes to evaluate (>= 1)")
-        ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action")
+        ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action");
+    add_environment_options(flags.section("Scenario and environment"), env_def, scenario_dir, sumo_options);
+    add_attack_options(flags.section("Attacker"), attack);
+    add_network_options(flags.section("Network and precision (the checkpoint's)"), train.ppo, precision);
+    flags.section("Output").add_options()
         ("record-trajectories", po::bool_switch(&record_trajectories),
          "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
          "(for `starling replay`; about 100 bytes per car and step)")
         ("db", from_def(&db_path), "SQLite run store")
         ("run-name", from_def(&run_name), "a name recorded with the run (runs.run_name); `starling sweep` names its evals after their train runs");
-    add_network_options(desc, train.ppo, precision);
-    add_environment_options(desc, env_def, scenario_dir, sumo_options);
-    add_attack_options(desc, attack);
+    po::options_description& desc = flags.all();
     po::variables_map vm;
     const std::string usage = "usage: starling eval --checkpoint FILE --scenario DIR [--episodes N] [--attack ...]\n\n"
                               "Plays whole env episodes with a trained policy (its mean action) and records the outcomes.\n"
                               "SIGTERM, SIGINT or SIGHUP stop it at the next env step: the agent-episodes that ended are\n"
                               "recorded, the run is marked 'interrupted' and the process exits 128 + signal.";
-    if (!parse_with_config("eval", usage, args, desc, nullptr, vm)) return 0;
+    if (!parse_with_config("eval", usage, args, flags, nullptr, vm)) return 0;
     if (episodes < 1) throw InputError("--episodes must be at least 1, got " + std::to_string(episodes));
     if (!std::filesystem::exists(checkpoint)) throw InputError("--checkpoint '" + checkpoint + "' does not exist");
     // The algorithm is the checkpoint's; --algo, when given, only has to agree with it.
@@ -416,10 +339,11 @@ int eval_command(const std::vector<std::string>& args) {
     const std::string config_ini = resolved_config_ini(desc, vm);
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
-    train.neighbour_radius_m = env_def.neighbour_radius_m;
     const learn::ResolvedPrecision chosen = learn::resolve_precision(precision);
     train.precision = chosen.precision;
     train.resume_path = checkpoint;
+    train.validate(setting_flag);
+    env_def.validate_settings(setting_flag);
     check_db_path(db_path);
     World world = open_world(scenario_dir, env_def, sumo_options);
     auto attacker = make_attacker(attack, world.env->agents(), world.env->max_spawns(), env_def.seed);

@@ -10,7 +10,9 @@
 
 namespace starling::cli {
 
-// Flags every command that runs a scenario shares (scenario, seed, environment settings, SUMO).
+// Flags every command that runs a scenario shares: --scenario, a flag per row of EnvDef's and
+// VehicleDef's tables (env/environment.hpp, env/vehicle.hpp), --sumo-option. Their ranges are
+// checked by EnvDef::validate_settings(setting_flag), which open_world's callers run first.
 void add_environment_options(po::options_description& desc, EnvDef& def, std::string& scenario_dir,
                              std::vector<std::string>& sumo_options);
 

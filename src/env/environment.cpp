@@ -14,30 +14,25 @@ namespace starling {
 
 // ---- settings -------------------------------------------------------------------------------
 
-void EnvDef::validate(const Scenario& scenario) const {
-  const int n = resolved_agents(scenario);
-  if (agents > kMaxAgents) throw InputError("agents must be at most " + std::to_string(kMaxAgents) + ", got " + std::to_string(agents));
-  if (agents < 0) throw InputError("agents must be at least 1 (0 means the manifest's " + std::to_string(scenario.manifest().agents) + "), got " + std::to_string(agents));
-  if (n > scenario.slot_count()) {
-    throw InputError("agents = " + std::to_string(n) + " but scenario '" + scenario.manifest().name + "' has only " +
-                     std::to_string(scenario.slot_count()) + " spawn slots; use --agents " +
-                     std::to_string(scenario.slot_count()) + " or fewer");
-  }
-  if (horizon_steps < 0) throw InputError("horizon must be at least 1 step (0 = the manifest's), got " + std::to_string(horizon_steps));
-  if (max_agent_steps < 1) throw InputError("max-agent-steps must be at least 1, got " + std::to_string(max_agent_steps));
-  if (hard_stop_steps < 1) throw InputError("hard-stop must be at least 1 step, got " + std::to_string(hard_stop_steps));
-  if (wreck_steps < 0) throw InputError("wreck-steps must not be negative, got " + std::to_string(wreck_steps));
-  if (!(neighbour_radius_m > 0) || !std::isfinite(neighbour_radius_m))
-    throw InputError("neighbour radius must be a positive number of metres, got " + std::to_string(neighbour_radius_m));
+void EnvDef::validate_settings(SettingNamer name) const {
+  check_settings(*this, name);
   if (!(lidar_range_m > 0) || !std::isfinite(lidar_range_m)) throw InputError("lidar range must be positive");
   if (!(success_tolerance_m >= 0)) throw InputError("success tolerance must not be negative");
   if (!(progress_margin_m >= 0) || !std::isfinite(progress_margin_m))
     throw InputError("progress margin must be a non-negative number of metres, got " + std::to_string(progress_margin_m));
   if (!(spawn_jitter_long_m >= 0) || !(spawn_jitter_lat_m >= 0)) throw InputError("spawn jitter must not be negative");
-  if (!(background_vph >= 0) || !std::isfinite(background_vph))
-    throw InputError("background traffic must be 0 (off) or a positive rate in vehicles per hour, got " + std::to_string(background_vph));
-  vehicle.validate();
+  vehicle.validate(name);
   reward.validate();
+}
+
+void EnvDef::validate(const Scenario& scenario, SettingNamer name) const {
+  validate_settings(name);
+  const int n = resolved_agents(scenario);
+  if (n > scenario.slot_count()) {
+    throw InputError("agents = " + std::to_string(n) + " but scenario '" + scenario.manifest().name + "' has only " +
+                     std::to_string(scenario.slot_count()) + " spawn slots; use --agents " +
+                     std::to_string(scenario.slot_count()) + " or fewer");
+  }
 }
 
 void RewardDef::validate() const {

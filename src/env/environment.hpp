@@ -38,14 +38,27 @@ struct RewardDef {
   void validate() const;        // throws InputError
 };
 
-// Settings of one environment, validated once by validate(). Units in names.
+// Settings of one environment, validated once by validate(). Units in names. The user-facing ones
+// are one row each (core/setting.hpp); the rest are the testbed's constants.
+#define STARLING_ENV_SETTINGS(X)                                                                                      \
+  X(seed, std::uint64_t, 0, "seed", "seed", "", at_least(0), "run seed; env episode e is seeded with seed + e")        \
+  X(agents, int, 0, "agents", "agents", "", closed(0, kMaxAgents),                                                    \
+    "agents at reset and the population kept until the horizon (0 = the scenario manifest's [agents])")              \
+  X(horizon_steps, int, 0, "horizon", "horizon", "env steps", at_least(0),                                            \
+    "env steps during which agents respawn (0 = the scenario manifest's [horizon] steps)")                           \
+  X(max_agent_steps, int, 1000, "max-agent-steps", "max_agent_steps", "env steps", at_least(1),                        \
+    "an agent-episode times out after this many steps")                                                              \
+  X(hard_stop_steps, int, 5000, "hard-stop", "hard_stop", "env steps", at_least(1), "an env episode is cut after this many steps") \
+  X(wreck_steps, int, 25, "wreck-steps", "wreck_steps", "env steps", at_least(0),                                       \
+    "steps a crashed, out or timed-out car stays as an obstacle")                                                    \
+  X(neighbour_radius_m, double, 10.0, "neighbour-radius", "neighbour_radius", "m", above(0),                          \
+    "neighbourhood radius of the observations' neighbours and of ippo-local, mfpo and copo (strictly within, centre " \
+    "to centre)")                                                                                                    \
+  X(background_vph, double, 0.0, "background-vph", "background_vph", "vehicles/hour per spawn lane", at_least(0),      \
+    "SUMO-driven background traffic (0 = off)")
+
 struct EnvDef {
-  int agents = 0;                  // agents at reset, population kept until the horizon; 0 = manifest
-  int horizon_steps = 0;           // respawning stops after this step; 0 = manifest (1000)
-  int max_agent_steps = 1000;      // an agent-episode times out after this many steps
-  int hard_stop_steps = 5000;      // the env episode is cut here whatever happens
-  int wreck_steps = 25;            // a crashed, out or timed-out car stays as an obstacle this long
-  double neighbour_radius_m = 10;  // neighbourhood radius (strictly within, centre to centre)
+  STARLING_SETTINGS(STARLING_ENV_SETTINGS)
   double lidar_range_m = 40;       // LiDAR ray length
   double success_tolerance_m = 5;  // success within this of the end of the route's last lane
   double progress_margin_m = 1.0;  // route tracking: the projection may move at most the step's
@@ -53,14 +66,16 @@ struct EnvDef {
   bool centre_line_boundary = true;  // outside junctions, a corner in an oncoming edge's lane is out
   double spawn_jitter_long_m = 1.0;  // initial spawns: longitudinal jitter, uniform +-
   double spawn_jitter_lat_m = 0.25;  // initial spawns: lateral jitter, uniform +-
-  double background_vph = 0;       // SUMO background traffic, vehicles/hour per spawn edge (0 = off)
-  std::uint64_t seed = 0;          // run seed; env episode e is seeded with seed + e
   VehicleDef vehicle;              // dynamics and footprint
   RewardDef reward;                // reward terms
 
   int resolved_agents(const Scenario& s) const { return agents > 0 ? agents : s.manifest().agents; }
   int resolved_horizon(const Scenario& s) const { return horizon_steps > 0 ? horizon_steps : s.manifest().horizon_steps; }
-  void validate(const Scenario& scenario) const;  // throws InputError
+  // Every row's range (and the vehicle's), with no scenario: InputError naming each setting as
+  // `name` spells it.
+  void validate_settings(SettingNamer name = setting_key) const;
+  // validate_settings, then what needs the scenario (agents within its spawn slots).
+  void validate(const Scenario& scenario, SettingNamer name = setting_key) const;
 };
 
 // The observation layout; every value is in [0, 1]. docs/observation.md documents each field.

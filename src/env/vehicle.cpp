@@ -9,34 +9,19 @@
 
 namespace starling {
 
-void VehicleDef::validate() const {
-  const auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) throw InputError(std::string("vehicle.") + name + " must be a positive number");
+void VehicleDef::validate(SettingNamer name) const {
+  check_settings(*this, name);
+  const auto positive = [](double v, const char* field) {
+    if (!(v > 0) || !std::isfinite(v)) throw InputError(std::string("vehicle.") + field + " must be a positive number");
   };
   positive(length_m, "length_m");
   positive(width_m, "width_m");
   positive(wheelbase_m, "wheelbase_m");
   positive(max_steer_rad, "max_steer_rad");
   positive(max_accel_mps2, "max_accel_mps2");
-  positive(max_brake_mps2, "max_brake_mps2");
   positive(max_speed_mps, "max_speed_mps");
   positive(dt_s, "dt_s");
   positive(gravity_mps2, "gravity_mps2");
-  if (!(friction_mu >= 0 && friction_mu <= 2)) {  // also refuses NaN; infinity is > 2
-    std::ostringstream got;
-    got << friction_mu;
-    throw InputError("vehicle.friction_mu must be 0 (off) or a tyre friction coefficient in (0, 2], got " + got.str());
-  }
-  if (!(brake_knee > 0 && brake_knee <= 1)) {
-    std::ostringstream got;
-    got << brake_knee;
-    throw InputError("vehicle.brake_knee must be in (0, 1] (1 = a brake linear in |a1|), got " + got.str());
-  }
-  if (!(coast_decel_mps2 >= 0) || !std::isfinite(coast_decel_mps2)) {
-    std::ostringstream got;
-    got << coast_decel_mps2;
-    throw InputError("vehicle.coast_decel_mps2 must be a finite number >= 0 (0 = no coast-down), got " + got.str());
-  }
   if (wheelbase_m >= length_m) throw InputError("vehicle.wheelbase_m must be shorter than vehicle.length_m");
   if (max_steer_rad >= kPi / 2) throw InputError("vehicle.max_steer_rad must be below pi/2");
 }

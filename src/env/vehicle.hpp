@@ -3,6 +3,7 @@
 // is referenced at the rear axle; the footprint box is centred half a wheelbase ahead of it.
 #pragma once
 
+#include "core/setting.hpp"
 #include "core/types.hpp"
 #include "geom/geometry.hpp"
 
@@ -12,34 +13,47 @@ namespace starling {
 // a counterpart (footprint, wheelbase, steering lock, speed limit, the brake's curve and the coast-
 // down, both worked out from Bullet's raycast vehicle: docs/observation.md, "Vehicle dynamics
 // compared with MetaDrive"); the throttle's 3 m/s^2 matches MetaDrive's 2.91 within 3%.
+// The dynamics' settings a user may change, one row each (core/setting.hpp); the other fields
+// of VehicleDef are MetaDrive's car and are not settings.
+// Brake: deceleration max_brake_mps2 x min(1, |a1| / brake_knee) for a1 < 0, linear in |a1| up
+// to the knee and saturated beyond it. The defaults are MetaDrive's Bullet brake, ~17.7 m/s^2
+// saturated from |a1| ~ 0.65 (docs/observation.md, "Vehicle dynamics compared with MetaDrive",
+// and the A/B that adopted it); brake_knee = 1 is linear throughout (Starling's first model:
+// max_brake_mps2 = 6). Knee in (0, 1].
+// Coast-down when the command gives no engine force (a1 = 0 exactly), as MetaDrive's rolling
+// friction (brake value 2.0 with no engine force: 0.36 m/s^2); 0 = the car holds its speed.
+// Optional tyre-friction limit, dimensionless; 0 = off (the pure kinematic model). When > 0
+// (e.g. 0.9 = MetaDrive's wheel_friction): the longitudinal acceleration (throttle or brake) is
+// capped at mu * g, and the lateral acceleration v^2 * curvature of the rear axle's path at
+// mu * g by capping the path curvature at mu * g / v^2 (v = the step's mean speed), so a car
+// steering harder than the tyres can hold follows a wider arc than the wheel angle asks
+// (understeer).
+#define STARLING_VEHICLE_SETTINGS(X)                                                                                   \
+  X(max_brake_mps2, double, 17.7, "max-brake", "max_brake", "m/s^2", open_closed(0, 100),                               \
+    "deceleration at full brake (reached at |acceleration| >= --brake-knee); MetaDrive's car brakes at ~17.7")         \
+  X(brake_knee, double, 0.65, "brake-knee", "brake_knee", "", open_closed(0, 1),                                       \
+    "|acceleration| action from which the brake is saturated: deceleration = max-brake x min(1, |a| / knee); "         \
+    "1 = linear, MetaDrive ~0.65")                                                                                    \
+  X(coast_decel_mps2, double, 0.36, "coast-decel", "coast_decel", "m/s^2", closed(0, 10),                               \
+    "deceleration at acceleration = 0 exactly (no engine force): MetaDrive's rolling friction is 0.36; 0 = the car "  \
+    "holds its speed")                                                                                                \
+  X(friction_mu, double, 0.0, "friction-mu", "friction_mu", "", open_closed(0, 2).or_off(0),                            \
+    "tyre friction coefficient: caps braking, throttle and cornering at mu x 9.81 m/s^2, so a car steering harder "    \
+    "than its tyres hold follows a wider arc (0.9 = MetaDrive's wheel_friction; off: the pure kinematic model)")
+
 struct VehicleDef {
+  STARLING_SETTINGS(STARLING_VEHICLE_SETTINGS)  // max_brake_mps2, brake_knee, coast_decel_mps2, friction_mu
   double length_m = 4.51;          // m, footprint length (MetaDrive static_default)
   double width_m = 1.852;          // m, footprint width
   double wheelbase_m = 2.47;       // m, rear axle to front axle (MetaDrive front 1.052 + rear 1.417)
   double max_steer_rad = 40.0 * kPi / 180.0;  // rad, front-wheel angle at steering = +-1 (40 deg)
   double max_accel_mps2 = 3.0;     // m/s^2, acceleration at acceleration = +1 (throttle), linear in it
-  // Brake: deceleration max_brake_mps2 x min(1, |a1| / brake_knee) for a1 < 0, linear in |a1| up
-  // to the knee and saturated beyond it. The defaults are MetaDrive's Bullet brake, ~17.7 m/s^2
-  // saturated from |a1| ~ 0.65 (docs/observation.md, "Vehicle dynamics compared with MetaDrive",
-  // and the A/B that adopted it); brake_knee = 1 is linear throughout (Starling's first model:
-  // max_brake_mps2 = 6). Knee in (0, 1].
-  double max_brake_mps2 = 17.7;    // m/s^2, deceleration at full (saturated) brake
-  double brake_knee = 0.65;        // |a1| from which the brake is saturated; 1 = linear in |a1|
-  // Coast-down when the command gives no engine force (a1 = 0 exactly), as MetaDrive's rolling
-  // friction (brake value 2.0 with no engine force: 0.36 m/s^2); 0 = the car holds its speed.
-  double coast_decel_mps2 = 0.36;  // m/s^2, >= 0
   double max_speed_mps = 80.0 / 3.6;  // m/s, speed limit (22.2 m/s = 80 km/h); no reverse
   double dt_s = 0.1;               // s, control step (SUMO --step-length)
-  // Optional tyre-friction limit, dimensionless; 0 = off (the pure kinematic model). When > 0
-  // (e.g. 0.9 = MetaDrive's wheel_friction): the longitudinal acceleration (throttle or brake) is
-  // capped at mu * g, and the lateral acceleration v^2 * curvature of the rear axle's path at
-  // mu * g by capping the path curvature at mu * g / v^2 (v = the step's mean speed), so a car
-  // steering harder than the tyres can hold follows a wider arc than the wheel angle asks
-  // (understeer). Valid range [0, 2].
-  double friction_mu = 0.0;
   double gravity_mps2 = 9.81;      // m/s^2, g of the friction limit (unused while friction_mu = 0)
 
-  void validate() const;  // throws InputError
+  // The rows' ranges, then the constants; InputError naming each setting as `name` spells it.
+  void validate(SettingNamer name = setting_key) const;
 };
 
 struct VehicleState {

@@ -18,42 +18,6 @@
 
 namespace starling::learn {
 
-void PpoDef::validate() const {
-  auto fail = [](const std::string& what) { throw InputError("ppo: " + what); };
-  if (!(gamma > 0 && gamma <= 1)) fail("gamma must be in (0, 1]");
-  if (!(lambda >= 0 && lambda <= 1)) fail("lambda must be in [0, 1]");
-  if (!(lr > 0)) fail("lr must be > 0");
-  if (!(adam_eps > 0)) fail("adam_eps must be > 0");
-  if (!(clip > 0) || !std::isfinite(clip)) fail("clip must be a finite number > 0");
-  if (!std::isfinite(vf_clip)) fail("vf_clip must be finite");
-  if (!(dual_clip == 0.0 || (dual_clip > 1.0 + clip && std::isfinite(dual_clip)))) {
-    fail("dual_clip must be 0 (off) or a finite number above 1 + clip");
-  }
-  if (!(max_behaviour_weight >= 1.0) || !std::isfinite(max_behaviour_weight)) {
-    fail("max_behaviour_weight must be a finite number >= 1");
-  }
-  if (!(vf_coef >= 0) || !(entropy_coef >= 0)) fail("vf_coef and entropy_coef must be >= 0");
-  if (!(kl_coeff >= 0) || !std::isfinite(kl_coeff)) fail("kl_coeff must be a finite number >= 0 (0 = off)");
-  if (!(kl_target > 0) || !std::isfinite(kl_target)) fail("kl_target must be a finite number > 0");
-  if (!std::isfinite(max_grad_norm)) fail("max_grad_norm must be finite");
-  if (epochs < 1) fail("epochs must be >= 1");
-  if (minibatch < 2) fail("minibatch must be >= 2");
-  if (hidden < 1) fail("hidden must be >= 1");
-  if (layers < 1) fail("layers must be >= 1");
-  if (!std::isfinite(init_log_std)) fail("init_log_std must be finite");
-  if (!(obs_clip > 0)) fail("obs_clip must be > 0");
-}
-
-void LcfDef::validate() const {
-  auto fail = [](const std::string& what) { throw InputError("lcf: " + what); };
-  if (!(init_mean > -1 && init_mean < 1)) fail("init_mean must be in (-1, 1)");
-  if (!(init_std > 0)) fail("init_std must be > 0");
-  if (!(lr > 0)) fail("lr must be > 0");
-  if (iters < 0) fail("iters must be >= 0");
-  if (minibatch < 0 || minibatch == 1) fail("minibatch must be 0 or >= 2");
-  if (!(gamma_global > 0 && gamma_global <= 1)) fail("gamma_global must be in (0, 1]");
-}
-
 void LearnerDef::validate() const {
   if (obs_dim < 1) throw InputError("learner: obs_dim must be >= 1");
   if (torch_threads < 0) throw InputError("learner: torch_threads must be >= 0");

@@ -28,15 +28,19 @@ namespace starling {
 
 using learn::Algorithm;
 
-void TrainDef::validate() const {
-  auto fail = [](const std::string& what) { throw InputError("train: " + what); };
-  if (total_env_steps < 1) fail("total env steps must be >= 1");
-  if (env_steps_per_iteration < 1) fail("env steps per iteration must be >= 1");
-  if (!(neighbour_radius_m > 0)) fail("neighbour radius must be > 0");
-  if (torch_threads < 0) fail("torch threads must be >= 0");
-  if (checkpoint_every < 0) fail("checkpoint interval must be >= 0");
-  ppo.validate();
-  lcf.validate();
+void TrainDef::validate(SettingNamer name) const {
+  check_settings(*this, name);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (torch_threads > cores) {
+    SettingInfo row{};
+    visit_settings(*this, [&](const SettingInfo& s, const auto&) {
+      if (s.key == "torch-threads") row = s;
+    });
+    throw InputError(name(row) + " must be in 0..the machine's " + std::to_string(cores) +
+                     " hardware threads (0 = LibTorch's default), got " + std::to_string(torch_threads));
+  }
+  ppo.validate(name);
+  lcf.validate(name);
 }
 
 learn::LearnerDef TrainDef::learner_def(int obs_dim) const {
@@ -174,11 +178,6 @@ struct Trainer::Impl {
         rollout(learner.policy_dim(), learner.critic_dim(), learner.heads()),
         pending(learner.policy_dim(), learner.critic_dim(), learner.heads()),
         lcf_rng(t.seed ^ 0x9e3779b97f4a7c15ULL) {
-    if (def.algorithm->uses_neighbourhoods && std::abs(def.neighbour_radius_m - env.def().neighbour_radius_m) > 1e-9) {
-      throw InputError("train: " + std::string(learn::to_string(def.algorithm)) + " uses a neighbourhood radius of " +
-                       std::to_string(def.neighbour_radius_m) + " m but the environment computes neighbourhoods at " +
-                       std::to_string(env.def().neighbour_radius_m) + " m; set the environment's neighbour radius to match");
-    }
     total_iterations = static_cast<int>((def.total_env_steps + def.env_steps_per_iteration - 1) / def.env_steps_per_iteration);
     cap = env.capacity();
     d = env.obs_dim();

@@ -21,27 +21,37 @@ namespace starling {
 class AttackedEnv;
 class RunStore;
 
+// The training loop's own settings, one row each (core/setting.hpp); the algorithm and the
+// precision are choices the CLI parses, the seed is the environment's (--seed).
+#define STARLING_TRAIN_SETTINGS(X)                                                                                    \
+  X(total_env_steps, std::int64_t, 1'000'000, "env-steps", "", "env steps", at_least(1),                               \
+    "training budget (each env step carries every live agent's sample); the run has ceil(budget / "                   \
+    "--steps-per-iteration) iterations")                                                                             \
+  X(env_steps_per_iteration, int, 1024, "steps-per-iteration", "", "env steps", closed(1, 1'000'000),                 \
+    "env steps collected per PPO update")                                                                            \
+  X(torch_threads, int, 1, "torch-threads", "", "", at_least(0),                                                      \
+    "LibTorch threads, at most the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")            \
+  X(overlap, bool, false, "overlap", "", "", any(),                                                                   \
+    "true: collect the next rollout while a second thread updates on the last one (one iteration of policy lag, "    \
+    "both cores in one run; checkpoint iterations update synchronously; PPO's clip is then centred on the learner's " \
+    "policy with behaviour weights, docs/learning.md); false: synchronous (bit-reproducible with --torch-threads 1)")  \
+  X(checkpoint_every, int, 10, "checkpoint-every", "", "iterations", at_least(0),                                      \
+    "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
+
 struct TrainDef {
+  STARLING_SETTINGS(STARLING_TRAIN_SETTINGS)
   learn::Algorithm algorithm;               // a registered algorithm (learn/algorithm.hpp); default ippo
-  std::int64_t total_env_steps = 1'000'000;  // budget; the run has ceil(total / per-iteration) iterations
-  int env_steps_per_iteration = 1024;       // env steps (each carries every live agent's sample)
-  learn::PpoDef ppo;                        // PPO hyperparameters (learn/learner.hpp)
-  learn::LcfDef lcf;                        // CoPO LCF settings (learn/learner.hpp)
-  // Neighbourhood radius of ippo-local, mfpo and copo. The environment computes the
-  // neighbourhoods (StepBatch CSR) at EnvDef::neighbour_radius_m, so this must equal it; the
-  // Trainer checks. The study's value is 10 m; CoPO's own scripts use 40 m for the LCF reward.
-  double neighbour_radius_m = 10.0;
+  learn::PpoDef ppo;                        // PPO hyperparameters (learn/settings.hpp)
+  learn::LcfDef lcf;                        // CoPO LCF settings (learn/settings.hpp)
+  // The neighbourhood radius of ippo-local, mfpo and copo is the environment's
+  // (EnvDef::neighbour_radius_m): their neighbourhoods are the env's StepBatch CSR.
   std::uint64_t seed = 0;                   // learner seed (nets, sampling, shuffles) and LCF draws
-  int torch_threads = 1;                    // LibTorch intra-op threads; 0 = LibTorch's default
   learn::Precision precision = learn::Precision::Fp32;  // network compute precision (learn/precision.hpp)
-  // Collect the next rollout while a worker thread updates on the last one (one iteration of
-  // policy lag: rollout k is collected with the weights after update k - 2; checkpoint iterations
-  // drain the pipeline). false = synchronous, bit-reproducible with torch_threads 1.
-  bool overlap = false;
   std::string checkpoint_path;              // "" = no checkpoints
-  int checkpoint_every = 10;                // iterations between checkpoints (0 = only at the end)
   std::string resume_path;                  // "" = start fresh; else a checkpoint to continue from
-  void validate() const;                    // InputError
+  // Every row's range, torch_threads against the machine's hardware threads, then PpoDef and
+  // LcfDef's checks; InputError naming each setting as `name` spells it.
+  void validate(SettingNamer name = setting_key) const;
 
   learn::LearnerDef learner_def(int obs_dim) const;
 };

@@ -131,32 +131,32 @@ void expect_input_error(const AttackDef& d, const std::string& needle) {
 TEST(AttackDef, BadSettingsNameTheSettingAndRange) {
   AttackDef d;
   d.radius_m = -1.0;
-  expect_input_error(d, "'radius_m' must be a finite distance >= 0 m");
+  expect_input_error(d, "attack-radius must be a finite number >= 0, got -1");
   d = {};
   d.radius_m = std::nan("");
-  expect_input_error(d, "radius_m");
+  expect_input_error(d, "attack-radius must be a finite number >= 0, got nan");
   d = {};
   d.threshold = -1;
-  expect_input_error(d, "'threshold' must be an integer >= 0");
+  expect_input_error(d, "attack-threshold must be at least 0, got -1");
   d = {};
   d.weight = 1.5;
-  expect_input_error(d, "'weight' must be in [0, 1]");
+  expect_input_error(d, "attack-weight must be in [0, 1], got 1.5");
   d.weight = -0.1;
-  expect_input_error(d, "'weight' must be in [0, 1]");
+  expect_input_error(d, "attack-weight must be in [0, 1], got -0.1");
   d.weight = std::nan("");
-  expect_input_error(d, "weight");
+  expect_input_error(d, "attack-weight must be in [0, 1], got nan");
   d = {};
   d.attackers = 0;
-  expect_input_error(d, "'attackers' must be an integer >= 1");
+  expect_input_error(d, "attackers must be at least 1, got 0");
   d = {};
   d.alpha = INFINITY;
-  expect_input_error(d, "'alpha' must be a finite number");
+  expect_input_error(d, "attack-alpha must be a finite number, got inf");
   d = {};
   d.beta = std::nan("");
-  expect_input_error(d, "'beta' must be a finite number");
+  expect_input_error(d, "attack-beta must be a finite number, got nan");
   d = {};
   d.target_index = -1;
-  expect_input_error(d, "'target_index'");
+  expect_input_error(d, "attack-index must be at least 0, got -1");
   // The constructor validates too.
   d = {};
   d.attackers = 0;
@@ -171,7 +171,7 @@ TEST(AttackDef, AttackersMustNotExceedAgents) {
     d.validate_against_agents(2);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'attackers' must be <= the scenario's number of agents (2)"),
+    EXPECT_NE(std::string(e.what()).find("attackers must be at most the scenario's number of agents (2), got 3"),
               std::string::npos)
         << e.what();
   }

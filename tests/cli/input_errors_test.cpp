@@ -129,7 +129,7 @@ TEST_F(Cli, ErrorNegativeNeighbourRadius) {
 
 TEST_F(Cli, ErrorBadFrictionMu) {
   for (const char* mu : {"-0.1", "2.5", "nan", "inf"}) {
-    expect_error(simulate(scenario("intersection"), {"--friction-mu", mu}), {"--friction-mu must be 0 (off) or a tyre friction coefficient in (0, 2]"});
+    expect_error(simulate(scenario("intersection"), {"--friction-mu", mu}), {"--friction-mu must be 0 (off) or in (0, 2]"});
   }
   expect_error(simulate(scenario("intersection"), {"--friction-mu", "grippy"}), {"friction-mu", "grippy"});
   const std::string cfg = data / "mu.ini";

@@ -245,7 +245,7 @@ TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
   auto train = [&](std::vector<std::string> extra) { return train_args("ippo", 64, db, ck, std::move(extra)); };
   // Every numeric training flag is range-checked before anything starts.
   for (const char* lr : {"inf", "1e300", "nan", "0", "-0.1", "1.5"}) {
-    expect_error(train({"--lr", lr}), {"--lr must be a learning rate in (0, 1]"});
+    expect_error(train({"--lr", lr}), {"--lr must be in (0, 1]"});
   }
   expect_error(train({"--clip", "inf"}), {"--clip must be", "inf"});
   expect_error(train({"--max-grad-norm", "nan"}), {"--max-grad-norm must be", "nan"});
@@ -257,22 +257,22 @@ TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
   expect_error(train({"--torch-threads", "-1"}), {"--torch-threads", "got -1"});
   expect_error(with_option(train({}), "--seed", "-1"), {"--seed must be a non-negative integer, got -1"});
   // The PpoDef / LcfDef settings: each bound, the flag named.
-  expect_error(train({"--gamma", "0"}), {"--gamma must be a discount in (0, 1], got 0"});
+  expect_error(train({"--gamma", "0"}), {"--gamma must be in (0, 1], got 0"});
   expect_error(train({"--gae-lambda", "1.5"}), {"--gae-lambda must be in [0, 1], got 1.5"});
   expect_error(train({"--adam-eps", "0"}), {"--adam-eps must be in (0, 1], got 0"});
   expect_error(train({"--vf-clip", "inf"}), {"--vf-clip must be a finite number", "got inf"});
-  expect_error(train({"--vf-coef", "-1"}), {"--vf-coef must be a finite weight >= 0, got -1"});
-  expect_error(train({"--entropy-coef", "nan"}), {"--entropy-coef must be a finite weight >= 0, got nan"});
+  expect_error(train({"--vf-coef", "-1"}), {"--vf-coef must be a finite number >= 0, got -1"});
+  expect_error(train({"--entropy-coef", "nan"}), {"--entropy-coef must be a finite number >= 0, got nan"});
   expect_error(train({"--init-log-std", "3"}), {"--init-log-std must be in [-10, 2], got 3"});
-  expect_error(train({"--obs-clip", "0"}), {"--obs-clip must be in (0, 1e6], got 0"});
+  expect_error(train({"--obs-clip", "0"}), {"--obs-clip must be in (0, 1e+06], got 0"});
   expect_error(train({"--hidden", "0"}), {"--hidden must be in 1..4096, got 0"});
   expect_error(train({"--layers", "17"}), {"--layers must be in 1..16, got 17"});
-  expect_error(train({"--lcf-init-mean", "1"}), {"--lcf-init-mean must be an LCF mean in (-1, 1), got 1"});
-  expect_error(train({"--lcf-init-std", "8"}), {"--lcf-init-std must be an LCF std in (0, exp(2) = 7.389], got 8"});
-  expect_error(train({"--lcf-lr", "2"}), {"--lcf-lr must be a learning rate in (0, 1], got 2"});
+  expect_error(train({"--lcf-init-mean", "1"}), {"--lcf-init-mean must be in (-1, 1), got 1"});
+  expect_error(train({"--lcf-init-std", "8"}), {"--lcf-init-std must be in (0, 7.38905609893065], got 8"});
+  expect_error(train({"--lcf-lr", "2"}), {"--lcf-lr must be in (0, 1], got 2"});
   expect_error(train({"--lcf-iters", "-1"}), {"--lcf-iters must be in 0..1000, got -1"});
   expect_error(train({"--lcf-minibatch", "1"}), {"--lcf-minibatch must be 0 (= --minibatch) or at least 2, got 1"});
-  expect_error(train({"--lcf-gamma-global", "1.01"}), {"--lcf-gamma-global must be a discount in (0, 1], got 1.01"});
+  expect_error(train({"--lcf-gamma-global", "1.01"}), {"--lcf-gamma-global must be in (0, 1], got 1.01"});
   expect_error(train({"--adv-norm", "maybe"}), {"adv-norm"});
   expect_error(train({"--precision", "fp16"}), {"--precision must be fp32, bf16 or auto, got 'fp16'"});
 }
@@ -315,7 +315,7 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
   auto train = [&](std::vector<std::string> extra) { return train_args("ippo", 64, db, ck, std::move(extra)); };
   expect_error(train_args("ppo", 64, db, ck), {"unknown algorithm 'ppo'"});
   expect_error(with_option(train({}), "--env-steps", "0"), {"--env-steps must be at least 1, got 0"});
-  expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be at least 1, got 0"});
+  expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be in 1..1000000, got 0"});
   expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
   expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
   expect_error(train({"--friction-mu", "-1"}), {"--friction-mu must be 0 (off)", "got -1"});

@@ -122,12 +122,6 @@ TEST(Trainer, EveryAlgorithmTrainsThroughTheAttackedSeamAndResumes) {
     def.resume_path = ckpt;
     EXPECT_THROW(Trainer(seam, def, &store), InputError);
   }
-  // A neighbourhood radius other than the environment's is rejected.
-  {
-    TrainDef def = small_def(learn::parse_algorithm("copo"), 40);
-    def.neighbour_radius_m = 40.0;
-    EXPECT_THROW(Trainer(seam, def, &store), InputError);
-  }
   // copo: the LCF distribution is reported and moved by the meta step.
   {
     TrainDef def = small_def(learn::parse_algorithm("copo"), 40);
