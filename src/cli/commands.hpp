@@ -6,6 +6,10 @@
 
 namespace starling::cli {
 
+// The run store of every command that records or reads runs (simulate, train, eval, runs, report,
+// replay) when --db names none: one file, so a train run, its eval and their report meet.
+inline constexpr const char* kDefaultDb = "results/starling.sqlite";
+
 int simulate_command(const std::vector<std::string>& args);
 int scenario_command(const std::vector<std::string>& args);
 int train_command(const std::vector<std::string>& args);

@@ -40,7 +40,7 @@ std::filesystem::path temp_frames_dir() {
 
 int replay_command(const std::vector<std::string>& args) {
   return guarded("replay", [&]() -> int {
-    std::string db_path, scenario_dir, snapshots, video, sumo_gui = "sumo-gui";
+    std::string db_path = kDefaultDb, scenario_dir, snapshots, video, sumo_gui = "sumo-gui";
     std::int64_t run_id = 0;
     int episode = 0, fps = 10, steps = 0, start_step = 1;
     bool no_follow = false;
@@ -49,7 +49,8 @@ int replay_command(const std::vector<std::string>& args) {
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
-        ("db", po::value(&db_path)->required(), "SQLite run store holding the run (recorded with --record-trajectories)")
+        ("db", from_def(&db_path), "SQLite run store holding the run (recorded with --record-trajectories; the same default "
+         "for every command)")
         ("run", po::value(&run_id)->required(), "run_id of the eval or simulate run to replay")
         ("episode", po::value(&episode), "env episode of the run to replay (its env_episode number; default: the run's "
          "first recorded one; `starling runs --db FILE --run R` lists them)")
@@ -71,7 +72,7 @@ int replay_command(const std::vector<std::string>& args) {
         ("sumo-gui", from_def(&sumo_gui), "the sumo-gui executable");
     po::variables_map vm;
     const std::string usage =
-        "usage: starling replay --db FILE --run R [--episode E] [--snapshots DIR] [--video FILE.mp4]\n\n"
+        "usage: starling replay [--db FILE] --run R [--episode E] [--snapshots DIR] [--video FILE.mp4]\n\n"
         "Plays env episode E (default: the run's first recorded one) of run R, recorded by `starling eval|simulate\n"
         "--record-trajectories`, in sumo-gui on the scenario's own net: the attack target magenta, cars within its\n"
         "neighbourhood radius amber, the others blue; a magenta ring of that radius around the target, a red disc on\n"

@@ -18,13 +18,13 @@ int report_command(const std::vector<std::string>& args) {
   return guarded("report", [&]() -> int {
     const report::ReportDef defaults;
     report::ReportDef def;
-    std::string db_path, out_dir;
+    std::string db_path = kDefaultDb, out_dir;
     bool no_plots = false;
     po::options_description desc("Options (each can also be set as `name = value` in the --config INI file)");
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
-        ("db", po::value(&db_path), "run store to report on (required; opened read-only, never changed)")
+        ("db", from_def(&db_path), "run store to report on (opened read-only, never changed; the same default for every command)")
         ("out", po::value(&out_dir), "directory the report is written to (default: `report` next to the --db file). "
                                      "It is replaced as a whole if it holds an earlier report; any other non-empty "
                                      "directory is refused")
@@ -38,7 +38,7 @@ int report_command(const std::vector<std::string>& args) {
          "since a study's runs should all come from one build");
     po::variables_map vm;
     const std::string usage =
-        "usage: starling report --db FILE [--out DIR] [--resamples N] [--bootstrap-seed K] [--no-plots]\n\n"
+        "usage: starling report [--db FILE] [--out DIR] [--resamples N] [--bootstrap-seed K] [--no-plots]\n\n"
         "Reports a run store's completed train runs, grouped into cells (scenario, algorithm, attack) whose replicates\n"
         "are the runs of different seeds (the latest run of a seed counts; runs left out are listed with the reason),\n"
         "and the eval runs of the same scenario, algorithm, attack and seed:\n"
@@ -54,7 +54,7 @@ int report_command(const std::vector<std::string>& args) {
         "DIR/plots/*.svg|png (gnuplot, Debian's gnuplot-nox), all at once at the end: a failure leaves no partial\n"
         "report. Method: docs/report.md.";
     if (!parse_with_config("report", usage, args, desc, nullptr, vm)) return 0;
-    if (db_path.empty()) throw InputError("--db is required: the run store of your train/eval runs (e.g. results/x.sqlite)");
+    if (db_path.empty()) throw InputError("--db must name the run store of your train/eval runs (e.g. " + std::string(kDefaultDb) + ")");
     if (def.resamples < 100 || def.resamples > 1'000'000) {
       throw InputError("--resamples must be in 100..1000000 (at least 100 for a 95% interval), got " +
                        std::to_string(def.resamples));

@@ -18,7 +18,7 @@ namespace starling::cli {
 int simulate_command(const std::vector<std::string>& args) {
   return guarded("simulate", [&]() -> int {
     EnvDef env_def;
-    std::string scenario_dir, driver_name = "lane-keeper", db_path = "results/simulate.sqlite";
+    std::string scenario_dir, driver_name = "lane-keeper", db_path = kDefaultDb, run_name;
     std::vector<std::string> sumo_options;
     int episodes = 1;
     bool quiet = false, record_trajectories = false;
@@ -29,7 +29,8 @@ int simulate_command(const std::vector<std::string>& args) {
         ("config", po::value<std::string>(), "INI file of settings; flags on the command line win over it")
         ("driver", from_def(&driver_name), "scripted driver of every agent: random, idle, lane-keeper (follows its lane, keeps its gap, yields at junction and ring entries)")
         ("episodes", from_def(&episodes), "env episodes to run (>= 1)")
-        ("db", from_def(&db_path), "SQLite run store the run is recorded in (created if missing)")
+        ("db", from_def(&db_path), "SQLite run store the run is recorded in (created if missing; the same default for every command)")
+        ("run-name", from_def(&run_name), "a name recorded with the run (runs.run_name; `starling runs` lists it)")
         ("quiet,q", po::bool_switch(&quiet), "no per-episode progress lines")
         ("record-trajectories", po::bool_switch(&record_trajectories),
          "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
@@ -39,6 +40,7 @@ int simulate_command(const std::vector<std::string>& args) {
     po::variables_map vm;
     const std::string usage =
         "usage: starling simulate --scenario DIR [--driver random|idle|lane-keeper] [--episodes N] [--seed K] [--db FILE]\n"
+        "                         [--run-name NAME]\n"
         "                         [--attack benign|random|anti-correlated|human-like ...] [--sumo-option=--fcd-output=x.xml]\n\n"
         "Drives every agent of the scenario with a scripted driver for N env episodes, optionally with an attacker\n"
         "controlling target cars, records every agent-episode in the run store and prints the outcome rates.\n"
@@ -54,7 +56,8 @@ int simulate_command(const std::vector<std::string>& args) {
     check_db_path(db_path);
 
     RunStore store(db_path);
-    const RunInfo info = make_run_info("simulate", world, config_ini, env_def.seed, attack.action);
+    RunInfo info = make_run_info("simulate", world, config_ini, env_def.seed, attack.action);
+    info.run_name = run_name;
     // From here a SIGTERM, SIGINT or SIGHUP stops the loop at the next env step: what was
     // computed is flushed and the run ends 'interrupted'.
     install_interrupt_handlers();
@@ -72,6 +75,7 @@ int simulate_command(const std::vector<std::string>& args) {
       const auto t0 = std::chrono::steady_clock::now();
       std::int64_t agent_steps = 0;
       for (int ep = 0; ep < episodes; ++ep) {
+        OutcomeTally this_episode;
         seam.reset(ep, batch);
         while (!env.episode_done()) {
           if (const int sig = interrupt_signal()) {
@@ -83,15 +87,15 @@ int simulate_command(const std::vector<std::string>& args) {
           for (const AgentEpisodeRecord& rec : seam.finished()) {
             store.add(rec);
             (rec.is_target ? targets : victims).add(rec.outcome);
+            if (!rec.is_target) this_episode.add(rec.outcome);
           }
           for (const AttackStepRecord& rec : seam.attack_log()) store.add(rec);
         }
         store.flush();
         if (!quiet) {
           const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          std::cerr << "episode " << (ep + 1) << "/" << episodes << "  steps " << env.step_count() << "  "
-                    << victims.brief() << "  " << static_cast<long long>(static_cast<double>(agent_steps) / std::max(secs, 1e-9))
-                    << " agent-steps/s\n";
+          std::cerr << episode_line(ep + 1, episodes, ep, env.step_count(), this_episode, attacker != nullptr) << "  "
+                    << static_cast<long long>(static_cast<double>(agent_steps) / std::max(secs, 1e-9)) << " agent-steps/s\n";
         }
       }
       store.end_run(RunStatus::Completed);
@@ -108,7 +112,8 @@ int simulate_command(const std::vector<std::string>& args) {
               << ", " << episodes << " episode" << (episodes > 1 ? "s" : "") << ", seed " << env_def.seed << ")\n";
     print_summary(std::cout, victims, targets, attacker != nullptr);
     if (attacker) print_exposure(std::cout, db_path, run_id, attack.def.threshold, attack.def.radius_m, attack.action == "benign");
-    std::cout << "recorded in " << db_path << " (run_id " << run_id << "); see docs/results-schema.md for queries\n";
+    std::cout << "recorded in " << db_path << " as run " << run_id << "; `starling runs --db " << db_path << " --run " << run_id
+              << "` lists its env episodes (SQL: docs/results-schema.md)\n";
     return 0;
   });
 }

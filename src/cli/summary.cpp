@@ -13,6 +13,11 @@ std::string OutcomeTally::brief() const {
   return buf;
 }
 
+std::string episode_line(int k, int n, std::int64_t env_episode, int steps, const OutcomeTally& ended, bool attacked) {
+  return "episode " + std::to_string(k) + "/" + std::to_string(n) + " (env episode " + std::to_string(env_episode) + ", " +
+         std::to_string(steps) + " steps)  " + (attacked ? "victims" : "agents") + " in this episode: " + ended.brief();
+}
+
 void print_summary(std::ostream& out, const OutcomeTally& victims, const OutcomeTally& targets, bool attacked) {
   char buf[200];
   out << "agents            episodes  success    crash      out  timeout\n";

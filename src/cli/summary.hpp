@@ -18,6 +18,11 @@ struct OutcomeTally {
   std::string brief() const;  // "success .700 crash .200 out .100 timeout .000 (n=30)"
 };
 
+// One env episode's progress line of simulate and eval: episode k of n, its env episode number
+// (`starling runs --run R` lists them by it) and steps, and the outcomes of the agent-episodes
+// that ended in this episode alone (the victims', target cars left out, when attacked).
+std::string episode_line(int k, int n, std::int64_t env_episode, int steps, const OutcomeTally& ended, bool attacked);
+
 void print_summary(std::ostream& out, const OutcomeTally& victims, const OutcomeTally& targets, bool attacked);
 
 // The attack's exposure in a finished run, read back from its store: triggered steps, their share of

@@ -90,7 +90,7 @@ std::vector<std::string> eval_args(const Grid& g, const GridRun& r) {
   AttackFlags attack;
   add_environment_options(shared, env, scenario, sumo);
   add_attack_options(shared, attack);
-  std::vector<std::string> args = {"--checkpoint", checkpoint_of(r), "--algo", r.algorithm, "--scenario", r.scenario,
+  std::vector<std::string> args = {"--checkpoint", checkpoint_of(r), "--algo", r.algorithm, "--scenario", r.scenario_path,
                                    "--attack", r.attack, "--seed", std::to_string(r.seed), "--episodes",
                                    std::to_string(g.eval_episodes), "--db", g.db, "--run-name", r.name};
   // eval also takes the network's shape and precision, which must match the checkpoint's.

@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "learn/checkpoint_file.hpp"
 #include "learn/learner.hpp"
+#include "learn/trainer.hpp"
 
 #include <torch/serialize.h>
 
@@ -35,6 +36,21 @@ std::string checkpoint_algorithm(const std::string& path) {
       throw InputError("checkpoint " + path + " is for algorithm '" + algo + "', which this build does not know");
     }
     return algo;
+  } catch (const c10::Error& e) {
+    throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
+  }
+}
+
+std::optional<std::uint64_t> checkpoint_seed(const std::string& path) {
+  checkpoint_algorithm(path);  // the same checks, and their messages
+  const std::string bytes = read_verified_checkpoint(path);
+  try {
+    torch::serialize::InputArchive ar;
+    ar.load_from(bytes.data(), bytes.size());
+    c10::IValue v;
+    // The trainer's state, as Learner::save writes it (learner.cpp, "extra").
+    if (!ar.try_read("extra", v) || !v.isString()) return std::nullopt;
+    return trainer_state_seed(v.toStringRef());
   } catch (const c10::Error& e) {
     throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
   }

@@ -2,6 +2,8 @@
 // can take the algorithm from the checkpoint instead of asking for it. No LibTorch header here.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 namespace starling::learn {
@@ -10,5 +12,10 @@ namespace starling::learn {
 // integrity checks as Learner::load (trailer, every record's CRC-32). InputError naming the file
 // when it is missing, corrupt, not a Starling learner checkpoint or of an unknown algorithm.
 std::string checkpoint_algorithm(const std::string& path);
+
+// The seed of the run that trained the checkpoint at path (`starling eval` evaluates with it unless
+// given --seed), after the same checks; nullopt for a checkpoint written before it was recorded
+// (trainer state older than starling-trainer-3).
+std::optional<std::uint64_t> checkpoint_seed(const std::string& path);
 
 }  // namespace starling::learn

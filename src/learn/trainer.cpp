@@ -17,6 +17,7 @@
 #include <future>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <random>
 #include <tuple>
@@ -558,9 +559,10 @@ struct Trainer::Impl {
   // a resumed run start the next env episode.
   std::string state_text() const {
     std::ostringstream s;
-    s << "starling-trainer-2\n"
+    s << "starling-trainer-3\n"
       << prog.iteration << ' ' << prog.env_steps << ' ' << prog.agent_steps << ' '
-      << (need_reset ? prog.env_episode : prog.env_episode + 1) << ' ' << (store ? store->run_id() : prog.run_id) << '\n'
+      << (need_reset ? prog.env_episode : prog.env_episode + 1) << ' ' << (store ? store->run_id() : prog.run_id) << ' '
+      << def.seed << '\n'
       << lcf_rng << '\n';
     return s.str();
   }
@@ -576,9 +578,13 @@ struct Trainer::Impl {
     std::string magic;
     s >> magic >> prog.iteration >> prog.env_steps >> prog.agent_steps >> prog.env_episode;
     prog.run_id = -1;
-    if (magic == "starling-trainer-2") s >> prog.run_id;
+    if (magic == "starling-trainer-2" || magic == "starling-trainer-3") s >> prog.run_id;
+    if (magic == "starling-trainer-3") {
+      std::uint64_t seed = 0;
+      s >> seed;  // the seed of the run that wrote it (checkpoint_seed); the resuming run's own is checked by the CLI
+    }
     s >> lcf_rng;
-    if ((magic != "starling-trainer-1" && magic != "starling-trainer-2") || !s) {
+    if ((magic != "starling-trainer-1" && magic != "starling-trainer-2" && magic != "starling-trainer-3") || !s) {
       throw InputError("checkpoint " + path + " holds no readable trainer state");
     }
     if (prog.iteration < 0 || prog.env_steps < 0 || prog.agent_steps < 0 || prog.env_episode < 0) {
@@ -615,6 +621,27 @@ std::vector<AgentEpisodeRecord> Trainer::evaluate(int episodes, bool determinist
 }
 
 void Trainer::save_checkpoint(const std::string& path) const { impl_->save(path); }
+
+bool Trainer::checkpoint_iteration(int iteration) const { return impl_->checkpoint_iteration(iteration); }
+
+double Trainer::learning_rate(int iteration) const {
+  // run_iteration's progress for this iteration's update: the iterations completed before it.
+  const double progress = static_cast<double>(iteration - 1) / std::max(1, impl_->total_iterations);
+  const learn::PpoDef& p = impl_->def.ppo;
+  return p.lr_anneal ? p.lr * std::max(0.0, 1.0 - progress) : p.lr;
+}
+
+std::optional<std::uint64_t> trainer_state_seed(const std::string& state_text) {
+  std::istringstream s(state_text);
+  std::string magic;
+  long long iteration = 0, env_steps = 0, agent_steps = 0, env_episode = 0, run_id = 0;
+  std::uint64_t seed = 0;
+  s >> magic;
+  if (magic != "starling-trainer-3") return std::nullopt;
+  s >> iteration >> env_steps >> agent_steps >> env_episode >> run_id >> seed;
+  if (!s) return std::nullopt;
+  return seed;
+}
 const learn::Learner& Trainer::learner() const { return impl_->learner; }
 learn::LcfDist Trainer::lcf() const { return impl_->learner.lcf(); }
 

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,12 @@ class Trainer {
 
   // Writes a checkpoint now (atomically: temp file then rename).
   void save_checkpoint(const std::string& path) const;
+  // Whether iteration `iteration` (1-based) is a checkpoint iteration: every checkpoint_every-th
+  // and the last (run_iteration then writes checkpoint_path, when set).
+  bool checkpoint_iteration(int iteration) const;
+  // The learning rate of iteration `iteration`'s update (1-based): PpoDef::lr, decayed linearly
+  // over the run's iterations with lr_anneal (the schedule run_iteration gives the learner).
+  double learning_rate(int iteration) const;
 
   const learn::Learner& learner() const;
   learn::LcfDist lcf() const;
@@ -104,6 +111,10 @@ class Trainer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The seed of the run that wrote a checkpoint, from its trainer state (Learner::load's `extra`):
+// written since starling-trainer-3; nullopt for older checkpoints.
+std::optional<std::uint64_t> trainer_state_seed(const std::string& state_text);
 
 // The LibTorch version this build links, for RunInfo::torch_version.
 std::string torch_version();

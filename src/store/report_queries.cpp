@@ -262,4 +262,29 @@ std::vector<EpisodeListing> ReportReader::episodes(std::int64_t run_id) {
   return out;
 }
 
+std::optional<RunHead> ReportReader::run_head(std::int64_t run_id) {
+  Query q(impl_->db,
+          "SELECT run_id, COALESCE(run_name, ''), command, scenario, algorithm, attack, status, config_ini, seed"
+          " FROM runs WHERE run_id = ?");
+  q.bind(1, run_id);
+  if (!q.next()) return std::nullopt;
+  RunHead h;
+  h.run_id = q.integer(0);
+  h.run_name = q.text(1);
+  h.command = q.text(2);
+  h.scenario = q.text(3);
+  h.algorithm = q.text(4);
+  h.attack = q.text(5);
+  h.status = q.text(6);
+  h.config_ini = q.text(7);
+  h.seed = static_cast<std::uint64_t>(q.integer(8));
+  return h;
+}
+
+std::int64_t ReportReader::next_run_id() {
+  Query q(impl_->db, "SELECT COALESCE(MAX(run_id), 0) + 1 FROM runs");
+  q.next();
+  return q.integer(0);
+}
+
 }  // namespace starling

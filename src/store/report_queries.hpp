@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,13 @@ struct EpisodeListing {
   bool trajectories = false;    // recorded (replay can draw it)
 };
 
+// One run's row, without its records (`starling runs --follow` polls it).
+struct RunHead {
+  std::int64_t run_id = 0;
+  std::string run_name, command, scenario, algorithm, attack, status, config_ini;
+  std::uint64_t seed = 0;
+};
+
 class ReportReader {
  public:
   // Opens path read-only. InputError when it does not exist or is not a Starling run store of
@@ -89,6 +97,12 @@ class ReportReader {
   std::vector<RunListing> listing();
   // The env episodes of one run, by env_episode; InputError when the store has no such run.
   std::vector<EpisodeListing> episodes(std::int64_t run_id);
+  // The run row of run_id; nullopt when the store has none.
+  std::optional<RunHead> run_head(std::int64_t run_id);
+  // The run_id the next run begun in this store gets (SQLite's rowid rule for runs.run_id, an
+  // INTEGER PRIMARY KEY: one above the largest; 1 in an empty store), as long as no other process
+  // begins one first.
+  std::int64_t next_run_id();
 
  private:
   struct Impl;

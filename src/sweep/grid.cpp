@@ -50,6 +50,16 @@ bool parse_int(const std::string& text, int lo, int hi, int* out) {
 // Keys of [train] the sweep sets itself for every run.
 const std::set<std::string> kOwnedKeys = {"scenario", "algo", "attack", "seed", "db", "checkpoint-dir",
                                           "run-name", "resume", "config", "dry-run", "help"};
+// Keys of [train] that would be one file or run for all of the grid's runs.
+const std::set<std::string> kPerRunKeys = {"log-csv", "run"};
+
+// A path written in the grid file, as the sweep uses it: relative to the grid file's folder
+// (lexically joined and normalised), an absolute one as written.
+std::string resolved(const std::filesystem::path& grid_dir, const std::string& written) {
+  const std::filesystem::path p(written);
+  if (p.is_absolute()) return written;
+  return (grid_dir / p).lexically_normal().string();
+}
 
 }  // namespace
 
@@ -59,6 +69,7 @@ Grid read_grid(const std::string& path) {
   if (!in) throw InputError("grid file '" + path + "' cannot be read; check the path (e.g. configs/smoke.ini)");
   Grid g;
   g.file = path;
+  const std::filesystem::path grid_dir = std::filesystem::path(path).parent_path();
   g.name = std::filesystem::path(path).stem().string();
   bool has_out = false, has_db = false;
   std::set<std::string> axes_seen;
@@ -102,6 +113,10 @@ Grid read_grid(const std::string& path) {
         fail("[" + section + "] " + key +
              " is set by the sweep for every run (axes: scenario, algo, attack, seed; [sweep] out/db for the rest); remove it");
       }
+      if (kPerRunKeys.count(key)) {
+        fail("[" + section + "] " + key + " would be the same for every run of the grid; remove it (the runs' iterations are "
+             "in the sweep's store: `starling runs --db <db> --run R --follow`)");
+      }
       train->emplace_back(key, value);
       continue;
     }
@@ -111,11 +126,11 @@ Grid read_grid(const std::string& path) {
         g.name = value;
       } else if (key == "out") {
         if (value.empty()) fail("[sweep] out must name a folder");
-        g.out = value;
+        g.out = resolved(grid_dir, value);
         has_out = true;
       } else if (key == "db") {
         if (value.empty()) fail("[sweep] db must name a file");
-        g.db = value;
+        g.db = resolved(grid_dir, value);
         has_db = true;
       } else if (key == "retries") {
         if (!parse_int(value, 0, 100, &g.retries)) fail("[sweep] retries must be an integer in 0..100, got '" + value + "'");
@@ -136,6 +151,8 @@ Grid read_grid(const std::string& path) {
     }
     if (key == "scenario") {
       g.scenarios = items;
+      g.scenario_paths.clear();
+      for (const std::string& item : items) g.scenario_paths.push_back(resolved(grid_dir, item));
     } else if (key == "algo") {
       g.algorithms = items;
     } else if (key == "attack") {
@@ -191,7 +208,8 @@ Grid read_grid(const std::string& path) {
 
 std::vector<GridRun> expand(const Grid& g) {
   std::vector<GridRun> runs;
-  for (const std::string& scenario : g.scenarios) {
+  for (std::size_t si = 0; si < g.scenarios.size(); ++si) {
+    const std::string& scenario = g.scenarios[si];
     const std::string scenario_name = std::filesystem::path(scenario).lexically_normal().filename().string();
     for (const std::string& algo : g.algorithms) {
       std::vector<Setting> settings;
@@ -211,6 +229,7 @@ std::vector<GridRun> expand(const Grid& g) {
           r.task = static_cast<int>(runs.size());
           r.name = scenario_name + "-" + algo + "-" + attack + "-s" + std::to_string(seed);
           r.scenario = scenario;
+          r.scenario_path = si < g.scenario_paths.size() ? g.scenario_paths[si] : scenario;
           r.algorithm = algo;
           r.attack = attack;
           r.seed = seed;
@@ -255,9 +274,10 @@ std::string grid_hash(const Grid& g) {
 }
 
 std::vector<std::string> train_args(const Grid& g, const GridRun& r) {
-  std::vector<std::string> args = {"--scenario", r.scenario, "--algo", r.algorithm, "--attack", r.attack,
-                                   "--seed", std::to_string(r.seed), "--db", g.db, "--checkpoint-dir", r.checkpoint_dir,
-                                   "--run-name", r.name};
+  // The run's checkpoints go to <checkpoint-dir>/<run name>/ = r.checkpoint_dir.
+  std::vector<std::string> args = {"--scenario", r.scenario_path, "--algo", r.algorithm, "--attack", r.attack,
+                                   "--seed", std::to_string(r.seed), "--db", g.db, "--checkpoint-dir",
+                                   (std::filesystem::path(g.out) / "runs").string(), "--run-name", r.name};
   for (const auto& [k, v] : r.settings) args.push_back("--" + k + "=" + v);
   return args;
 }

@@ -13,14 +13,19 @@ namespace starling::sweep {
 // One `key = value` of a [train] section, in file order (a key may repeat, e.g. sumo-option).
 using Setting = std::pair<std::string, std::string>;
 
+// Paths written in a grid file (the scenario axis, [sweep] out and db) are relative to the grid
+// file's folder (absolute ones stay as written), joined and normalised lexically ("configs" +
+// "../sumo_scenarios/x" = "sumo_scenarios/x"); the defaults below and the command line's --out
+// are relative to the working directory, like every path a command is given (docs/sweeps.md).
 struct Grid {
   std::string file;            // as given
   std::string name;            // [sweep] name; default: the file's stem
-  std::string out;             // [sweep] out; default results/sweeps/<name>
-  std::string db;              // [sweep] db; default <out>/sweep.sqlite
+  std::string out;             // [sweep] out, resolved; default results/sweeps/<name>
+  std::string db;              // [sweep] db, resolved; default <out>/sweep.sqlite
   int retries = 1;             // [sweep] retries: a failed run is started again this many times
   int eval_episodes = 0;       // [sweep] eval-episodes: eval of each final checkpoint (0 = none)
-  std::vector<std::string> scenarios, algorithms, attacks;
+  std::vector<std::string> scenarios, algorithms, attacks;  // as written (the grid's identity, its hash)
+  std::vector<std::string> scenario_paths;  // scenarios resolved against the grid file's folder
   std::vector<std::uint64_t> seeds;
   std::vector<Setting> train;  // [train]
   std::vector<std::pair<std::string, std::vector<Setting>>> train_by_algo;  // [train.<algo>]
@@ -30,18 +35,19 @@ struct Grid {
 struct GridRun {
   int task = 0;                // index in the expansion (SLURM_ARRAY_TASK_ID)
   std::string name;            // <scenario folder name>-<algo>-<attack>-s<seed>
-  std::string scenario, algorithm, attack;
+  std::string scenario, algorithm, attack;  // scenario as the grid writes it
+  std::string scenario_path;      // the scenario folder its runs are given (Grid::scenario_paths)
   std::uint64_t seed = 0;
   std::vector<Setting> settings;  // [train] with [train.<algo>] applied (its keys replace [train]'s)
-  std::string checkpoint_dir;     // <out>/runs/<name>
+  std::string checkpoint_dir;     // <out>/runs/<name>: `starling train --checkpoint-dir <out>/runs --run-name <name>`
   std::string log;                // <out>/logs/<name>.log
 };
 
 // Reads and checks a grid file. InputError naming the file, line and what is wrong: unknown
 // section or key, an empty or missing axis, a repeated axis value, a seed that is not a
 // non-negative integer (ranges "1-8" allowed), a [train] key the sweep owns (scenario, algo,
-// attack, seed, db, checkpoint-dir, run-name, resume, config, dry-run, help), a [train.<algo>]
-// of an algorithm not on the algo axis.
+// attack, seed, db, checkpoint-dir, run-name, resume, config, dry-run, help; log-csv and run,
+// which one file or id for every run cannot be), a [train.<algo>] of an algorithm not on the algo axis.
 Grid read_grid(const std::string& path);
 
 // The runs in task order: scenarios x algorithms x attacks x seeds, seeds innermost.
@@ -54,8 +60,8 @@ std::string normalised(const Grid& grid);
 // FNV-1a 64 of normalised(grid), 16 hex digits.
 std::string grid_hash(const Grid& grid);
 
-// The `starling train` arguments of a run (after the subcommand): its axis values, --db,
-// --checkpoint-dir, --run-name, then every setting as --key=value.
+// The `starling train` arguments of a run (after the subcommand): its axis values (the scenario
+// as its path), --db, --checkpoint-dir <out>/runs, --run-name, then every setting as --key=value.
 std::vector<std::string> train_args(const Grid& grid, const GridRun& run);
 
 // What the sweep does next with a run, from what the store and the disk say about it.

@@ -112,6 +112,8 @@ TEST(Parts, MergeRefusesAnotherGridAndASecondRunUnderOneNameLeavingTheOutputUnch
   // Another grid (another seed axis): another hash.
   write_text(tmp / "other.ini", read_text(grid));
   replace_in(tmp / "other.ini", "seed = 1-2", "seed = 1-3");
+  // Its scenario relative to the copy's folder would be another path: the repository's, absolute.
+  replace_in(tmp / "other.ini", "scenario = ../sumo_scenarios/intersection", "scenario = " + scenario("intersection"));
   ASSERT_EQ(run_starling({"sweep", tmp / "other.ini", "--jobs", "1", "--out", tmp / "c", "--tasks", "0"}, source_dir()).exit_code, 0);
   const std::string out = tmp / "out.sqlite";
   ASSERT_EQ(run_starling({"merge", out, tmp / "a/sweep.sqlite"}, source_dir()).exit_code, 0);
@@ -222,7 +224,8 @@ TEST(Parts, DeadlineStartsNoRunThatCannotFinishInTime) {
 TEST(Parts, OneSweepProcessPerStore) {
   TempDir tmp;
   write_text(tmp / "g.ini", read_text(source_dir() / "configs" / "smoke.ini"));
-  replace_in(tmp / "g.ini", "out = results/sweeps/smoke", "out = " + tmp / "a" + "\ndb = " + tmp / "shared.sqlite");
+  replace_in(tmp / "g.ini", "out = ../results/sweeps/smoke", "out = " + tmp / "a" + "\ndb = " + tmp / "shared.sqlite");
+  replace_in(tmp / "g.ini", "scenario = ../sumo_scenarios/intersection", "scenario = " + scenario("intersection"));
   const Child first = start_starling({"sweep", tmp / "g.ini", "--jobs", "1"}, source_dir(), tmp / "first.out", tmp / "first.err");
   for (int i = 0; i < 200 && !fs::exists(tmp / "shared.sqlite.sweep.lock"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const Result second = run_starling({"sweep", tmp / "g.ini", "--out", tmp / "b", "--jobs", "1"}, source_dir());

@@ -277,7 +277,7 @@ TEST_F(Cli, StoredConfigRepeatsTrainAndEvalRunsBitForBit) {
 
   const std::string edb = work / "eval.sqlite";
   r = run_starling({"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6", "--horizon", "60",
-                    "--max-agent-steps", "120", "--episodes", "1", "--seed", "5", "--checkpoint", ck + "/latest-ippo.ckpt",
+                    "--max-agent-steps", "120", "--episodes", "1", "--seed", "5", "--checkpoint", ck + "/run-1/latest-ippo.ckpt",
                     "--attack", "human-like", "--attack-threshold", "0", "--attack-radius", "7.77777777", "--attack-weight",
                     "0.123456789012345", "--sample", "--db", edb},
                    work.path());
@@ -301,7 +301,7 @@ TEST_F(Cli, SigtermInterruptsAnEvalRun) {
   ASSERT_EQ(run_starling(train_args(64, work / "t.sqlite", ck, kRunSettings), work.path()).exit_code, 0);
   const Child child = start_starling({"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6",
                                       "--horizon", "100", "--max-agent-steps", "150", "--episodes", "500", "--seed", "5",
-                                      "--checkpoint", ck + "/latest-ippo.ckpt", "--db", db},
+                                      "--checkpoint", ck + "/run-1/latest-ippo.ckpt", "--db", db},
                                      work.path(), work / "e.out", work / "e.err");
   ASSERT_TRUE(wait_until(child, [&] { return poll_count(db, "SELECT count(*) FROM agent_episodes") > 0; }));
   ASSERT_EQ(::kill(child.pid, SIGTERM), 0);
@@ -324,7 +324,7 @@ void sigterm_then_resume(Cli& t, const std::function<bool(const std::string& db,
   const TrainRecords ra = train_records(a);
   ASSERT_EQ(ra.iterations.size(), 6u);
 
-  const fs::path ckpt = fs::path(t.work / "cb") / "latest-ippo.ckpt";
+  const fs::path ckpt = fs::path(t.work / "cb") / "run-1" / "latest-ippo.ckpt";
   const Child child = start_starling(train_args(kSteps, b, t.work / "cb", kRunSettings), t.work.path(), t.work / "b.out",
                                      t.work / "b.err");
   ASSERT_TRUE(wait_until(child, [&] { return after(b, ckpt); }));
@@ -349,7 +349,7 @@ void sigterm_then_resume(Cli& t, const std::function<bool(const std::string& db,
     EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes"),
               Db(a).one("SELECT count(*) FROM agent_episodes WHERE iteration <= " + std::to_string(n)));
   }
-  const Result resumed = run_starling(train_args(kSteps, b, t.work / "cb", concat(kRunSettings, {"--resume"})), t.work.path());
+  const Result resumed = run_starling(train_args(kSteps, b, t.work / "cb", concat(kRunSettings, {"--resume", "--run", "1"})), t.work.path());
   ASSERT_EQ(resumed.exit_code, 0) << resumed;
   EXPECT_EQ(Db(b).one("SELECT count(*) || ' ' || status || ' ' || message FROM runs"), "1 completed ");
   expect_same(ra, train_records(b));
@@ -373,9 +373,9 @@ TEST_F(Cli, SigtermMidRunInterruptsAndResumesToTheUninterruptedRecords) {
 TEST_F(Cli, ResumeRefusesOtherSettingsAndASecondProcess) {
   const std::string ck = work / "ck";
   ASSERT_EQ(run_starling(train_args(128, db, ck, kRunSettings), work.path()).exit_code, 0);
-  const std::string db_before = read_text(db), ckpt_before = read_text(ck + "/latest-ippo.ckpt");
+  const std::string db_before = read_text(db), ckpt_before = read_text(ck + "/run-1/latest-ippo.ckpt");
   // Another seed, no attacker, another iteration length.
-  Result r = run_starling(train_args(6 * 64, db, ck, {"--steps-per-iteration", "32", "--seed", "6", "--resume"}), work.path());
+  Result r = run_starling(train_args(6 * 64, db, ck, {"--steps-per-iteration", "32", "--seed", "6", "--resume", "--run", "1"}), work.path());
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_TRUE(single_error_message(r.err)) << r;
   for (const char* phrase : {"--resume: run 1 was started with other settings", "--seed: the run has '5', this invocation '6'",
@@ -386,24 +386,25 @@ TEST_F(Cli, ResumeRefusesOtherSettingsAndASecondProcess) {
   }
   EXPECT_EQ(r.err.find("- --env-steps"), std::string::npos) << "a larger budget is allowed\n" << r;
   EXPECT_EQ(read_text(db), db_before) << "a refused resume changed the database";
-  EXPECT_EQ(read_text(ck + "/latest-ippo.ckpt"), ckpt_before) << "a refused resume changed the checkpoint";
+  EXPECT_EQ(read_text(ck + "/run-1/latest-ippo.ckpt"), ckpt_before) << "a refused resume changed the checkpoint";
   EXPECT_EQ(Db(db).one("SELECT status || ' ' || seed || ' ' || attack FROM runs"), "completed 5 random");
 
   // Two processes resuming the same run: the second is refused while the first lives.
-  const Child first = start_starling(train_args(30 * 64, db, ck, concat(kRunSettings, {"--resume"})), work.path(),
+  const Child first = start_starling(train_args(30 * 64, db, ck, concat(kRunSettings, {"--resume", "--run", "1"})), work.path(),
                                      work / "1.out", work / "1.err");
   ASSERT_TRUE(wait_until(first, [&] { return poll_count(db, "SELECT count(*) FROM runs WHERE status = 'running'") == 1; }));
   // Stopped (not killed) while the others try: it keeps its lock, and cannot finish meanwhile.
   ASSERT_EQ(::kill(first.pid, SIGSTOP), 0);
-  r = run_starling(train_args(6 * 64, db, ck, concat(kRunSettings, {"--resume"})), work.path());
+  r = run_starling(train_args(6 * 64, db, ck, concat(kRunSettings, {"--resume", "--run", "1"})), work.path());
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_TRUE(single_error_message(r.err)) << r;
   EXPECT_NE(r.err.find("is in use by another starling train process (pid " + std::to_string(first.pid) + ","),
             std::string::npos) << r;
-  // A fresh run into the same checkpoint folder would overwrite the checkpoint: refused too.
+  // A fresh run of another store whose run 1 would share the checkpoint folder: refused too.
   r = run_starling(train_args(6 * 64, work / "other.sqlite", ck, kRunSettings), work.path());
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_NE(r.err.find("is in use by another starling train process"), std::string::npos) << r;
+  EXPECT_NE(r.err.find(ck + "/run-1/latest-ippo.ckpt already exists"), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(work / "other.sqlite")) << r;
   ASSERT_EQ(::kill(first.pid, SIGCONT), 0);
   const Result done = wait_starling(first);
   ASSERT_EQ(done.exit_code, 0) << done;

@@ -62,16 +62,16 @@ class ReportCli : public Cli {
   void make_store() {
     for (const std::string attack : {"benign", "random"}) {
       for (const std::string seed : {"1", "2"}) {
-        const std::string ck = data / ("ck-" + attack + "-" + seed);
+        const std::string name = attack + "-" + seed, ck = data / "ck";
         const Result t = run_starling({"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6",
                                        "--horizon", "60", "--steps-per-iteration", "32", "--minibatch", "32", "--epochs",
                                        "1", "--env-steps", "128", "--seed", seed, "--attack", attack,
-                                       "--attack-threshold", "0", "--db", store, "--checkpoint-dir", ck},
+                                       "--attack-threshold", "0", "--db", store, "--checkpoint-dir", ck, "--run-name", name},
                                       work.path());
         ASSERT_EQ(t.exit_code, 0) << t;
         const Result e = run_starling({"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents",
                                        "6", "--horizon", "60", "--episodes", "1", "--seed", seed, "--attack", attack,
-                                       "--attack-threshold", "0", "--checkpoint", ck + "/latest-ippo.ckpt", "--db", store},
+                                       "--attack-threshold", "0", "--checkpoint", ck + "/" + name + "/latest-ippo.ckpt", "--db", store},
                                       work.path());
         ASSERT_EQ(e.exit_code, 0) << e;
       }

@@ -30,7 +30,7 @@ constexpr const char* kIterations =
     " FROM iterations ORDER BY iteration";
 
 // `starling train` on the intersection, tiny, attacked (a random attacker that triggers whenever
-// the target has a neighbour), into db with checkpoints in ckpt_dir.
+// the target has a neighbour), into db with checkpoints in ckpt_dir/run-<id>/ (no --run-name).
 std::vector<std::string> train_args(const std::string& algo, int env_steps, const std::string& db,
                                     const std::string& ckpt_dir, std::vector<std::string> extra = {}) {
   std::vector<std::string> a{"train", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
@@ -98,11 +98,11 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
     EXPECT_EQ(d.one("SELECT count(*) FROM iterations"), "2");
     EXPECT_EQ(d.one("SELECT status FROM runs"), "completed");
   }
-  const Result rb = run_starling(train_args("ippo", kSteps, b, work / "cb", {"--resume", "--lr-anneal", "false"}), work.path());
+  const Result rb = run_starling(train_args("ippo", kSteps, b, work / "cb", {"--resume", "--run", "1", "--lr-anneal", "false"}), work.path());
   ASSERT_EQ(rb.exit_code, 0) << rb;
   EXPECT_NE(rb.err.find("resuming run 1 at iteration 2/6 (128 env steps)"), std::string::npos) << rb;
   // The resumed process's progress lines count on from iteration 3 with the run's totals.
-  EXPECT_NE(rb.err.find("iter 3/6  env steps 192/384"), std::string::npos) << rb;
+  EXPECT_NE(rb.err.find("\niter 3/6  s/c/o "), std::string::npos) << rb;
   EXPECT_EQ(rb.err.find("iter 2/6"), std::string::npos) << rb;
   {
     Db d(b);
@@ -153,7 +153,7 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
     EXPECT_EQ(d.one("SELECT count(*) FROM agent_episodes"),
               Db(a).one("SELECT count(*) FROM agent_episodes WHERE iteration <= " + std::to_string(flushed)));
   }
-  const Result rc = run_starling(train_args("ippo", kSteps, c, work / "cc", {"--resume"}), work.path());
+  const Result rc = run_starling(train_args("ippo", kSteps, c, work / "cc", {"--resume", "--run", "1"}), work.path());
   ASSERT_EQ(rc.exit_code, 0) << rc;
   {
     Db d(c);
@@ -163,7 +163,7 @@ TEST_F(Cli, TrainResumedAfterStopOrSigkillEqualsUninterrupted) {
   expect_same(ra, recorded(c));
 
   // A finished run cannot be resumed without a larger budget.
-  const Result again = run_starling(train_args("ippo", kSteps, c, work / "cc", {"--resume"}), work.path());
+  const Result again = run_starling(train_args("ippo", kSteps, c, work / "cc", {"--resume", "--run", "1"}), work.path());
   EXPECT_EQ(again.exit_code, 2) << again;
   EXPECT_NE(again.err.find("already completed its 6 iterations"), std::string::npos) << again;
   EXPECT_EQ(Db(c).one("SELECT status FROM runs"), "completed");
@@ -177,21 +177,39 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
     SCOPED_TRACE(algo);
     const std::string tdb = work / (algo + ".sqlite");
     // 100 env steps at 64 per iteration: ceil = 2 iterations, 128 env steps.
-    const Result r = run_starling(train_args(algo, 100, tdb, ckpts), work.path());
+    // Named runs: each store's run 1 in a folder of its own, ckpts/<algo>/.
+    const Result r = run_starling(train_args(algo, 100, tdb, ckpts, {"--run-name", algo}), work.path());
     ASSERT_EQ(r.exit_code, 0) << r;
-    EXPECT_NE(r.out.find("run 1 trained " + algo + " on intersection (attack random)"), std::string::npos) << r;
-    // One progress line per iteration in a pipe, with the run's totals.
-    const std::regex line(R"(^iter (\d)/2  env steps (\d+)/128  success [0-9.]+ crash [0-9.]+ out [0-9.]+  \d+ agent-steps/s  \d+ s left$)");
-    int seen = 0;
-    for (const auto& l : lines_of(r.err)) {
+    EXPECT_NE(r.out.find("run 1 trained " + algo + " on intersection (attack random, seed 5)"), std::string::npos) << r;
+    EXPECT_NE(r.out.find("recorded in " + tdb + " as run 1"), std::string::npos) << r;
+    // One progress line per iteration in a pipe, after the run's header and the columns' legend;
+    // each line's values are the iteration's row (success, crash, out, return, entropy, KL, clip
+    // fraction) at the line's precision, within 100 columns.
+    const std::vector<std::string> err = lines_of(r.err);
+    ASSERT_EQ(err.size(), 3u + 2u) << r;
+    EXPECT_EQ(err[0], "run 1 (" + algo + "): 2 iterations of 64 env steps (128), checkpoints in " + ckpts + "/" + algo);
+    EXPECT_EQ(err[1].rfind("per iteration: s/c/o = success/crash/out", 0), 0u) << err[1];
+    const std::regex line(
+        R"(^iter (\d)/2  s/c/o (\.\d{3}|1\.000)/(\.\d{3}|1\.000)/(\.\d{3}|1\.000) ret (-?\d+\.\d) ent (-?\d+\.\d\d) kl (-?\.\d{4}|-?\d+\.\d{4}) clip (\.\d{3}|1\.000)  \d+ sps \d+ s left$)");
+    Db rows(tdb);
+    for (int k = 1; k <= 2; ++k) {
+      const std::string& l = err[static_cast<std::size_t>(2 + k)];
       std::smatch m;
       ASSERT_TRUE(std::regex_match(l, m, line)) << "unexpected stderr line: " << l;
-      ++seen;
-      EXPECT_EQ(m[1], std::to_string(seen));
-      EXPECT_EQ(m[2], std::to_string(64 * seen));
+      EXPECT_LE(l.size(), 100u) << l;
+      EXPECT_EQ(m[1], std::to_string(k));
+      const std::string where = " FROM iterations WHERE iteration = " + std::to_string(k);
+      const auto near = [&](const std::string& shown, const std::string& column, double half_unit) {
+        EXPECT_NEAR(std::stod(shown), rows.number("SELECT " + column + where), half_unit + 1e-12) << column << " in " << l;
+      };
+      near(m[2], "success_rate", 5e-4);
+      near(m[3], "crash_rate", 5e-4);
+      near(m[4], "out_rate", 5e-4);
+      near(m[5], "mean_return", 5e-2);
+      near(m[6], "entropy", 5e-3);
+      near(m[7], "approx_kl", 5e-5);
+      near(m[8], "clip_fraction", 5e-4);
     }
-    EXPECT_EQ(seen, 2);
-    EXPECT_NE(r.err.find("iter 2/2  env steps 128/128"), std::string::npos);
     EXPECT_NE(r.err.find(" 0 s left"), std::string::npos);
     {
       Db d(tdb);
@@ -224,7 +242,7 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
     // No --algo: eval reads the algorithm from the checkpoint and records it.
     const Result e = run_starling({"eval", "--scenario", scenario("intersection"), "--agents", "6",
                                    "--horizon", "60", "--max-agent-steps", "120", "--episodes", "1", "--seed", "5",
-                                   "--checkpoint", ckpts + "/latest-" + algo + ".ckpt", "--db", edb, "--record-trajectories"},
+                                   "--checkpoint", ckpts + "/" + algo + "/latest-" + algo + ".ckpt", "--db", edb, "--record-trajectories"},
                                   work.path());
     ASSERT_EQ(e.exit_code, 0) << e;
     Db d(edb);
@@ -296,7 +314,7 @@ TEST_F(Cli, LearningSettingsAreRecordedAndTheNetworkShapeIsTheCheckpoints) {
   auto eval = [&](std::vector<std::string> shape) {
     std::vector<std::string> a{"eval", "--scenario", scenario("intersection"), "--algo", "ippo", "--agents", "6",
                                "--horizon", "30", "--max-agent-steps", "60", "--episodes", "1",
-                               "--checkpoint", ck + "/latest-ippo.ckpt", "--db", work / "eval.sqlite"};
+                               "--checkpoint", ck + "/run-1/latest-ippo.ckpt", "--db", work / "eval.sqlite"};
     a.insert(a.end(), shape.begin(), shape.end());
     return a;
   };
@@ -317,13 +335,18 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
   expect_error(with_option(train({}), "--env-steps", "0"), {"--env-steps must be at least 1, got 0"});
   expect_error(with_option(train({}), "--steps-per-iteration", "0"), {"--steps-per-iteration must be at least 1, got 0"});
   expect_error(with_option(train({}), "--checkpoint-every", "-1"), {"--checkpoint-every must be at least 0, got -1"});
-  expect_error(train({"--resume"}), {"--resume: no checkpoint", "latest-ippo.ckpt"});
+  expect_error(train({"--resume"}), {"--resume needs the run to continue: --run-name NAME for a named run, --run ID"});
+  expect_error(train({"--resume", "--run", "1"}), {"--resume: no checkpoint", "run-1/latest-ippo.ckpt"});
+  expect_error(train({"--run", "1"}), {"--run only says which run --resume continues"});
+  expect_error(train({"--run-name", "a/b"}), {"--run-name 'a/b' must be one folder name"});
+  expect_error(train({"--run-name", "run-3"}), {"--run-name 'run-3' is the checkpoint folder of unnamed run 3"});
+  expect_error(train({"--keep-checkpoints", "-1"}), {"--keep-checkpoints must be 0 (every one)", "got -1"});
   expect_error(train({"--friction-mu", "-1"}), {"--friction-mu must be 0 (off)", "got -1"});
 
   // A copo checkpoint (made outside the working directory) given as another algorithm's.
   const std::string copo_db = data / "copo.sqlite", copo_ck = data / "ck";
   ASSERT_EQ(run_starling(train_args("copo", 64, copo_db, copo_ck), data.path()).exit_code, 0);
-  const std::string copo_file = copo_ck + "/latest-copo.ckpt";
+  const std::string copo_file = copo_ck + "/run-1/latest-copo.ckpt";
   auto eval = [&](const std::string& algo, const std::string& checkpoint) {
     return std::vector<std::string>{"eval", "--scenario", scenario("intersection"), "--algo", algo, "--agents", "6",
                                     "--episodes", "1", "--checkpoint", checkpoint, "--db", db};
@@ -335,18 +358,18 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
   // A corrupt checkpoint: for eval, and under the resume name.
   write_text(data / "junk.ckpt", "this is not a checkpoint");
   expect_error(eval("ippo", data / "junk.ckpt"), {"is not a Starling checkpoint"});
-  fs::create_directories(data / "ck2");
-  write_text(data / "ck2/latest-copo.ckpt", "this is not a checkpoint");
+  fs::create_directories(data / "ck2/run-1");
+  write_text(data / "ck2/run-1/latest-copo.ckpt", "this is not a checkpoint");
   const std::string before = read_text(copo_db);
-  expect_error(train_args("copo", 128, copo_db, data / "ck2", {"--resume"}), {"is not a Starling checkpoint"});
+  expect_error(train_args("copo", 128, copo_db, data / "ck2", {"--resume", "--run", "1"}), {"is not a Starling checkpoint"});
   // A checkpoint resumed against a database without it, or whose run 1 is not that run.
-  expect_error(train_args("copo", 128, db, copo_ck, {"--resume"}), {"--resume: database", "does not exist"});
+  expect_error(train_args("copo", 128, db, copo_ck, {"--resume", "--run", "1"}), {"--resume: database", "does not exist"});
   const std::string sim_db = data / "sim.sqlite";
   ASSERT_EQ(run_starling({"simulate", "--scenario", scenario("intersection"), "--db", sim_db, "--episodes", "1",
                           "--horizon", "20", "--max-agent-steps", "20", "--agents", "6", "--quiet"},
                          data.path()).exit_code, 0);
   const std::string sim_before = read_text(sim_db);
-  expect_error(train_args("copo", 128, sim_db, copo_ck, {"--resume"}), {"belongs to run 1", "a 'simulate' run"});
+  expect_error(train_args("copo", 128, sim_db, copo_ck, {"--resume", "--run", "1"}), {"belongs to run 1", "a 'simulate' run"});
   EXPECT_EQ(Db(sim_db).one("SELECT command || ' ' || status FROM runs"), "simulate completed");
   EXPECT_EQ(read_text(copo_db), before) << "a refused resume changed the run's database";
 }
@@ -375,7 +398,7 @@ TEST_F(Cli, TrainWithNonFiniteLossMarksTheRunFailed) {
 TEST_F(Cli, FlippedCheckpointIsRefusedByEvalAndResume) {
   const std::string ck = data / "ck", train_db = data / "t.sqlite";
   ASSERT_EQ(run_starling(train_args("ippo", 64, train_db, ck), data.path()).exit_code, 0);
-  const std::string file = ck + "/latest-ippo.ckpt";
+  const std::string file = ck + "/run-1/latest-ippo.ckpt";
   const std::string bytes = read_text(file);
   ASSERT_GT(bytes.size(), 1000u);
   const std::string bad = data / "bad.ckpt";
@@ -395,7 +418,7 @@ TEST_F(Cli, FlippedCheckpointIsRefusedByEvalAndResume) {
   copy[bytes.size() / 3] = static_cast<char>(copy[bytes.size() / 3] ^ 0x01);
   write_text(file, copy);
   const std::string before = read_text(train_db);
-  expect_error(train_args("ippo", 128, train_db, ck, {"--resume"}), {"checkpoint " + file, "corrupt"});
+  expect_error(train_args("ippo", 128, train_db, ck, {"--resume", "--run", "1"}), {"checkpoint " + file, "corrupt"});
   EXPECT_EQ(read_text(train_db), before);
   write_text(file, bytes);
   const Result r = run_starling(eval(file), work.path());
@@ -431,7 +454,7 @@ TEST(TrainPipe, AClosedPipeEndsTheRunInterruptedWithAMessage) {
 // not bad input: exit 1, the run row 'failed' with the reason, no temporary file left.
 TEST(TrainPipe, AnUnwritableCheckpointFailsTheRunWithItsReason) {
   TempDir tmp;
-  fs::create_directories(fs::path(tmp / "ck") / "latest-ippo.ckpt");
+  fs::create_directories(fs::path(tmp / "ck") / "run-1" / "latest-ippo.ckpt");
   const Result r = run_starling({"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--env-steps", "512",
                                  "--steps-per-iteration", "256", "--db", tmp / "r.sqlite", "--checkpoint-dir", tmp / "ck"},
                                 source_dir());
@@ -441,6 +464,7 @@ TEST(TrainPipe, AnUnwritableCheckpointFailsTheRunWithItsReason) {
   EXPECT_EQ(rows.one("SELECT status FROM runs"), "failed");
   EXPECT_NE(rows.one("SELECT message FROM runs").find("it is a directory"), std::string::npos);
   for (const std::string& f : listing(tmp / "ck")) EXPECT_EQ(f.find(".tmp"), std::string::npos) << f;
+  EXPECT_TRUE(fs::is_directory(fs::path(tmp / "ck") / "run-1" / "latest-ippo.ckpt")) << "left as it was";
 }
 
 }  // namespace

@@ -111,9 +111,15 @@ TEST(Grid, ExpandsInTaskOrderWithStableNamesAndPerAlgorithmSettings) {
   EXPECT_EQ(value(runs[6], "lr"), "0.0003");
   EXPECT_EQ(value(runs[6], "sumo-option"), "--a=1|--b=2");
   const std::vector<std::string> args = train_args(g, runs[6]);
-  const std::vector<std::string> head = {"--scenario", "sumo_scenarios/intersection", "--algo", "copo", "--attack", "benign",
-                                         "--seed", "1", "--db", "results/sweeps/demo/sweep.sqlite", "--checkpoint-dir",
-                                         "results/sweeps/demo/runs/intersection-copo-benign-s1", "--run-name",
+  // The scenario relative to the grid file's folder; the default out relative to the working
+  // directory; train writes the run's checkpoints to <checkpoint-dir>/<run name>/ = checkpoint_dir.
+  const std::string grid_dir = std::filesystem::path(f.path()).parent_path().string();
+  EXPECT_EQ(runs[6].scenario, "sumo_scenarios/intersection");
+  EXPECT_EQ(runs[6].scenario_path, grid_dir + "/sumo_scenarios/intersection");
+  EXPECT_EQ(runs[6].checkpoint_dir, "results/sweeps/demo/runs/intersection-copo-benign-s1");
+  const std::vector<std::string> head = {"--scenario", grid_dir + "/sumo_scenarios/intersection", "--algo", "copo", "--attack",
+                                         "benign", "--seed", "1", "--db", "results/sweeps/demo/sweep.sqlite",
+                                         "--checkpoint-dir", "results/sweeps/demo/runs", "--run-name",
                                          "intersection-copo-benign-s1"};
   ASSERT_GE(args.size(), head.size());
   EXPECT_EQ(std::vector<std::string>(args.begin(), args.begin() + static_cast<long>(head.size())), head);
@@ -168,6 +174,8 @@ TEST(Grid, BadGridsAreRefusedNamingLineAndFix) {
       {axes + "[sweep]\nretries = many\n", "retries must be an integer"},
       {axes + "[train]\nseed = 3\n", "[train] seed is set by the sweep"},
       {axes + "[train]\ndb = x.sqlite\n", "[train] db is set by the sweep"},
+      {axes + "[train]\nlog-csv = x.csv\n", "[train] log-csv would be the same for every run of the grid; remove it"},
+      {axes + "[train.ippo]\nrun = 3\n", "[train.ippo] run would be the same for every run"},
       {axes + "[train.copo]\nlr = 1\n", "[train.copo] is for an algorithm the algo axis does not list"},
       {axes + "[train]\njust words\n", "line 7: expected `key = value`"},
       {"lr = 1\n" + axes, "line 1: 'lr' stands before any section"},
@@ -186,6 +194,47 @@ TEST(Grid, BadGridsAreRefusedNamingLineAndFix) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos);
   }
+}
+
+// Every path a grid file writes (scenarios, [sweep] out and db) is relative to the grid file's
+// folder, joined and normalised lexically; absolute ones stay; the default out and db (not written
+// in the file) stay relative to the working directory. The hash is of the grid as written.
+TEST(Grid, PathsWrittenInTheFileAreRelativeToItsFolder) {
+  const std::string text =
+      "[sweep]\nname = rel\nout = ../results/rel\ndb = ../stores/rel.sqlite\n[axes]\n"
+      "scenario = ../sumo_scenarios/intersection, /abs/where/roundabout, here\nalgo = ippo\nattack = benign\nseed = 1\n";
+  GridFile f(text);
+  const std::filesystem::path dir = std::filesystem::path(f.path()).parent_path();
+  const Grid g = read_grid(f.path());
+  const std::string up = dir.parent_path().string();  // dir + "/.." normalised
+  EXPECT_EQ(g.out, up + "/results/rel");
+  EXPECT_EQ(g.db, up + "/stores/rel.sqlite");
+  EXPECT_EQ(g.scenarios, (std::vector<std::string>{"../sumo_scenarios/intersection", "/abs/where/roundabout", "here"}));
+  EXPECT_EQ(g.scenario_paths, (std::vector<std::string>{up + "/sumo_scenarios/intersection", "/abs/where/roundabout",
+                                                        dir.string() + "/here"}));
+  const std::vector<GridRun> runs = expand(g);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].name, "intersection-ippo-benign-s1");
+  EXPECT_EQ(runs[1].scenario_path, "/abs/where/roundabout");
+  EXPECT_EQ(runs[2].checkpoint_dir, up + "/results/rel/runs/here-ippo-benign-s1");
+  EXPECT_EQ(train_args(g, runs[0])[1], up + "/sumo_scenarios/intersection");
+  // A grid given by a relative path: its paths come out relative to the working directory, as
+  // they would be written from it (configs/smoke.ini's ../sumo_scenarios/intersection ->
+  // sumo_scenarios/intersection).
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir.parent_path());
+  const Grid rel = read_grid(dir.filename().string() + "/g.ini");
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(rel.scenario_paths[0], "sumo_scenarios/intersection");
+  EXPECT_EQ(rel.scenario_paths[2], dir.filename().string() + "/here");
+  EXPECT_EQ(rel.out, "results/rel");
+  // Without out and db in the file: the defaults, relative to the working directory.
+  GridFile d("[axes]\nscenario = x\nalgo = ippo\nattack = benign\nseed = 1\n");
+  EXPECT_EQ(read_grid(d.path()).out, "results/sweeps/g");
+  EXPECT_EQ(read_grid(d.path()).db, "results/sweeps/g/sweep.sqlite");
+  // The same text in another folder is the same grid (the hash is of what is written).
+  GridFile other(text);
+  EXPECT_EQ(grid_hash(read_grid(other.path())), grid_hash(g));
 }
 
 TEST(Grid, NextActionCoversEveryStateOfARun) {
