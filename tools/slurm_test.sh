@@ -127,7 +127,10 @@ logs=$(ls "$t"/slurm/logs/*_*.out | grep -vc merge_ || true)
 echo "records: $n completed runs merged from $stores task stores, 8 array task logs"
 
 # Preemption: a longer grid, cancelled once some runs have started, then resubmitted.
-sed -e 's/^name = smoke/name = smoke-long/' -e 's/^env-steps = 64/env-steps = 640/' "$grid" > "$t/long.ini"
+# The copy lives in $t: its scenario, relative to the grid file's folder, becomes the repository's, absolute.
+sed -e 's/^name = smoke/name = smoke-long/' -e 's/^env-steps = 64/env-steps = 640/' \
+    -e "s#^scenario = \.\./sumo_scenarios/#scenario = $root/sumo_scenarios/#" "$grid" > "$t/long.ini"
+grep -q "^scenario = $root/sumo_scenarios/" "$t/long.ini" || fail "could not point $t/long.ini at $root/sumo_scenarios"
 grid=$t/long.ini
 out=$t/long
 db=$out/sweep.sqlite

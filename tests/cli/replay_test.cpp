@@ -156,7 +156,7 @@ TEST_F(Cli, RunsListsRunsAndEpisodesAndReplayNamesTheRecordedEpisodes) {
   }
   EXPECT_NE(eps.out.find("2 env episodes of run 1, 2 replayable"), std::string::npos) << eps;
   expect_error({"runs", "--db", rec, "--run", "9"}, {"no run 9", "1..2"});
-  expect_error({"runs"}, {"--db is required"});
+  expect_error({"runs"}, {"run store 'results/starling.sqlite' does not exist"});  // the default store
   expect_error({"replay", "--db", rec, "--run", "1", "--episode", "7", "--snapshots", work / "f"},
                {"no trajectories for env episode 7", "recorded env episodes 0, 1"});
 }

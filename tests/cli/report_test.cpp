@@ -205,7 +205,7 @@ TEST_F(ReportCli, NumbersMatchSqlFilesExistAndHtmlEmbedsPlots) {
 }
 
 TEST_F(ReportCli, BadInputIsOneMessageAndNothingWritten) {
-  expect_error({"report"}, {"--db is required"});
+  expect_error({"report"}, {"run store 'results/starling.sqlite' does not exist"});  // the default store
   expect_error({"report", "--db", data / "missing.sqlite"}, {"missing.sqlite", "does not exist"});
   expect_error({"report", "--db", store, "--bogus"}, {"unrecognised option '--bogus'"});
   // A store with a simulate run only: no completed train run.

@@ -17,7 +17,7 @@ constexpr const char* kAttackColumns =
 
 std::int64_t printed_run_id(const Result& r) {
   std::smatch m;
-  const std::regex re(R"(\(run_id (\d+)\))");
+  const std::regex re(R"(recorded in .* as run (\d+);)");
   if (!std::regex_search(r.out, m, re)) return -1;
   return std::stoll(m[1]);
 }
@@ -258,8 +258,8 @@ TEST_F(Cli, DefaultDatabaseIsUnderResults) {
                                  "--max-agent-steps", "60"},
                                 work.path());
   ASSERT_EQ(r.exit_code, 0) << r;
-  EXPECT_TRUE(fs::is_regular_file(work.path() / "results/simulate.sqlite")) << r;
-  EXPECT_NE(r.out.find("recorded in results/simulate.sqlite (run_id 1)"), std::string::npos) << r;
+  EXPECT_TRUE(fs::is_regular_file(work.path() / "results/starling.sqlite")) << r;
+  EXPECT_NE(r.out.find("recorded in results/starling.sqlite as run 1"), std::string::npos) << r;
 }
 
 // Disabled: src/sim/sumo_bridge.cpp drops def.extra_options (it erases the fixed option of the same
