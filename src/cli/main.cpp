@@ -24,7 +24,9 @@ constexpr const char* kUsage =
     "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n"
     "  export           write a compact store of a store's completed runs, small enough to commit\n"
     "  merge            combine run stores (a sweep's parts, other machines' exports) into one\n"
-    "  runs             list a store's runs, or one run's env episodes (outcomes, attack steps, replayable)\n\n"
+    "  runs             list a store's runs, or one run's env episodes (outcomes, attack steps, replayable),\n"
+    "                   or follow a train run's success curve (--follow)\n\n"
+    "Every command's run store is results/starling.sqlite unless --db names another.\n"
     "`starling <command> --help` explains each command's options.";
 
 }  // namespace

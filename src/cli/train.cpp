@@ -131,20 +131,26 @@ void check_csv_path(const std::string& path) {
   }
 }
 
+// For --resume: InputError when the file exists and is not such a CSV (another header).
+void check_csv_header(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (in && std::getline(in, line) && line != kCsvHeader) {
+    throw InputError("--log-csv '" + path + "' is not the CSV of a `starling train` run (its header differs); pass another file");
+  }
+}
+
 class IterationCsv {
  public:
   // A fresh run replaces the file; a resumed one keeps its rows up to the checkpoint's iteration
   // (`keep_through`, the rows a killed process wrote after it are dropped, as in the store) and
-  // appends. InputError for an existing file that is not such a CSV (another header).
+  // appends (check_csv_header first). SimulationError when it cannot be written.
   IterationCsv(const std::string& path, int keep_through) : path_(path) {
     std::string kept = std::string(kCsvHeader) + "\n";
     if (keep_through >= 0 && fs::exists(path)) {
       std::ifstream in(path);
       std::string line;
-      if (std::getline(in, line) && line != kCsvHeader) {
-        throw InputError("--log-csv '" + path + "' is not the CSV of a `starling train` run (its header differs); pass "
-                         "another file");
-      }
+      std::getline(in, line);  // the header
       while (std::getline(in, line)) {
         if (line.empty()) continue;
         const long long it = std::atoll(line.c_str());
@@ -154,7 +160,7 @@ class IterationCsv {
     out_.open(path, std::ios::trunc);
     out_ << kept;
     out_.flush();
-    if (!out_) throw InputError("cannot write --log-csv '" + path + "'");
+    if (!out_) throw SimulationError("cannot write --log-csv '" + path + "'");
   }
   void add(const IterationRecord& it, double lr, double elapsed_s) {
     const auto d = [](double v) { return double_text(v); };
@@ -247,8 +253,10 @@ class CheckpointLock {
 // non-checkpoint iteration, or with lr annealing, is not what a fresh run of the new budget
 // records, and its config_ini must say so).
 std::string check_resume_matches(const StoredRun& run, std::int64_t run_id, const RunInfo& info, int iteration) {
-  // Where the CSV goes and how many checkpoints are kept change no result.
-  std::vector<std::string> diffs = config_differences(run.config_ini, info.config_ini, {"env-steps", "log-csv", "keep-checkpoints"});
+  // Where the checkpoints and the CSV go and how many checkpoints are kept change no result (the
+  // checkpoint names its run; a run's folder may be moved, e.g. from before runs had folders).
+  std::vector<std::string> diffs =
+      config_differences(run.config_ini, info.config_ini, {"env-steps", "checkpoint-dir", "log-csv", "keep-checkpoints"});
   // The run's columns, for a stored config_ini that does not say (named once: a setting the
   // configuration already reported is not repeated).
   auto column = [&](const char* name, const char* option, const std::string& stored, const std::string& given) {
@@ -461,7 +469,10 @@ int train_command(const std::vector<std::string>& args) {
       throw InputError("--resume: give the run by --run-name or by --run, not both (a named run's folder is its name)");
     }
     if (vm.count("run") && resume_run < 1) throw InputError("--run must be a run id >= 1, got " + std::to_string(resume_run));
-    if (!log_csv.empty()) check_csv_path(log_csv);
+    if (!log_csv.empty()) {
+      check_csv_path(log_csv);
+      if (resume) check_csv_header(log_csv);
+    }
     if (dry_run) {  // what can be checked without starting SUMO
       train.validate();
       check_attack_flags(attack);
@@ -544,7 +555,6 @@ int train_command(const std::vector<std::string>& args) {
     }
     trainer.set_store(&store);
     std::optional<IterationCsv> csv;
-    if (!log_csv.empty()) csv.emplace(log_csv, resume ? start.iteration : -1);
     const bool tty = isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t total_steps = static_cast<std::int64_t>(trainer.total_iterations()) * train.env_steps_per_iteration;
@@ -556,6 +566,7 @@ int train_command(const std::vector<std::string>& args) {
         trainer.save_checkpoint(latest);
         keep_checkpoint(latest, algo, 0, keep_checkpoints);
       }
+      if (!log_csv.empty()) csv.emplace(log_csv, resume ? start.iteration : -1);
       std::cerr << "run " << run_id << (run_name.empty() ? "" : " (" + run_name + ")") << ": " << trainer.total_iterations()
                 << " iterations of " << train.env_steps_per_iteration << " env steps (" << total_steps
                 << "), checkpoints in " << folder.string() << "\n"
@@ -567,7 +578,7 @@ int train_command(const std::vector<std::string>& args) {
         const int done_here = it.iteration - start.iteration;
         const double left = secs / std::max(done_here, 1) * (trainer.total_iterations() - it.iteration);
         if (trainer.checkpoint_iteration(it.iteration)) keep_checkpoint(latest, algo, it.iteration, keep_checkpoints);
-        if (csv) csv->add(it, trainer.learning_rate(it.iteration), secs);
+        if (csv) csv->add(it, trainer.record_learning_rate(), secs);
         // A terminal gets one line rewritten in place (\r, then erase to its end); a pipe or file
         // one line per iteration.
         std::cerr << (tty ? "\r" : "") << progress_line(it, trainer.total_iterations(), left) << (tty ? "\033[K" : "\n")

@@ -168,6 +168,7 @@ struct Trainer::Impl {
   std::int64_t iter_agent_steps = 0;
   double iter_active_sum = 0, iter_wreck_sum = 0;  // live agents / wrecks after each env step
   std::future<std::pair<learn::UpdateStats, double>> job;  // overlap: the update running meanwhile
+  double record_lr = 0.0;  // the learning rate of the update whose stats the last record holds (0: none)
   std::unique_ptr<UpdateThread> worker;                     // overlap: where every update runs
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
@@ -416,11 +417,16 @@ struct Trainer::Impl {
     if (!def.overlap) {
       u = update_in_context(rollout, iteration, progress, "");
       update_s = seconds_since(t);
+      record_lr = lr_of(iteration);
     } else {
+      record_lr = 0.0;
       // The update that ran during this collection (none in a run's first iteration, or after a
       // checkpoint); then this rollout's: now, on a checkpoint iteration (the pipeline drains, so
       // the checkpoint holds every update), else during the next collection.
-      if (job.valid()) std::tie(u, update_s) = job.get();
+      if (job.valid()) {
+        std::tie(u, update_s) = job.get();
+        record_lr = lr_of(iteration - 1);
+      }
       if (checkpoint_iteration(iteration)) {
         // The pipeline drains: this rollout's update, on the worker as every other, waited for.
         double s = 0.0;
@@ -430,6 +436,7 @@ struct Trainer::Impl {
                                  return std::make_pair(v, seconds_since(t1));
                                }).get();
         update_s += s;
+        record_lr = lr_of(iteration);
       } else {
         std::swap(rollout, pending);
         have_pending = true;
@@ -496,6 +503,13 @@ struct Trainer::Impl {
           learner.complete(ro);
           return learner.update(ro, iteration, progress);
         });
+  }
+
+  // The learning rate of iteration `iteration`'s update: the progress run_iteration gives it is
+  // the iterations completed before it.
+  double lr_of(int iteration) const {
+    const double progress = static_cast<double>(iteration - 1) / std::max(1, total_iterations);
+    return def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
   }
 
   // Every checkpoint_every-th iteration and the last one, whether or not checkpoint_path is set:
@@ -624,12 +638,7 @@ void Trainer::save_checkpoint(const std::string& path) const { impl_->save(path)
 
 bool Trainer::checkpoint_iteration(int iteration) const { return impl_->checkpoint_iteration(iteration); }
 
-double Trainer::learning_rate(int iteration) const {
-  // run_iteration's progress for this iteration's update: the iterations completed before it.
-  const double progress = static_cast<double>(iteration - 1) / std::max(1, impl_->total_iterations);
-  const learn::PpoDef& p = impl_->def.ppo;
-  return p.lr_anneal ? p.lr * std::max(0.0, 1.0 - progress) : p.lr;
-}
+double Trainer::record_learning_rate() const { return impl_->record_lr; }
 
 std::optional<std::uint64_t> trainer_state_seed(const std::string& state_text) {
   std::istringstream s(state_text);
@@ -642,6 +651,7 @@ std::optional<std::uint64_t> trainer_state_seed(const std::string& state_text) {
   if (!s) return std::nullopt;
   return seed;
 }
+
 const learn::Learner& Trainer::learner() const { return impl_->learner; }
 learn::LcfDist Trainer::lcf() const { return impl_->learner.lcf(); }
 

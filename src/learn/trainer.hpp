@@ -100,9 +100,11 @@ class Trainer {
   // Whether iteration `iteration` (1-based) is a checkpoint iteration: every checkpoint_every-th
   // and the last (run_iteration then writes checkpoint_path, when set).
   bool checkpoint_iteration(int iteration) const;
-  // The learning rate of iteration `iteration`'s update (1-based): PpoDef::lr, decayed linearly
-  // over the run's iterations with lr_anneal (the schedule run_iteration gives the learner).
-  double learning_rate(int iteration) const;
+  // The learning rate of the update whose losses the last IterationRecord holds (PpoDef::lr,
+  // decayed linearly over the run's iterations with lr_anneal): its own iteration's, or with
+  // overlap the previous iteration's (0 when the record holds no update: overlap's first
+  // iteration of a process and the one after a checkpoint).
+  double record_learning_rate() const;
 
   const learn::Learner& learner() const;
   learn::LcfDist lcf() const;
