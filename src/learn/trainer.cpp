@@ -17,6 +17,7 @@
 #include <future>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <random>
 #include <tuple>
@@ -171,6 +172,7 @@ struct Trainer::Impl {
   std::int64_t iter_agent_steps = 0;
   double iter_active_sum = 0, iter_wreck_sum = 0;  // live agents / wrecks after each env step
   std::future<std::pair<learn::UpdateStats, double>> job;  // overlap: the update running meanwhile
+  double record_lr = 0.0;  // the learning rate of the update whose stats the last record holds (0: none)
   std::unique_ptr<UpdateThread> worker;                     // overlap: where every update runs
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
@@ -414,11 +416,16 @@ struct Trainer::Impl {
     if (!def.overlap) {
       u = update_in_context(rollout, iteration, progress, "");
       update_s = seconds_since(t);
+      record_lr = lr_of(iteration);
     } else {
+      record_lr = 0.0;
       // The update that ran during this collection (none in a run's first iteration, or after a
       // checkpoint); then this rollout's: now, on a checkpoint iteration (the pipeline drains, so
       // the checkpoint holds every update), else during the next collection.
-      if (job.valid()) std::tie(u, update_s) = job.get();
+      if (job.valid()) {
+        std::tie(u, update_s) = job.get();
+        record_lr = lr_of(iteration - 1);
+      }
       if (checkpoint_iteration(iteration)) {
         // The pipeline drains: this rollout's update, on the worker as every other, waited for.
         double s = 0.0;
@@ -428,6 +435,7 @@ struct Trainer::Impl {
                                  return std::make_pair(v, seconds_since(t1));
                                }).get();
         update_s += s;
+        record_lr = lr_of(iteration);
       } else {
         std::swap(rollout, pending);
         have_pending = true;
@@ -496,6 +504,13 @@ struct Trainer::Impl {
         });
   }
 
+  // The learning rate of iteration `iteration`'s update: the progress run_iteration gives it is
+  // the iterations completed before it.
+  double lr_of(int iteration) const {
+    const double progress = static_cast<double>(iteration - 1) / std::max(1, total_iterations);
+    return def.ppo.lr_anneal ? def.ppo.lr * std::max(0.0, 1.0 - progress) : def.ppo.lr;
+  }
+
   // Every checkpoint_every-th iteration and the last one, whether or not checkpoint_path is set:
   // the env-episode boundaries must not depend on whether files are written.
   bool checkpoint_iteration(int iteration) const {
@@ -557,9 +572,10 @@ struct Trainer::Impl {
   // a resumed run start the next env episode.
   std::string state_text() const {
     std::ostringstream s;
-    s << "starling-trainer-2\n"
+    s << "starling-trainer-3\n"
       << prog.iteration << ' ' << prog.env_steps << ' ' << prog.agent_steps << ' '
-      << (need_reset ? prog.env_episode : prog.env_episode + 1) << ' ' << (store ? store->run_id() : prog.run_id) << '\n'
+      << (need_reset ? prog.env_episode : prog.env_episode + 1) << ' ' << (store ? store->run_id() : prog.run_id) << ' '
+      << def.seed << '\n'
       << lcf_rng << '\n';
     return s.str();
   }
@@ -575,9 +591,13 @@ struct Trainer::Impl {
     std::string magic;
     s >> magic >> prog.iteration >> prog.env_steps >> prog.agent_steps >> prog.env_episode;
     prog.run_id = -1;
-    if (magic == "starling-trainer-2") s >> prog.run_id;
+    if (magic == "starling-trainer-2" || magic == "starling-trainer-3") s >> prog.run_id;
+    if (magic == "starling-trainer-3") {
+      std::uint64_t seed = 0;
+      s >> seed;  // the seed of the run that wrote it (checkpoint_seed); the resuming run's own is checked by the CLI
+    }
     s >> lcf_rng;
-    if ((magic != "starling-trainer-1" && magic != "starling-trainer-2") || !s) {
+    if ((magic != "starling-trainer-1" && magic != "starling-trainer-2" && magic != "starling-trainer-3") || !s) {
       throw InputError("checkpoint " + path + " holds no readable trainer state");
     }
     if (prog.iteration < 0 || prog.env_steps < 0 || prog.agent_steps < 0 || prog.env_episode < 0) {
@@ -614,6 +634,23 @@ std::vector<AgentEpisodeRecord> Trainer::evaluate(int episodes, bool determinist
 }
 
 void Trainer::save_checkpoint(const std::string& path) const { impl_->save(path); }
+
+bool Trainer::checkpoint_iteration(int iteration) const { return impl_->checkpoint_iteration(iteration); }
+
+double Trainer::record_learning_rate() const { return impl_->record_lr; }
+
+std::optional<std::uint64_t> trainer_state_seed(const std::string& state_text) {
+  std::istringstream s(state_text);
+  std::string magic;
+  long long iteration = 0, env_steps = 0, agent_steps = 0, env_episode = 0, run_id = 0;
+  std::uint64_t seed = 0;
+  s >> magic;
+  if (magic != "starling-trainer-3") return std::nullopt;
+  s >> iteration >> env_steps >> agent_steps >> env_episode >> run_id >> seed;
+  if (!s) return std::nullopt;
+  return seed;
+}
+
 const learn::Learner& Trainer::learner() const { return impl_->learner; }
 learn::LcfDist Trainer::lcf() const { return impl_->learner.lcf(); }
 
