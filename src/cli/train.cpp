@@ -357,8 +357,8 @@ int train_command(const std::vector<std::string>& args) {
     po::variables_map vm;
     const std::string usage =
         "usage: starling train --scenario DIR [--algo ippo|ippo-local|mfpo|copo] [--attack ...]\n"
-        "                      [--env-steps N] [--seed K] [--db FILE] [--checkpoint-dir DIR] [--run-name NAME]\n"
-        "                      [--resume] [--log-csv FILE]\n\n"
+        "                      [--env-steps N] [--seed K] [--db FILE] [--checkpoint-dir DIR]\n"
+        "                      [--run-name NAME] [--resume] [--log-csv FILE]\n\n"
         "Trains one policy shared by all agents while the attacker (if any) poisons the targets' actions.\n"
         "One process at a time trains with a checkpoint (lock file <checkpoint>.lock). SIGTERM, SIGINT or\n"
         "SIGHUP stop at the next env step: the finished iterations stay recorded, the run is marked\n"

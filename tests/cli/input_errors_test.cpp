@@ -124,7 +124,7 @@ TEST_F(Cli, ErrorNonNumericEpisodes) {
 }
 
 TEST_F(Cli, ErrorNegativeNeighbourRadius) {
-  expect_error(simulate(scenario("intersection"), {"--neighbour-radius", "-1"}), {"neighbour radius", "-1"});
+  expect_error(simulate(scenario("intersection"), {"--neighbour-radius", "-1"}), {"--neighbour-radius must be a finite number > 0, got -1"});
 }
 
 TEST_F(Cli, ErrorBadFrictionMu) {
