@@ -76,3 +76,8 @@ endif()
 add_test(NAME slurm_single_node COMMAND ${STARLING_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:starling>)
 set_tests_properties(slurm_single_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
   ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+
+# tools/study_part.sh and tools/study_report.sh refuse bad arguments before building or writing
+# anything (a clone of this checkout whose tagged tools/build.sh is a stub).
+add_test(NAME study_scripts_args COMMAND ${STARLING_SOURCE_DIR}/tests/tools/study_scripts_test.sh ${STARLING_SOURCE_DIR})
+set_tests_properties(study_scripts_args PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

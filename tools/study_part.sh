@@ -20,10 +20,25 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
-die() { echo "study_part: $*" >&2; exit 2; }
+die() { echo "study_part: $*" >&2; exit 2; }   # bad input: nothing started
+fail() { echo "study_part: $*" >&2; exit 1; }  # a failure after it started
 [ $# -ge 2 ] && [ $# -le 3 ] || die "usage: tools/study_part.sh CONFIG.ini DEADLINE_MINUTES [TASKS]"
 config=$1 deadline=$2 tasks_arg=${3:-}
-[[ $deadline =~ ^[0-9]+$ ]] && [ "$deadline" -gt 0 ] || die "DEADLINE_MINUTES '$deadline' must be a positive whole number of minutes"
+# At most a year, as `starling sweep --deadline` takes it (checked here, before the build).
+[[ $deadline =~ ^[0-9]{1,6}$ ]] && [ "$deadline" -gt 0 ] && [ "$deadline" -le 525600 ] ||
+  die "DEADLINE_MINUTES '$deadline' must be a whole number of minutes in 1..525600 (a year)"
+# TASKS: indices and ascending ranges, comma-separated (0-11, 0,3,6,9); their bound is checked once
+# the grid's size is known, still before anything is written.
+if [ $# -eq 3 ]; then
+  [[ $tasks_arg =~ ^[0-9]+(-[0-9]+)?(,[0-9]+(-[0-9]+)?)*$ ]] ||
+    die "TASKS '$tasks_arg' must be task indices and ranges separated by commas, e.g. 0-11 or 0,3,6,9"
+  IFS=, read -ra items <<< "$tasks_arg"
+  for item in "${items[@]}"; do
+    if [[ $item =~ ^([0-9]+)-([0-9]+)$ ]] && [ "$((10#${BASH_REMATCH[1]}))" -gt "$((10#${BASH_REMATCH[2]}))" ]; then
+      die "TASKS '$tasks_arg': the range '$item' runs backwards; write it low-high"
+    fi
+  done
+fi
 [ -f results/study/TAG ] || die "results/study/TAG is missing: it names the study's tagged commit (git tag NAME; echo \"NAME \$(git rev-parse NAME)\" > results/study/TAG)"
 # TAG holds the tag's name and its commit: a clone that did not fetch the tag gets it back.
 read -r tag tag_commit _ < results/study/TAG || true
@@ -40,14 +55,14 @@ fi
 wt=${STUDY_WORKTREE:-$(dirname "$repo")/starling-study-$tag}
 if [ ! -d "$wt" ]; then
   echo "study_part: checking out $tag into $wt"
-  git worktree add --detach "$wt" "$tag" > /dev/null
+  added=$(git worktree add --detach "$wt" "$tag" 2>&1) || fail "git worktree add $wt $tag failed: $added"
 fi
 [ "$(git -C "$wt" rev-parse HEAD)" = "$(git rev-parse "$tag^{commit}")" ] || die "$wt is not at $tag; remove it (git worktree remove $wt) or set STUDY_WORKTREE"
 [ -z "$(git -C "$wt" status --porcelain)" ] || die "$wt has local changes; the study runs from the tag as committed (git -C $wt status)"
 [ -f "$wt/$config" ] || die "$config is not in the tag $tag (git show $tag --stat)"
 # Always (incrementally) built: a worktree moved to a new tag must not run its old binary.
 echo "study_part: building $tag in $wt (build log: $wt/build.log)"
-"$wt/tools/build.sh" > /dev/null
+"$wt/tools/build.sh" > /dev/null || fail "the build of $tag in $wt failed; see $wt/build.log"
 bin=$wt/build/src/starling
 want="#define STARLING_GIT_COMMIT \"$(git rev-parse --short=12 "$tag^{commit}")\""
 grep -qxF "$want" "$wt/build/generated/git_commit.hpp" ||
@@ -57,7 +72,6 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*\([^[:space:]#;]*\).*/\1/p' "$wt/$config" | head -n 1)
 [ -n "$name" ] || die "$config has no [sweep] name"
 committed=results/study/$name
-mkdir -p "$committed" "results/study/checkpoints/$name"
 
 # Tasks completed (train and eval) in the committed parts.
 done_tasks=""
@@ -75,17 +89,20 @@ total=$(cd "$wt" && "$bin" sweep "$config" --out "$probe/none" --status | sed -n
 rmdir "$probe"
 [ -n "$total" ] || die "could not read the number of tasks of $config from starling sweep --status"
 
-expand() {  # "0-2,5" -> "0 1 2 5"
+expand() {  # "0-2,5" -> "0 1 2 5" (the syntax was checked above)
   local out="" item
   IFS=, read -ra items <<< "$1"
   for item in "${items[@]}"; do
-    if [[ $item =~ ^([0-9]+)-([0-9]+)$ ]]; then out+=" $(seq -s ' ' "${BASH_REMATCH[1]}" "${BASH_REMATCH[2]}")"
-    elif [[ $item =~ ^[0-9]+$ ]]; then out+=" $item"
-    else die "TASKS '$1': '$item' is neither an index nor a range like 0-11"; fi
+    if [[ $item =~ ^([0-9]+)-([0-9]+)$ ]]; then out+=" $(seq -s ' ' "$((10#${BASH_REMATCH[1]}))" "$((10#${BASH_REMATCH[2]}))")"
+    else out+=" $((10#$item))"; fi
   done
   echo "$out"
 }
 if [ -n "$tasks_arg" ]; then wanted=$(expand "$tasks_arg"); else wanted=$(seq -s ' ' 0 $((total - 1))); fi
+for t in $wanted; do
+  [ "$t" -lt "$total" ] || die "TASKS '$tasks_arg': task $t is beyond $config's $total tasks (0..$((total - 1)))"
+done
+mkdir -p "$committed" "results/study/checkpoints/$name"
 todo=""
 for t in $wanted; do
   [[ " $done_tasks " == *" $t "* ]] || todo+="${todo:+,}$t"

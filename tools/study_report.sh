@@ -7,6 +7,9 @@
 # Usage: tools/study_report.sh [path/to/starling]   (default build/src/starling, this checkout's build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+usage="usage: tools/study_report.sh [path/to/starling]"
+case ${1:-} in -h|--help) echo "$usage"; exit 0 ;; esac
+[ $# -le 1 ] || { echo "study_report: one argument at most, the starling binary; $usage" >&2; exit 2; }
 bin=${1:-build/src/starling}
 [ -x "$bin" ] || { echo "study_report: $bin is not built; run tools/build.sh first" >&2; exit 2; }
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}

@@ -93,6 +93,15 @@ bool parse_with_config(const std::string& command, const std::string& usage, con
     // boost reads "-1" into an unsigned option as 2^64 - 1; a negative count or seed is refused.
     for (const auto& o : given) {
       const auto it = vm.find(o.string_key);
+      // boost reads an empty value (--overlap '', "lr-anneal =" or "lr-anneal = # off" in a file)
+      // into a bool option as true; a setting left empty is refused instead.
+      if (it != vm.end() && boost::any_cast<bool>(&it->second.value())) {
+        for (const std::string& v : o.value) {
+          if (v.find_first_not_of(" \t") == std::string::npos) {
+            throw InputError("--" + o.string_key + " is given without a value; write true or false");
+          }
+        }
+      }
       if (it == vm.end() || !boost::any_cast<std::uint64_t>(&it->second.value())) continue;
       for (const std::string& v : o.value) {
         const auto first = v.find_first_not_of(" \t");

@@ -98,17 +98,14 @@ int replay_command(const std::vector<std::string>& args) {
         throw InputError("--video directory '" + dir.string() + "' does not exist; create it or pick another path");
       }
     }
-    if (!std::filesystem::is_regular_file(db_path)) throw InputError("--db '" + db_path + "' does not exist");
-    RunStore store(db_path);
+    // Read-only, as `report` and `runs` read it (an archived store on a read-only mount included).
+    ReportReader store(db_path);
     const std::optional<StoredRun> run = store.find_run(run_id);
     if (!run) throw InputError("--run " + std::to_string(run_id) + ": " + db_path + " holds no such run");
     // The env episodes the run recorded, for the default and for the message when E is not one.
     std::vector<std::int64_t> recorded;
-    {
-      ReportReader reader(db_path);
-      for (const EpisodeListing& e : reader.episodes(run_id)) {
-        if (e.trajectories) recorded.push_back(e.env_episode);
-      }
+    for (const EpisodeListing& e : store.episodes(run_id)) {
+      if (e.trajectories) recorded.push_back(e.env_episode);
     }
     if (recorded.empty()) {
       throw InputError("run " + std::to_string(run_id) + " (" + run->command + ") recorded no trajectories; record them with "

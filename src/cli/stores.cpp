@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "report/report.hpp"
 #include "store/run_store.hpp"
 
@@ -36,7 +37,15 @@ int export_command(const std::vector<std::string>& args) {
     if (!parse_with_config("export", usage, args, desc, nullptr, vm)) return 0;
     if (db_path.empty()) throw InputError("--db is required: the run store to export from");
     if (out_path.empty()) throw InputError("--out is required: the compact store to write (a new file)");
-    const ExportStats s = export_compact(db_path, out_path, &window_first);
+    // From here a SIGTERM, SIGINT or SIGHUP stops the export and leaves no file.
+    install_interrupt_handlers();
+    ExportStats s;
+    try {
+      s = export_compact(db_path, out_path, &window_first);
+    } catch (const Interrupted& e) {
+      std::cerr << "starling export: " << e.what() << "; nothing written (no " << out_path << ")\n";
+      return 128 + e.signal();
+    }
     std::cout << "exported " << s.runs << " completed runs of " << db_path << " to " << out_path << " ("
               << s.episodes_kept << " agent-episodes kept, " << s.episodes_dropped << " outside the window dropped)\n";
     return 0;
@@ -61,7 +70,15 @@ int merge_command(const std::vector<std::string>& args) {
       if (!a.empty() && a[0] == '-') throw InputError("merge takes no options, got '" + a + "'; usage: starling merge OUT IN [IN...]");
     }
     const std::vector<std::string> inputs(args.begin() + 1, args.end());
-    const MergeStats s = merge_stores(args[0], inputs);
+    // From here a SIGTERM, SIGINT or SIGHUP stops the merge and leaves OUT as it was.
+    install_interrupt_handlers();
+    MergeStats s;
+    try {
+      s = merge_stores(args[0], inputs);
+    } catch (const Interrupted& e) {
+      std::cerr << "starling merge: " << e.what() << "; nothing written (" << args[0] << " is as it was)\n";
+      return 128 + e.signal();
+    }
     std::cout << "merged " << inputs.size() << " store" << (inputs.size() > 1 ? "s" : "") << " into " << args[0] << ": "
               << s.added << " runs added, " << s.updated << " updated (further along than the copy there), " << s.already
               << " already there\n";

@@ -154,10 +154,17 @@ int take_sweep_lock(const Grid& g) {
   return fd;
 }
 
-void print_status(const Grid& g, const std::vector<GridRun>& runs, const std::vector<SweepTaskState>& states) {
+// Every run's state, or those of `only` (--tasks) when it lists some.
+void print_status(const Grid& g, const std::vector<GridRun>& all, const std::vector<SweepTaskState>& states,
+                  const std::vector<int>& only) {
   std::map<std::string, int> counts;
-  std::cout << "sweep " << g.name << " (grid " << g.file << ", hash " << sweep::grid_hash(g) << "): " << runs.size()
-            << " runs, records in " << g.db << "\n";
+  std::vector<GridRun> runs;
+  for (const GridRun& r : all) {
+    if (only.empty() || std::find(only.begin(), only.end(), r.task) != only.end()) runs.push_back(r);
+  }
+  std::cout << "sweep " << g.name << " (grid " << g.file << ", hash " << sweep::grid_hash(g) << "): " << all.size()
+            << " runs" << (only.empty() ? std::string() : ", " + std::to_string(runs.size()) + " of them listed (--tasks)")
+            << ", records in " << g.db << "\n";
   // Columns as wide as their widest value (a 20,000-task grid, a long scenario name), at least the
   // header's.
   int task_w = 5, name_w = 44;
@@ -231,6 +238,10 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
       for (const char c : o) shown += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
       throw InputError("--slurm-option '" + shown + "' holds a line break; give each #SBATCH option as its own --slurm-option");
     }
+    if (o.rfind("--", 0) == 0 && (o.size() == 2 || o[2] == ' ' || o[2] == '=')) {
+      throw InputError("--slurm-option '" + o + "' names no sbatch option after its --; write it as sbatch takes it, e.g. "
+                       "--slurm-option=--partition=cpu");
+    }
     if (o.rfind("--", 0) != 0) {
       throw InputError("--slurm-option '" + o + "' does not start with --; write it as sbatch takes it, e.g. "
                        "--slurm-option=--partition=cpu");
@@ -258,7 +269,29 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
   const std::string logs = (abs_dir / "logs").string(), chdir = fs::current_path().string();
   sbatch_quoted(logs);
   sbatch_quoted(chdir);
-  fs::create_directories(abs_dir / "logs");
+  // A file of DIR is replaced only when an earlier --emit-slurm wrote it (its header line says so).
+  {
+    std::error_code ec;
+    for (const char* name : {"sweep.sbatch", "merge.sbatch", "submit.sh", "tasks.tsv"}) {
+      const fs::path f = abs_dir / name;
+      if (!fs::exists(f, ec)) continue;
+      std::ifstream in(f);
+      std::string first, second;
+      std::getline(in, first);
+      std::getline(in, second);
+      const bool ours = std::string(name) == "tasks.tsv" ? first.rfind("task\trun_name\t", 0) == 0
+                                                         : second.rfind("# Written by `starling sweep ", 0) == 0;
+      if (!ours || !fs::is_regular_file(f, ec)) {
+        throw InputError("--emit-slurm " + dir + ": " + f.string() + " was not written by `starling sweep --emit-slurm` and "
+                         "would be replaced; pass an empty or new folder, or move the file");
+      }
+    }
+    fs::create_directories(abs_dir / "logs", ec);
+    if (ec) {
+      throw InputError("--emit-slurm " + dir + ": cannot create " + logs + " (" + ec.message() +
+                       "); pass a folder in a writable place");
+    }
+  }
   const std::string self = shell_quoted(sweep::self_executable()), grid = shell_quoted(fs::absolute(g.file).string());
   const std::string out_flag = out_override.empty() ? std::string() : " --out " + shell_quoted(out.string());
   // The lines every job script starts with: its name, log, folder, one CPU, the user's options.
@@ -379,21 +412,18 @@ std::vector<int> parse_tasks(const std::string& text, int n) {
     throw InputError("--tasks '" + text + "': " + why + "; give task indices 0.." + std::to_string(n - 1) +
                      " and ranges, e.g. 0-11 or 0,4,8-9");
   };
+  if (!text.empty() && text.back() == ',') bad("it ends with a comma");
+  // A task is digits only (no sign, blank or base prefix, which stoi would let through).
+  const auto index = [&](const std::string& digits, const std::string& whole) {
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) {
+      bad("'" + whole + "' is not a task or a range");
+    }
+    return std::stoi(digits);
+  };
   while (std::getline(in, item, ',')) {
     const auto dash = item.find('-');
-    int lo = 0, hi = 0;
-    try {
-      std::size_t used = 0;
-      lo = std::stoi(item.substr(0, dash), &used);
-      if (used != item.substr(0, dash).size()) bad("'" + item + "' is not a task or a range");
-      hi = lo;
-      if (dash != std::string::npos) {
-        hi = std::stoi(item.substr(dash + 1), &used);
-        if (used != item.substr(dash + 1).size()) bad("'" + item + "' is not a task or a range");
-      }
-    } catch (const std::logic_error&) {
-      bad("'" + item + "' is not a task or a range");
-    }
+    const int lo = index(item.substr(0, dash), item);
+    const int hi = dash == std::string::npos ? lo : index(item.substr(dash + 1), item);
     if (lo < 0 || hi >= n || lo > hi) bad("'" + item + "' is outside 0.." + std::to_string(n - 1) + " or runs backwards");
     for (int t = lo; t <= hi; ++t) {
       if (!seen.insert(t).second) bad("task " + std::to_string(t) + " is listed twice");
@@ -697,10 +727,21 @@ int sweep_command(const std::vector<std::string>& args) {
       throw InputError("--throughput must be a positive number of env steps per second, got " + number_text(throughput));
     }
     if (vm.count("throughput") && !vm.count("deadline")) throw InputError("--throughput only matters with --deadline; add --deadline MINUTES or drop it");
-    if (!emit_dir.empty() && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
-    if (shared_store && emit_dir.empty()) throw InputError("--slurm-shared-store only matters with --emit-slurm DIR; add it or drop the flag");
+    const bool emit = vm.count("emit-slurm") > 0;
+    if (emit && emit_dir.empty()) throw InputError("--emit-slurm must name a folder for the job scripts");
+    if (emit && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
+    if (emit && (vm.count("tasks") || vm.count("deadline"))) {
+      throw InputError("--emit-slurm writes the whole grid as one job array; --tasks and --deadline choose a local part. "
+                       "To submit some tasks only, emit the whole grid and pass the array's tasks to submit.sh, e.g. "
+                       "submit.sh --array=0-11");
+    }
+    if (shared_store && !emit) throw InputError("--slurm-shared-store only matters with --emit-slurm DIR; add it or drop the flag");
+    if (!emit && (!slurm_options.empty() || !vm["slurm-parallel"].defaulted())) {
+      throw InputError("--slurm-option and --slurm-parallel only matter with --emit-slurm DIR; add it or drop them");
+    }
+    if (status && vm.count("deadline")) throw InputError("--status lists the runs and exits; --deadline and --throughput only matter when the sweep runs");
     check_runs(g, runs);
-    if (!emit_dir.empty()) {
+    if (emit) {
       emit_slurm(g, runs, emit_dir, std::min<int>(parallel, static_cast<int>(runs.size())), slurm_options, out_dir,
                  shared_store);
       return 0;
@@ -717,7 +758,7 @@ int sweep_command(const std::vector<std::string>& args) {
       }
       RunStore store(g.db);
       store.register_sweep(def);  // refuses a database of another grid; writes only into an empty one
-      print_status(g, runs, store.sweep_state(g.name));
+      print_status(g, runs, store.sweep_state(g.name), part);
       return 0;
     }
     if (vm.count("deadline") && throughput <= 0 && !fs::exists(g.db)) {
@@ -741,49 +782,49 @@ int sweep_command(const std::vector<std::string>& args) {
     make_dir(g.out);
     if (!fs::path(g.db).parent_path().empty()) make_dir(fs::path(g.db).parent_path());
     std::optional<RunStore> opened;
-    try {
-      opened.emplace(g.db);
-      opened->register_sweep(def);
-    } catch (const InputError&) {
-      opened.reset();
-      std::error_code ec;
-      if (fs::exists(g.db, ec) && std::find(created.begin(), created.end(), fs::absolute(fs::path(g.db).parent_path())) != created.end()) {
-        for (const char* tail : {"", "-wal", "-shm"}) fs::remove(g.db + tail, ec);
-      }
-      for (const fs::path& d : created) fs::remove(d, ec);  // only empty ones go; innermost first
-      throw;
-    }
-    RunStore& store = *opened;
+    int lock = -1;  // one sweep process per store; a --task's guard is its run's checkpoint lock
     std::vector<int> wanted = task >= 0 ? std::vector<int>{task} : part;
     if (wanted.empty()) {
       for (const GridRun& r : runs) wanted.push_back(r.task);
     }
     std::optional<Deadline> deadline;
-    if (vm.count("deadline")) {
-      deadline = Deadline{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                 std::chrono::duration<double>(60.0 * deadline_min)),
-                          throughput};
-      // Every (scenario, algorithm) with work left needs a rate before anything starts.
-      const std::vector<SweepTaskState> states = store.sweep_state(g.name);
-      const auto rates = measured_rates(runs, states);
-      for (int t : wanted) {
-        const GridRun& r = runs.at(static_cast<std::size_t>(t));
-        if (states.at(static_cast<std::size_t>(t)).train_status == "completed" || rates.count({r.scenario, r.algorithm}) || throughput > 0) continue;
-        throw InputError("--deadline needs a throughput for " + r.scenario + " " + r.algorithm +
-                         ": the store holds no completed train run of it yet; pass --throughput ENV_STEPS_PER_S "
-                         "(e.g. 1000 for ippo-local on the intersection on 2 cores)");
+    try {
+      opened.emplace(g.db);
+      opened->register_sweep(def);
+      if (task < 0) lock = take_sweep_lock(g);
+      if (vm.count("deadline")) {
+        deadline = Deadline{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                   std::chrono::duration<double>(60.0 * deadline_min)),
+                            throughput};
+        // Every (scenario, algorithm) with work left needs a rate before anything starts.
+        const std::vector<SweepTaskState> states = opened->sweep_state(g.name);
+        const auto rates = measured_rates(runs, states);
+        for (int t : wanted) {
+          const GridRun& r = runs.at(static_cast<std::size_t>(t));
+          if (states.at(static_cast<std::size_t>(t)).train_status == "completed" || rates.count({r.scenario, r.algorithm}) || throughput > 0) continue;
+          throw InputError("--deadline needs a throughput for " + r.scenario + " " + r.algorithm +
+                           ": the store holds no completed train run of it yet; pass --throughput ENV_STEPS_PER_S "
+                           "(e.g. 1000 for ippo-local on the intersection on 2 cores)");
+        }
       }
+    } catch (const InputError&) {
+      opened.reset();
+      if (lock >= 0) ::close(lock);
+      std::error_code ec;
+      if (fs::exists(g.db, ec) && std::find(created.begin(), created.end(), fs::absolute(fs::path(g.db).parent_path())) != created.end()) {
+        for (const char* tail : {"", "-wal", "-shm", ".sweep.lock"}) fs::remove(g.db + tail, ec);
+      }
+      for (const fs::path& d : created) fs::remove(d, ec);  // only empty ones go; innermost first
+      throw;
     }
+    RunStore& store = *opened;
     install_interrupt_handlers();
-    int lock = -1;
     if (task >= 0) {
       // one task: its checkpoint lock is the guard
     } else if (!part.empty()) {
-      lock = take_sweep_lock(g);
       std::cerr << "sweep " << g.name << ": " << part.size() << " of " << runs.size() << " runs (--tasks " << tasks_text << "), "
                 << jobs << " at a time; records in " << g.db << "\n";
     } else {
-      lock = take_sweep_lock(g);
       std::cerr << "sweep " << g.name << ": " << runs.size() << " runs, " << jobs << " at a time; records in " << g.db << "\n";
     }
     const bool forward = std::getenv("SLURM_JOB_ID") == nullptr;

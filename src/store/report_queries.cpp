@@ -262,4 +262,35 @@ std::vector<EpisodeListing> ReportReader::episodes(std::int64_t run_id) {
   return out;
 }
 
+std::optional<StoredRun> ReportReader::find_run(std::int64_t run_id) {
+  Query q(impl_->db, "SELECT command, scenario, config_ini, attack, algorithm, status, COALESCE(net_hash, ''), seed FROM runs WHERE run_id = ?");
+  q.bind(1, run_id);
+  if (!q.next()) return std::nullopt;
+  return StoredRun{q.text(0), q.text(1), q.text(2), q.text(3), q.text(4), q.text(5), q.text(6), static_cast<std::uint64_t>(q.integer(7))};
+}
+
+std::vector<TrajectoryRecord> ReportReader::trajectory(std::int64_t run_id, int env_episode) {
+  Query q(impl_->db,
+          "SELECT env_episode, step, agent_id, x_m, y_m, heading_rad, speed_mps, steering, acceleration, is_target, attacked,"
+          " neighbour_count FROM trajectories WHERE run_id = ? AND env_episode = ? ORDER BY step, agent_id");
+  q.bind(1, run_id).bind(2, static_cast<std::int64_t>(env_episode));
+  std::vector<TrajectoryRecord> out;
+  while (q.next()) {
+    TrajectoryRecord r;
+    r.env_episode = static_cast<int>(q.integer(0));
+    r.step = static_cast<int>(q.integer(1));
+    r.agent_id = q.integer(2);
+    r.x_m = q.real(3);
+    r.y_m = q.real(4);
+    r.heading_rad = q.real(5);
+    r.speed_mps = q.real(6);
+    r.action = Action{q.real(7), q.real(8)};
+    r.is_target = q.integer(9) != 0;
+    r.attacked = q.integer(10) != 0;
+    r.neighbour_count = static_cast<int>(q.integer(11));
+    out.push_back(r);
+  }
+  return out;
+}
+
 }  // namespace starling

@@ -1,10 +1,14 @@
-// store: the read-only queries of `starling report` (src/report computes the statistics) and of
-// `starling runs` (the listing of runs and episodes). Opens a run store read-only, refuses a file
+// store: the read-only queries of `starling report` (src/report computes the statistics), of
+// `starling runs` (the listing of runs and episodes) and of `starling replay` (a run and its
+// trajectories). Opens a run store read-only, refuses a file
 // that is not one, and returns plain structs; it never writes.
 #pragma once
 
+#include "store/run_store.hpp"
+
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,6 +93,10 @@ class ReportReader {
   std::vector<RunListing> listing();
   // The env episodes of one run, by env_episode; InputError when the store has no such run.
   std::vector<EpisodeListing> episodes(std::int64_t run_id);
+  // The run's row (replay), or nullopt when the store has no such run.
+  std::optional<StoredRun> find_run(std::int64_t run_id);
+  // One env episode's recorded trajectories, by step and agent.
+  std::vector<TrajectoryRecord> trajectory(std::int64_t run_id, int env_episode);
 
  private:
   struct Impl;

@@ -5,21 +5,30 @@
 // Both work in SQL on their own connections: the inputs are ATTACHed read-only and rows move
 // with INSERT ... SELECT, each table's columns read from the schema itself (PRAGMA table_info),
 // so no column list is written twice. Each writes a temporary file and renames it into place
-// only when everything passed: a refused or failed call leaves no output and changes nothing.
+// only when everything passed: a refused, failed or interrupted call (SIGTERM, SIGINT, SIGHUP:
+// Interrupted) leaves no output and changes nothing. An existing output is held exclusively
+// while it is merged into: its WAL folded into it and the file back in rollback mode first, so
+// no -wal of the old file is ever applied to the new one; refused while another process has it
+// open. A temporary file left by a killed merge or export is removed by the next one.
 #include "store/run_store.hpp"
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "store/sqlite_uri.hpp"
 
 #include <sqlite3.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <tuple>
 #include <variant>
+#include <signal.h>
 #include <unistd.h>
 #include <vector>
 
@@ -39,6 +48,8 @@ class Db {
       throw InputError("run store '" + shown + "' cannot be opened (" + msg + "); check the path and its permissions");
     }
     sqlite3_busy_timeout(db_, 10000);
+    // A handled signal stops the statement in progress (SQLITE_INTERRUPT), then Interrupted.
+    sqlite3_progress_handler(db_, 10000, [](void*) -> int { return interrupt_signal() != 0 ? 1 : 0; }, nullptr);
   }
   ~Db() { sqlite3_close_v2(db_); }
   Db(const Db&) = delete;
@@ -50,6 +61,7 @@ class Db {
     if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
       const std::string msg = err ? err : sqlite3_errmsg(db_);
       sqlite3_free(err);
+      throw_if_interrupted("");
       throw SimulationError("store: " + msg + " in '" + shown_ + "' (running: " + sql.substr(0, 120) + ")");
     }
   }
@@ -72,6 +84,7 @@ class Db {
     while ((rc = sqlite3_step(st)) == SQLITE_ROW) on_row(st);
     const std::string msg = sqlite3_errmsg(db_);
     sqlite3_finalize(st);
+    if (rc != SQLITE_DONE) throw_if_interrupted("");
     if (rc != SQLITE_DONE) throw SimulationError("store: query failed on '" + shown_ + "': " + msg);
   }
   void run(const std::string& sql, const std::vector<std::variant<std::int64_t, std::string>>& params) {
@@ -100,24 +113,54 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-// A read-only URI for ATTACH.
-std::string read_only_uri(const std::string& path) { return store_detail::sqlite_uri(path, "mode=ro"); }
+// A read-only URI for ATTACH: mode=ro, or immutable where the folder cannot be written (an
+// archived store on a read-only mount: SQLite could not make a WAL store's -shm there).
+std::string read_only_uri(const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  return store_detail::sqlite_uri(path, ::access(dir.c_str(), W_OK) == 0 ? "mode=ro" : "immutable=1");
+}
 
 // The input must be a Starling run store of this build's schema.
 void require_store(const std::string& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError("run store '" + path + "' does not exist or is not a file");
+  if (!fs::exists(path, ec)) throw InputError("run store '" + path + "' does not exist; pass the SQLite file your runs wrote");
+  if (fs::is_directory(path, ec)) throw InputError("run store '" + path + "' is a directory; pass the SQLite file inside it");
+  if (!fs::is_regular_file(path, ec)) throw InputError("run store '" + path + "' is not a regular file");
   Db db(read_only_uri(path), SQLITE_OPEN_READONLY, path);
   std::int64_t version = -1;
   try {
     version = db.integer("PRAGMA user_version");
   } catch (const SimulationError&) {
-    throw InputError("'" + path + "' is not a Starling run store (not an SQLite database)");
+    throw InputError("'" + path + "' is not a Starling run store (" + sqlite3_errmsg(db.get()) +
+                     "): it is damaged or not an SQLite database; pass the store your runs wrote");
   }
   if (version != RunStore::kSchemaVersion) {
     throw InputError("run store '" + path + "' holds schema version " + std::to_string(version) +
                      ", not this build's " + std::to_string(RunStore::kSchemaVersion) +
                      "; merge or export it with the Starling build that wrote it");
+  }
+}
+
+// The folder an output goes into must exist and be writable (a read-only mount, no permission).
+void require_writable_folder(const std::string& out, const char* what) {
+  std::error_code ec;
+  const fs::path dir = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
+  if (!fs::is_directory(dir, ec)) throw InputError("the folder '" + dir.string() + "' of " + what + " '" + out + "' does not exist; create it or pass another path");
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw InputError("cannot write into the folder '" + dir.string() + "' of " + what + " '" + out + "' (" + std::strerror(errno) +
+                     "); pass a path in a writable folder");
+  }
+}
+
+// A -wal or -journal beside a path that holds no store is an orphan of a store deleted while it was
+// open: renamed into place, a new file would have that journal applied to it (a damaged store).
+void require_no_orphan_journal(const std::string& out) {
+  std::error_code ec;
+  for (const char* tail : {"-wal", "-journal"}) {
+    if (fs::exists(out + tail, ec)) {
+      throw InputError("'" + out + tail + "' exists but '" + out + "' does not (left by a store deleted while it was open); "
+                       "SQLite would apply it to the new store: remove it, or pass another path");
+    }
   }
 }
 
@@ -137,11 +180,35 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
+const char* const kSqliteTails[] = {"", "-wal", "-shm", "-journal"};
+
+// Temporary files of earlier merges or exports into `final` whose process is gone (SIGKILL, a
+// power cut): <final>.tmp-<pid> and its -wal, -shm and -journal.
+void remove_dead_temporaries(const std::string& final_path) {
+  std::error_code ec;
+  const fs::path dir = fs::path(final_path).parent_path().empty() ? fs::path(".") : fs::path(final_path).parent_path();
+  const std::string stem = fs::path(final_path).filename().string() + ".tmp-";
+  std::vector<fs::path> dead;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(stem, 0) != 0) continue;
+    std::string pid = name.substr(stem.size());
+    for (const char* tail : {"-wal", "-shm", "-journal"}) {
+      const std::string t = tail;
+      if (pid.size() > t.size() && pid.compare(pid.size() - t.size(), t.size(), t) == 0) pid.resize(pid.size() - t.size());
+    }
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) dead.push_back(it->path());
+  }
+  for (const fs::path& p : dead) fs::remove(p, ec);
+}
+
 // A temporary file beside `final` (same filesystem, so the rename is atomic), removed unless kept.
 class TempStore {
  public:
   explicit TempStore(const std::string& final_path)
       : path_(final_path + ".tmp-" + std::to_string(static_cast<long long>(::getpid()))) {
+    remove_dead_temporaries(final_path);
     remove_all();
   }
   ~TempStore() {
@@ -151,17 +218,59 @@ class TempStore {
   void keep_as(const std::string& final_path) {
     std::error_code ec;
     fs::rename(path_, final_path, ec);
-    if (ec) throw InputError("cannot move '" + path_ + "' to '" + final_path + "': " + ec.message());
+    if (ec) throw SimulationError("cannot move '" + path_ + "' to '" + final_path + "': " + ec.message());
     kept_ = true;
   }
 
  private:
   void remove_all() {
     std::error_code ec;
-    for (const char* tail : {"", "-wal", "-shm", "-journal"}) fs::remove(path_ + tail, ec);
+    for (const char* tail : kSqliteTails) fs::remove(path_ + tail, ec);
   }
   std::string path_;
   bool kept_ = false;
+};
+
+// An existing merge output held for the merge: its WAL (a killed writer's last transactions
+// included) folded into the file and the file back in rollback mode, so no -wal of it is left to
+// be applied to the merged copy that replaces it, then an exclusive lock until that copy is in
+// place. Refused while another process has the store open (a sweep or a train writing to it).
+class OutputHold {
+ public:
+  explicit OutputHold(const std::string& out) : db_(out, SQLITE_OPEN_READWRITE, out) {
+    const auto busy = [&]() {
+      return InputError("'" + out + "' is open in another process (a sweep, train or eval writing to it?); merge into it "
+                        "when that has ended, or into a new file");
+    };
+    sqlite3_busy_timeout(db_.get(), 2000);
+    std::string mode;
+    try {
+      db_.rows("PRAGMA journal_mode=DELETE", {}, [&](sqlite3_stmt* st) { mode = text(st, 0); });
+    } catch (const SimulationError&) {
+      throw busy();
+    }
+    if (mode != "delete") throw busy();
+    try {
+      db_.exec("BEGIN EXCLUSIVE");
+    } catch (const SimulationError&) {
+      throw busy();
+    }
+  }
+  // The store's bytes as they are under the lock (rollback mode, no journal: consistent).
+  void copy_to(const std::string& path) {
+    std::error_code ec;
+    fs::copy_file(db_path(), path, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw SimulationError("cannot copy '" + db_path() + "' to '" + path + "': " + ec.message());
+  }
+  ~OutputHold() {
+    char* err = nullptr;
+    sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, &err);
+    sqlite3_free(err);
+  }
+
+ private:
+  std::string db_path() const { return sqlite3_db_filename(db_.get(), "main"); }
+  Db db_;
 };
 
 // Seals a finished output: one file (rollback journal, not WAL), so it can be committed and read
@@ -175,9 +284,9 @@ const char* const kChildTables[] = {"agent_episodes", "attack_steps", "iteration
 ExportStats export_compact(const std::string& src, const std::string& dst, int (*first_iteration)(int)) {
   require_store(src);
   std::error_code ec;
-  if (fs::exists(dst, ec)) throw InputError("export: '" + dst + "' exists; export writes a new file: pass another path");
-  const fs::path dir = fs::path(dst).parent_path();
-  if (!dir.empty() && !fs::is_directory(dir, ec)) throw InputError("export: directory '" + dir.string() + "' does not exist");
+  if (fs::exists(dst, ec)) throw InputError("'" + dst + "' exists; export writes a new file: pass another path");
+  require_writable_folder(dst, "the export");
+  require_no_orphan_journal(dst);
   ExportStats stats;
   TempStore tmp(dst);
   { RunStore create(tmp.path()); }  // the schema
@@ -223,27 +332,31 @@ ExportStats export_compact(const std::string& src, const std::string& dst, int (
     db.exec("VACUUM");
     seal(db);
   }
+  throw_if_interrupted("");  // up to the rename a signal leaves nothing; after it the export is whole
   tmp.keep_as(dst);
   return stats;
 }
 
 MergeStats merge_stores(const std::string& out, const std::vector<std::string>& inputs) {
-  if (inputs.empty()) throw InputError("merge: name at least one input store after the output");
+  if (inputs.empty()) throw InputError("name at least one input store after the output");
   std::error_code ec;
   for (const std::string& in : inputs) {
     require_store(in);
-    if (fs::exists(out, ec) && fs::equivalent(in, out, ec)) throw InputError("merge: input '" + in + "' is the output itself");
+    if (fs::exists(out, ec) && fs::equivalent(in, out, ec)) throw InputError("input '" + in + "' is the output itself");
   }
   const bool existed = fs::exists(out, ec);
   if (existed) require_store(out);
-  const fs::path dir = fs::path(out).parent_path();
-  if (!dir.empty() && !fs::is_directory(dir, ec)) throw InputError("merge: directory '" + dir.string() + "' does not exist");
+  require_writable_folder(out, "the merge output");
+  if (existed && ::access(out.c_str(), W_OK) != 0) {
+    throw InputError("cannot write the merge output '" + out + "' (" + std::strerror(errno) + "); merge into a new file");
+  }
+  if (!existed) require_no_orphan_journal(out);
   MergeStats stats;
+  std::optional<OutputHold> hold;
+  if (existed) hold.emplace(out);
   TempStore tmp(out);
-  if (existed) {
-    // A consistent copy of out (its WAL included) through SQLite's own VACUUM INTO.
-    Db from(read_only_uri(out), SQLITE_OPEN_READONLY, out);
-    from.exec("VACUUM INTO " + quoted(tmp.path()));
+  if (hold) {
+    hold->copy_to(tmp.path());
   } else {
     RunStore create(tmp.path());
   }
@@ -252,6 +365,7 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
     db.exec("PRAGMA foreign_keys=ON");
     const std::vector<std::string> run_cols = columns(db, "main", "runs", true);
     for (const std::string& in : inputs) {
+      throw_if_interrupted("");
       db.exec("ATTACH DATABASE " + quoted(read_only_uri(in)) + " AS src");
       db.exec("BEGIN IMMEDIATE");
       // One sweep per store: the same sweep (name and grid hash), or none on both sides.
@@ -260,16 +374,16 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
       db.rows("SELECT name, grid_hash FROM src.sweeps", {}, [&](sqlite3_stmt* st) { theirs.emplace_back(text(st, 0), text(st, 1)); });
       const std::int64_t my_runs = db.integer("SELECT COUNT(*) FROM main.runs");
       if (!theirs.empty() && !mine.empty() && theirs != mine) {
-        throw InputError("merge: '" + in + "' holds sweep '" + theirs[0].first + "' (grid hash " + theirs[0].second +
+        throw InputError("'" + in + "' holds sweep '" + theirs[0].first + "' (grid hash " + theirs[0].second +
                          ") but '" + out + "' holds sweep '" + mine[0].first + "' (grid hash " + mine[0].second +
                          "); merge only the parts of one sweep of one grid");
       }
       if (!theirs.empty() && mine.empty() && my_runs > 0) {
-        throw InputError("merge: '" + in + "' holds sweep '" + theirs[0].first + "' but '" + out +
+        throw InputError("'" + in + "' holds sweep '" + theirs[0].first + "' but '" + out +
                          "' holds runs no sweep made; merge a sweep's parts into a new file");
       }
       if (theirs.empty() && !mine.empty() && db.integer("SELECT COUNT(*) FROM src.runs") > 0) {
-        throw InputError("merge: '" + in + "' holds runs no sweep made but '" + out + "' holds sweep '" + mine[0].first +
+        throw InputError("'" + in + "' holds runs no sweep made but '" + out + "' holds sweep '" + mine[0].first +
                          "'; merge it into another file");
       }
       if (!theirs.empty() && mine.empty()) {
@@ -334,7 +448,7 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
         if (!r.name.empty() && r.status == "completed" &&
             db.integer("SELECT COUNT(*) FROM main.runs WHERE command = ? AND run_name = ? AND status = 'completed'",
                        {r.command, r.name}) > 0) {
-          throw InputError("merge: '" + in + "' holds a completed " + r.command + " run named '" + r.name + "' (run " +
+          throw InputError("'" + in + "' holds a completed " + r.command + " run named '" + r.name + "' (run " +
                            std::to_string(r.id) + ", started " + r.started + ") and '" + out +
                            "' already holds a different completed one of that name; a run name names one run: "
                            "keep one of the two stores' runs (re-export the other without it)");
@@ -354,6 +468,7 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
     }
     seal(db);
   }
+  throw_if_interrupted("");  // up to the rename a signal leaves out as it was; after it the merge is whole
   tmp.keep_as(out);
   return stats;
 }

@@ -239,4 +239,54 @@ TEST_F(Cli, ErrorDbNotAStarlingDatabase) {
 }
 
 }  // namespace
+// A path that is a directory where a file is wanted says so (issue 18 item 12: a checkpoint
+// directory "did not exist", a --db directory said "check that its directory exists"), for every
+// command that takes one.
+TEST_F(Cli, ErrorCheckpointOrDbThatIsADirectorySaysSo) {
+  const fs::path dir = data.path() / "a folder";
+  fs::create_directories(dir);
+  expect_error({"simulate", "--scenario", scenario("intersection"), "--db", dir.string(), "--horizon", "100", "--quiet"},
+               {"--db '" + dir.string() + "' is a directory", "name the SQLite file inside it"});
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"replay", "--db", dir.string(), "--run", "1"}, {"runs", "--db", dir.string()},
+        {"report", "--db", dir.string()}, {"export", "--db", dir.string(), "--out", work / "x.sqlite"},
+        {"merge", work / "m.sqlite", dir.string()}}) {
+    const Result r = expect_error(args, {dir.string() + "' is"});
+    EXPECT_EQ(r.err.find("does not exist"), std::string::npos) << r;
+  }
+#ifdef STARLING_CLI_TRAIN
+  expect_error({"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--env-steps", "64", "--db", dir.string(),
+                "--checkpoint-dir", work / "ck"},
+               {"--db '" + dir.string() + "' is a directory"});
+  expect_error({"eval", "--checkpoint", dir.string(), "--scenario", scenario("intersection"), "--episodes", "1", "--db", db},
+               {"checkpoint " + dir.string() + " is a directory", "pass the checkpoint file in it"});
+  // --resume from a checkpoint path that is a directory.
+  fs::create_directories(dir / "latest-ippo.ckpt");
+  write_text(data / "existing.sqlite", "");
+  expect_error({"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--env-steps", "64", "--db",
+                data / "existing.sqlite", "--checkpoint-dir", dir.string(), "--resume"},
+               {"checkpoint " + (dir / "latest-ippo.ckpt").string() + " is a directory"});
+#endif
+}
+
+#ifdef STARLING_CLI_TRAIN
+// boost reads an empty value into a bool option as true: `--overlap ''`, or `lr-anneal =` (and
+// `lr-anneal = # off`, the comment stripped) in a config file, silently turned the setting on.
+TEST_F(Cli, ErrorBoolSettingWithoutAValue) {
+  const std::vector<std::string> train{"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--env-steps", "64",
+                                       "--db", db, "--checkpoint-dir", work / "ck", "--dry-run"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = train;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  expect_error(with({"--overlap", ""}), {"--overlap is given without a value; write true or false"});
+  expect_error(with({"--lr-anneal", ""}), {"--lr-anneal is given without a value"});
+  write_text(data / "c.ini", "lr-anneal = # off for the A/B\n");
+  expect_error(with({"--config", data / "c.ini"}), {"--lr-anneal is given without a value"});
+  // Spelled out, both values are taken.
+  for (const char* v : {"false", "true"}) EXPECT_EQ(run_starling(with({std::string("--lr-anneal=") + v}), work.path()).exit_code, 0);
+}
+#endif
+
 }  // namespace starling::cli_test

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/file.h>
+
 #include <chrono>
 #include <thread>
 
@@ -228,6 +231,7 @@ TEST(Parts, OneSweepProcessPerStore) {
   const Result second = run_starling({"sweep", tmp / "g.ini", "--out", tmp / "b", "--jobs", "1"}, source_dir());
   EXPECT_EQ(second.exit_code, 2) << second;
   EXPECT_NE(second.err.find("another `starling sweep` writes to the store"), std::string::npos) << second;
+  EXPECT_FALSE(fs::exists(tmp / "b")) << "the refused sweep left its out folder";
   const Result done = wait_starling(first);
   EXPECT_EQ(done.exit_code, 0) << done;
   Db db(tmp / "shared.sqlite");
@@ -272,6 +276,209 @@ TEST(Parts, ARefusedSweepLeavesNothingAndAnUncreatableOutSaysWhy) {
   EXPECT_EQ(f.exit_code, 2) << f;
   EXPECT_TRUE(single_error_message(f.err)) << f;
   EXPECT_NE(f.err.find("cannot create the sweep's folder"), std::string::npos) << f;
+}
+
+
+// A sweep and another process (a `--task` of the same run, another sweep) race for one run: the
+// sweep decided to train it, then the other took its checkpoint lock first. The sweep's train is
+// refused; the sweep reports the run busy in another process (exit 1), never a failure: no
+// failure counted, no FAILED line, so the run is not given up (issue 18 item 3). Here the other
+// process is this test, taking the lock as soon as the sweep has started its train.
+TEST(Parts, ASweepThatLosesItsRunToAnotherProcessReportsItBusyNotFailed) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  const Child sweep = start_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "o", "--tasks", "0"}, source_dir(),
+                                     tmp / "out", tmp / "err");
+  const fs::path dir = tmp / "o/runs/intersection-ippo-local-benign-s1";
+  int fd = -1;
+  for (int i = 0; i < 6000 && fd < 0; ++i) {
+    if (read_text(tmp / "err").find("start  intersection-ippo-local-benign-s1 (task 0, train)") != std::string::npos) {
+      fs::create_directories(dir);
+      fd = ::open((dir / "latest-ippo-local.ckpt.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      ASSERT_GE(fd, 0);
+      ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0) << "the sweep's train took the lock before the test could";
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  ASSERT_GE(fd, 0) << read_text(tmp / "err");
+  const Result r = wait_starling(sweep);
+  ::close(fd);
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("busy   intersection-ippo-local-benign-s1 (another process trains it now)"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("0 done, 1 running in another process"), std::string::npos) << r;
+  EXPECT_EQ(r.err.find("FAILED"), std::string::npos) << r;
+  EXPECT_EQ(r.err.find("gave up"), std::string::npos) << r;
+  EXPECT_NE(read_text(tmp / "o/logs/intersection-ippo-local-benign-s1.log").find("is in use by another starling train process"),
+            std::string::npos);
+  Db db(tmp / "o/sweep.sqlite");
+  EXPECT_EQ(db.one("SELECT failures FROM sweep_runs WHERE task = 0"), "0");
+  EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs"), "0");
+}
+
+// What SIGKILL of a writer leaves: a WAL store whose -wal holds committed transactions not yet
+// folded into the file. Merging into it (issue 18 round 2) renamed the merged copy over the file
+// and left the old -wal beside it, which SQLite then applied to the new file: "database disk
+// image is malformed". The output is now folded and held first: whole, with the killed writer's
+// transaction in it. And a store another process has open is refused, unchanged.
+TEST(Parts, MergingIntoAStoreAKilledWriterLeftKeepsItWholeAndAnOpenOneIsRefused) {
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "a", "--tasks", "0-1"}, source_dir()).exit_code, 0);
+  const std::string part = tmp / "a/sweep.sqlite", out = tmp / "out.sqlite";
+  ASSERT_EQ(run_starling({"merge", out, part}, source_dir()).exit_code, 0);
+  ASSERT_EQ(std::system(("sqlite3 '" + out + "' 'PRAGMA journal_mode=WAL' > /dev/null").c_str()), 0);
+  // A writer that commits with automatic checkpoints off and dies without closing.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    sqlite3* h = nullptr;
+    if (sqlite3_open(out.c_str(), &h) != SQLITE_OK) ::_exit(3);
+    const int rc = sqlite3_exec(h, "PRAGMA wal_autocheckpoint=0; UPDATE runs SET message = 'written before the kill';"
+                                   " UPDATE iterations SET success_rate = 0.25",
+                                nullptr, nullptr, nullptr);
+    ::_exit(rc == SQLITE_OK ? 0 : 4);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_TRUE(fs::exists(out + "-wal") && fs::file_size(out + "-wal") > 0);
+  // Another grid task's store merged in.
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "b", "--tasks", "2"}, source_dir()).exit_code, 0);
+  const Result m = run_starling({"merge", out, tmp / "b/sweep.sqlite"}, source_dir());
+  ASSERT_EQ(m.exit_code, 0) << m;
+  EXPECT_NE(m.out.find("2 runs added"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(out + "-wal"));
+  {
+    Db db(out);
+    EXPECT_EQ(db.one("PRAGMA integrity_check"), "ok");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs"), "6");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM runs WHERE message = 'written before the kill'"), "4");
+    EXPECT_EQ(db.one("SELECT COUNT(*) FROM iterations WHERE success_rate <> 0.25"),
+              Db(tmp / "b/sweep.sqlite").one("SELECT COUNT(*) FROM iterations"));
+  }
+  // A process holding the output open in WAL mode (a sweep writing to it): refused, unchanged.
+  ASSERT_EQ(std::system(("sqlite3 '" + out + "' 'PRAGMA journal_mode=WAL' > /dev/null").c_str()), 0);
+  const std::uint64_t before = store_hash(out);
+  sqlite3* holder = nullptr;
+  ASSERT_EQ(sqlite3_open(out.c_str(), &holder), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(holder, "SELECT COUNT(*) FROM runs", nullptr, nullptr, nullptr), SQLITE_OK);
+  const Result busy = run_starling({"merge", out, tmp / "b/sweep.sqlite"}, source_dir());
+  sqlite3_close(holder);
+  EXPECT_EQ(busy.exit_code, 2) << busy;
+  EXPECT_TRUE(single_error_message(busy.err)) << busy;
+  EXPECT_NE(busy.err.find("is open in another process"), std::string::npos) << busy;
+  EXPECT_EQ(store_hash(out), before);
+  // An orphan -wal beside an output that does not exist would be applied to the new file: refused.
+  write_text(tmp / "new.sqlite-wal", "left over");
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"merge", tmp / "new.sqlite", part},
+                                               {"export", "--db", part, "--out", tmp / "new.sqlite"}}) {
+    const Result orphan = run_starling(args, source_dir());
+    EXPECT_EQ(orphan.exit_code, 2) << orphan;
+    EXPECT_NE(orphan.err.find("new.sqlite-wal' exists but"), std::string::npos) << orphan;
+    EXPECT_FALSE(fs::exists(tmp / "new.sqlite"));
+  }
+}
+
+// A store big enough that merging and exporting it take a while: one eval run's trajectories
+// copied into ~400k rows.
+std::string big_store(const TempDir& tmp) {
+  const std::string db = tmp / "big.sqlite";
+  const Result sim = run_starling({"simulate", "--scenario", scenario("intersection"), "--driver", "lane-keeper", "--episodes", "1",
+                                   "--horizon", "20", "--hard-stop", "30", "--db", db, "--record-trajectories", "--quiet"},
+                                  source_dir());
+  EXPECT_EQ(sim.exit_code, 0) << sim;
+  const std::string cols = "run_id, env_episode, step, agent_id, x_m, y_m, heading_rad, speed_mps, steering, acceleration,"
+                           " is_target, attacked, neighbour_count";
+  const std::string sql = "WITH RECURSIVE k(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM k WHERE i < 450) INSERT INTO trajectories (" +
+                          cols + ") SELECT run_id, env_episode + k.i, step, agent_id, x_m, y_m, heading_rad, speed_mps, steering,"
+                          " acceleration, is_target, attacked, neighbour_count FROM trajectories, k";
+  EXPECT_EQ(std::system(("sqlite3 '" + db + "' 'PRAGMA journal_mode=DELETE' '" + sql + "' > /dev/null").c_str()), 0);
+  return db;
+}
+
+// Waits until a file whose name starts with `prefix` appears in dir (the merge's temporary copy).
+bool wait_for_prefix(const fs::path& dir, const std::string& prefix) {
+  for (int i = 0; i < 12000; ++i) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+// SIGTERM, SIGINT or SIGHUP during a merge or an export: exit 128 + signal, a message, no
+// temporary file and the output as it was. SIGKILL leaves the temporary copy (nothing can run),
+// never a half-written output; the next merge into the same output removes it.
+TEST(Parts, ASignalDuringAMergeOrExportLeavesNothingHalfWritten) {
+  TempDir tmp;
+  const std::string big = big_store(tmp);
+  const std::string out = tmp / "out.sqlite";
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "a", "--tasks", "0"}, source_dir()).exit_code, 0);
+  fs::create_directories(tmp / "m");
+  const std::string existing = tmp / "m/existing.sqlite";
+  ASSERT_EQ(run_starling({"merge", existing, big}, source_dir()).exit_code, 0);
+  const std::uint64_t before = store_hash(existing);
+  for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    for (const bool merge : {true, false}) {
+      std::error_code ec;
+      fs::remove(tmp / "m/new.sqlite", ec);
+      const std::vector<std::string> args = merge ? std::vector<std::string>{"merge", existing, big}
+                                                  : std::vector<std::string>{"export", "--db", big, "--out", tmp / "m/new.sqlite"};
+      const Child c = start_starling(args, source_dir(), tmp / "out", tmp / "err");
+      ASSERT_TRUE(wait_for_prefix(tmp / "m", merge ? "existing.sqlite.tmp-" : "new.sqlite.tmp-"));
+      ::kill(c.pid, sig);
+      const Result r = wait_starling(c);
+      EXPECT_EQ(r.exit_code, 128 + sig) << r;
+      EXPECT_NE(r.err.find("interrupted by SIG"), std::string::npos) << r;
+      EXPECT_NE(r.err.find("nothing written"), std::string::npos) << r;
+      EXPECT_EQ(listing(tmp / "m"), std::set<std::string>{"existing.sqlite"}) << r;
+      EXPECT_EQ(store_hash(existing), before);
+    }
+  }
+  const Child killed = start_starling({"merge", existing, big}, source_dir(), tmp / "out", tmp / "err");
+  ASSERT_TRUE(wait_for_prefix(tmp / "m", "existing.sqlite.tmp-"));
+  ::kill(killed.pid, SIGKILL);
+  wait_starling(killed);
+  EXPECT_GT(listing(tmp / "m").size(), 1u);
+  EXPECT_EQ(store_hash(existing), before);
+  const Result next = run_starling({"merge", existing, tmp / "a/sweep.sqlite"}, source_dir());
+  EXPECT_EQ(next.exit_code, 2) << next;  // runs no sweep made and a sweep's: refused, but the leftover is gone
+  EXPECT_EQ(listing(tmp / "m"), std::set<std::string>{"existing.sqlite"});
+}
+
+// An output in a folder that cannot be written (a read-only mount) is bad input naming the folder,
+// not the merge's temporary file or a raw "unable to open database"; an existing output there too.
+TEST(Parts, AReadOnlyOutputFolderIsBadInputNamingIt) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a read-only tmpfs";
+  TempDir tmp;
+  const std::string grid = (source_dir() / "configs" / "smoke.ini").string();
+  ASSERT_EQ(run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "a", "--tasks", "0"}, source_dir()).exit_code, 0);
+  const std::string part = tmp / "a/sweep.sqlite";
+  const fs::path mnt = tmp.path() / "ro";
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=20m tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "mount -t tmpfs is not allowed here";
+  }
+  fs::copy_file(part, mnt / "old.sqlite");
+  ASSERT_EQ(std::system(("mount -o remount,ro '" + mnt.string() + "'").c_str()), 0);
+  std::vector<Result> results;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"export", "--db", part, "--out", (mnt / "x.sqlite").string()},
+        {"merge", (mnt / "new.sqlite").string(), part}, {"merge", (mnt / "old.sqlite").string(), part}}) {
+    results.push_back(run_starling(args, source_dir()));
+  }
+  const std::set<std::string> after = listing(mnt);
+  std::system(("umount '" + mnt.string() + "'").c_str());
+  for (const Result& r : results) {
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_TRUE(single_error_message(r.err)) << r;
+    EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r;
+    EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r;
+  }
+  EXPECT_EQ(after, std::set<std::string>{"old.sqlite"});
 }
 
 }  // namespace

@@ -191,5 +191,34 @@ TEST_F(Cli, ReplayHelpExplainsEveryFlag) {
   EXPECT_TRUE(listing(work.path()).empty()) << "--help runs nothing";
 }
 
+// An archived store on a read-only mount is read as `report` and `runs` read it (issue 18 item
+// 6's deliverable names replay too): replay opened it for writing and called it "not a Starling
+// results database". Asked for an episode the run did not record, it answers from the store.
+TEST_F(Cli, ReplayReadsAStoreOnAReadOnlyFilesystem) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a read-only tmpfs";
+  const std::string rec = data / "rec.sqlite";
+  ASSERT_EQ(run_starling({"simulate", "--scenario", scenario("intersection"), "--agents", "4", "--horizon", "5", "--hard-stop",
+                          "10", "--seed", "1", "--db", rec, "--record-trajectories", "--quiet"},
+                         data.path())
+                .exit_code,
+            0);
+  ASSERT_EQ(Db(rec).one("PRAGMA journal_mode"), "wal");
+  const fs::path mnt = data.path() / "ro";
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=20m tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "mount -t tmpfs is not allowed here";
+  }
+  fs::copy_file(rec, mnt / "rec.sqlite");
+  ASSERT_EQ(std::system(("mount -o remount,ro '" + mnt.string() + "'").c_str()), 0);
+  const Result r = run_starling({"replay", "--db", (mnt / "rec.sqlite").string(), "--run", "1", "--episode", "3", "--snapshots",
+                                 work / "f"},
+                                work.path());
+  std::system(("umount '" + mnt.string() + "'").c_str());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(single_error_message(r.err)) << r;
+  EXPECT_NE(r.err.find("run 1 recorded no trajectories for env episode 3; it recorded env episodes 0"), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(work / "f"));
+}
+
 }  // namespace
 }  // namespace starling::cli_test

@@ -306,6 +306,87 @@ TEST(Sweep, SlurmScriptQuotesPathsAndRefusesBadOptionText) {
   }
 }
 
+
+// A grid past 10,000 tasks (issue 18 item 13): --status keeps the task and run columns apart
+// (a fixed 5-character task column ran "10000" into the name).
+TEST(Sweep, StatusColumnsStayApartFromTask10000On) {
+  TempDir tmp;
+  write_text(tmp / "g.ini", tiny_grid(tmp / "o", "1-10001"));
+  fs::create_directories(tmp / "o");
+  write_text(tmp / "o/sweep.sqlite", "");  // an empty store: --status registers the grid and lists it
+  const Result r = run_starling({"sweep", tmp / "g.ini", "--status"}, tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = lines_of(r.out);
+  ASSERT_GE(lines.size(), 10003u);
+  EXPECT_EQ(lines[1].rfind("task  run ", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[10001].rfind("9999  intersection-ippo-local-benign-s10000 ", 0), 0u) << lines[10001];
+  EXPECT_EQ(lines[10002].rfind("10000 intersection-ippo-local-benign-s10001 ", 0), 0u) << lines[10002];
+  // --tasks lists those tasks only.
+  const Result some = run_starling({"sweep", tmp / "g.ini", "--status", "--tasks", "3,10000"}, tmp.path());
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  const auto few = lines_of(some.out);
+  ASSERT_EQ(few.size(), 5u) << some.out;
+  EXPECT_NE(few[0].find("10001 runs, 2 of them listed (--tasks)"), std::string::npos) << few[0];
+  EXPECT_EQ(few[2].rfind("3 ", 0), 0u) << few[2];
+  EXPECT_EQ(few[3].rfind("10000 ", 0), 0u) << few[3];
+}
+
+// Past stock Slurm's MaxArraySize (1001 tasks) the script is written with a warning naming the
+// limit and the fix (issue 18 item 7); at 1001 tasks it is not.
+TEST(Sweep, SlurmArrayPastStockMaxArraySizeWarnsWithTheFix) {
+  TempDir tmp;
+  write_text(tmp / "big.ini", tiny_grid(tmp / "o", "1-1002"));
+  const Result big = run_starling({"sweep", tmp / "big.ini", "--emit-slurm", tmp / "s1"}, tmp.path());
+  ASSERT_EQ(big.exit_code, 0) << big;
+  EXPECT_NE(big.err.find("warning: 1002 array tasks, but stock Slurm caps job arrays at 1001 (MaxArraySize)"), std::string::npos)
+      << big;
+  EXPECT_NE(big.err.find("split the grid into grid files of at most 1001 runs each"), std::string::npos) << big;
+  EXPECT_NE(read_text(tmp / "s1/sweep.sbatch").find("#SBATCH --array=0-1001%32\n"), std::string::npos);
+  write_text(tmp / "fits.ini", tiny_grid(tmp / "o", "1-1001"));
+  const Result fits = run_starling({"sweep", tmp / "fits.ini", "--emit-slurm", tmp / "s2"}, tmp.path());
+  ASSERT_EQ(fits.exit_code, 0) << fits;
+  EXPECT_EQ(fits.err.find("warning"), std::string::npos) << fits;
+}
+
+// Options that do not apply to what the sweep is asked to do are refused, never ignored: an
+// empty --emit-slurm (which ran the whole grid locally), --tasks or --deadline with --emit-slurm
+// (which emitted every task), --deadline with --status, Slurm options without --emit-slurm; a task
+// list with a sign, a blank or a trailing comma. --emit-slurm never replaces a file it did not
+// write, and a folder it cannot make is bad input with the reason (not a raw filesystem error).
+TEST(Sweep, OptionsThatDoNotApplyAreRefusedNotIgnored) {
+  TempDir tmp;
+  write_text(tmp / "g.ini", tiny_grid(tmp / "o", "1-3"));
+  write_text(tmp / "file", "x");
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--emit-slurm", ""}, {"--emit-slurm", tmp / "s", "--tasks", "0-1"},
+        {"--emit-slurm", tmp / "s", "--deadline", "10", "--throughput", "5"}, {"--status", "--deadline", "10", "--throughput", "5"},
+        {"--slurm-option=--time=1:00:00"}, {"--slurm-parallel", "4"}, {"--status", "--slurm-option=--time=1"},
+        {"--emit-slurm", tmp / "s", "--slurm-option=--"}, {"--tasks", "1,"}, {"--tasks", " 1"}, {"--tasks", "+1"},
+        {"--emit-slurm", tmp / "file"}, {"--emit-slurm", tmp / "file/sub"}}) {
+    std::vector<std::string> args{"sweep", tmp / "g.ini"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const Result r = run_starling(args, tmp.path());
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_TRUE(single_error_message(r.err)) << r;
+    EXPECT_FALSE(fs::exists(tmp / "o")) << "a refused sweep started: " << r;
+    EXPECT_FALSE(fs::exists(tmp / "s")) << r;
+  }
+  // A folder holding a submit.sh of the user's own: refused, the file kept; an earlier emit's
+  // scripts are replaced.
+  fs::create_directories(tmp / "mine");
+  write_text(tmp / "mine/submit.sh", "#!/bin/bash\necho my own\n");
+  const Result foreign = run_starling({"sweep", tmp / "g.ini", "--emit-slurm", tmp / "mine"}, tmp.path());
+  EXPECT_EQ(foreign.exit_code, 2) << foreign;
+  EXPECT_TRUE(single_error_message(foreign.err)) << foreign;
+  EXPECT_NE(foreign.err.find("submit.sh was not written by `starling sweep --emit-slurm`"), std::string::npos) << foreign;
+  EXPECT_EQ(read_text(tmp / "mine/submit.sh"), "#!/bin/bash\necho my own\n");
+  EXPECT_FALSE(fs::exists(tmp / "mine/sweep.sbatch"));
+  ASSERT_EQ(run_starling({"sweep", tmp / "g.ini", "--emit-slurm", tmp / "ours"}, tmp.path()).exit_code, 0);
+  const Result again = run_starling({"sweep", tmp / "g.ini", "--emit-slurm", tmp / "ours", "--slurm-parallel", "2"}, tmp.path());
+  EXPECT_EQ(again.exit_code, 0) << again;
+  EXPECT_NE(read_text(tmp / "ours/sweep.sbatch").find("#SBATCH --array=0-2%2\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace starling::cli_test
 #endif
