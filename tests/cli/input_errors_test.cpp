@@ -260,12 +260,12 @@ TEST_F(Cli, ErrorCheckpointOrDbThatIsADirectorySaysSo) {
                {"--db '" + dir.string() + "' is a directory"});
   expect_error({"eval", "--checkpoint", dir.string(), "--scenario", scenario("intersection"), "--episodes", "1", "--db", db},
                {"checkpoint " + dir.string() + " is a directory", "pass the checkpoint file in it"});
-  // --resume from a checkpoint path that is a directory.
-  fs::create_directories(dir / "latest-ippo.ckpt");
+  // --resume of a named run whose checkpoint path (<checkpoint-dir>/<run name>/latest-ippo.ckpt) is a directory.
+  fs::create_directories(dir / "r" / "latest-ippo.ckpt");
   write_text(data / "existing.sqlite", "");
   expect_error({"train", "--scenario", scenario("intersection"), "--algo", "ippo", "--env-steps", "64", "--db",
-                data / "existing.sqlite", "--checkpoint-dir", dir.string(), "--resume"},
-               {"checkpoint " + (dir / "latest-ippo.ckpt").string() + " is a directory"});
+                data / "existing.sqlite", "--checkpoint-dir", dir.string(), "--run-name", "r", "--resume"},
+               {"checkpoint " + (dir / "r" / "latest-ippo.ckpt").string() + " is a directory"});
 #endif
 }
 
