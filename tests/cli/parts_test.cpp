@@ -454,6 +454,7 @@ TEST(Parts, ASignalDuringAMergeOrExportLeavesNothingHalfWritten) {
 
 // An output in a folder that cannot be written (a read-only mount) is bad input naming the folder,
 // not the merge's temporary file or a raw "unable to open database"; an existing output there too.
+// A WAL store on the read-only mount merges as an input ("not a Starling run store" before).
 TEST(Parts, AReadOnlyOutputFolderIsBadInputNamingIt) {
   if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a read-only tmpfs";
   TempDir tmp;
@@ -474,7 +475,10 @@ TEST(Parts, AReadOnlyOutputFolderIsBadInputNamingIt) {
     results.push_back(run_starling(args, source_dir()));
   }
   const std::set<std::string> after = listing(mnt);
+  // A WAL store there is an input like any other (ATTACHed immutable: SQLite cannot make its -shm).
+  const Result from = run_starling({"merge", tmp / "from_ro.sqlite", (mnt / "old.sqlite").string()}, source_dir());
   std::system(("umount '" + mnt.string() + "'").c_str());
+  EXPECT_EQ(from.exit_code, 0) << from;
   for (const Result& r : results) {
     EXPECT_EQ(r.exit_code, 2) << r;
     EXPECT_TRUE(single_error_message(r.err)) << r;
