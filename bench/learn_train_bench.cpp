@@ -24,7 +24,7 @@
 #include "env/world.hpp"
 #include "learn/learner.hpp"
 #include "learn/precision.hpp"
-#include "learn/probe.hpp"
+#include "matmul_baseline.hpp"
 #include "learn/trainer.hpp"
 #include "seam/attacked_env.hpp"
 
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   // The dense baselines, before and after the runs (the machine may be shared).
   constexpr int kReps = 200;
   const double mm_flops = 2.0 * 512 * 256 * 256 * kReps;
-  auto mm_rate = [&](bool bf16) { return mm_flops / learn::probe::matmul_seconds(512, 256, 256, kReps, 1, bf16); };
+  auto mm_rate = [&](bool bf16) { return mm_flops / bench::matmul_seconds(512, 256, 256, kReps, 1, bf16); };
   const double mm32_before = mm_rate(false), mm16_before = have_bf16 ? mm_rate(true) : 0.0;
 
   std::printf("learn_train_bench: intersection, %d agents at reset, %d batch rows, %d iterations x %d env steps, %d torch thread(s)\n"

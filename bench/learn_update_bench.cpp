@@ -9,7 +9,7 @@
 // the definition STARLING_BENCH_LEARN; without it this builds as a stub that says so.
 #ifdef STARLING_BENCH_LEARN
 #include "learn/learner.hpp"
-#include "learn/probe.hpp"
+#include "matmul_baseline.hpp"
 #include "learn/rollout.hpp"
 
 #include <benchmark/benchmark.h>
@@ -71,7 +71,7 @@ BENCHMARK(BM_PpoUpdate)
 void BM_TorchMm(benchmark::State& state) {
   constexpr int reps = 50;
   for (auto _ : state) {
-    const double s = probe::matmul_seconds(kMinibatch, kHidden, kHidden, reps, 1);
+    const double s = starling::bench::matmul_seconds(kMinibatch, kHidden, kHidden, reps, 1);
     state.SetIterationTime(s);
   }
   state.counters["FLOP/s"] = benchmark::Counter(2.0 * kMinibatch * kHidden * kHidden * reps,

@@ -46,7 +46,15 @@ if(TARGET test_cli)
   endif()
 endif()
 if(STARLING_WITH_TORCH)
-  starling_test_layer(learn starling_learn)
+  # Test support of the learning layer, outside the production library: plain-C++ probes into
+  # its LibTorch code and the autograd reference of the update's gradients (support/learn_probe.hpp).
+  find_package(Torch REQUIRED)
+  add_library(starling_learn_probe STATIC support/learn_probe.cpp)
+  target_compile_options(starling_learn_probe PRIVATE ${STARLING_WARNINGS})
+  target_include_directories(starling_learn_probe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(starling_learn_probe SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+  target_link_libraries(starling_learn_probe PUBLIC starling_learn PRIVATE ${TORCH_LIBRARIES})
+  starling_test_layer(learn starling_learn starling_learn_probe)
 endif()
 
 # Committed scenario nets must equal a fresh netconvert build of their plain-XML sources.

@@ -22,7 +22,7 @@ std::string checkpoint_algorithm(const std::string& path) {
     torch::serialize::InputArchive ar;
     ar.load_from(bytes.data(), bytes.size());
     c10::IValue v;
-    // The format name Learner::save writes (learner.cpp, kFormat).
+    // The format name Learner::save writes (learner_io.cpp, kFormat).
     if (!ar.try_read("format", v) || !v.isString() || v.toStringRef() != "starling-learner-1") {
       throw InputError("checkpoint " + path + " is not a Starling learner checkpoint (starling-learner-1)");
     }

@@ -6,6 +6,9 @@
 //                  (gamma_global); three value nets on the policy obs
 //   update         PPO on cos(phi) A_own + sin(phi) A_nb (phi = lcf * pi / 2, learn::copo_mix),
 //                  the three heads' value losses summed; then the LCF meta-gradient step
+//   state          the LCF parameters [atanh(mean), log std], their Adam optimiser and a copy of
+//                  the policy that collected the rollout (LcfState, the learner's); the LCF draws'
+//                  random generator (LcfDraws, the trainer's); both checkpointed
 // docs/learning.md section 3 states every formula and where it differs from CoPO.
 #include "learn/algorithm.hpp"
 #include "learn/flat_adam.hpp"
@@ -17,10 +20,87 @@
 
 #include <algorithm>
 #include <cmath>
+#include <istream>
 #include <numbers>
+#include <ostream>
+#include <random>
 
 namespace starling::learn {
 namespace {
+
+// The learner's side of CoPO: the LCF distribution's parameters and optimiser, and the policy
+// that collected the rollout (the meta-gradient differentiates through it).
+class LcfState final : public AlgorithmState {
+ public:
+  explicit LcfState(LearnerCore& core)
+      : params(torch::tensor({std::atanh(core.def.lcf.init_mean), std::log(core.def.lcf.init_std)}, torch::kFloat32)
+                   .set_requires_grad(true)),
+        old_policy(core.policy_dim, core.def.ppo.hidden, kActionDim, core.def.ppo.init_log_std, core.gen,
+                   core.def.ppo.layers),
+        optimizer(std::vector<torch::Tensor>{params}, torch::optim::AdamOptions(core.def.lcf.lr)) {
+    if (core.def.precision == Precision::Bf16) old_policy->net->compute = torch::kBFloat16;
+  }
+
+  torch::Tensor mean() const { return torch::clamp(torch::tanh(params[0]), -1 + 1e-6, 1 - 1e-6); }
+  torch::Tensor std_dev() const { return torch::exp(torch::clamp(params[1], -20.0, 2.0)); }
+
+  void save(torch::serialize::OutputArchive& ar) const override {
+    ar.write("lcf_params", params.detach().clone(), /*is_buffer=*/true);
+    torch::serialize::OutputArchive la;
+    optimizer.save(la);
+    ar.write("lcf_optimizer", la);
+  }
+  void load(torch::serialize::InputArchive& ar) override {
+    torch::Tensor t;
+    ar.read("lcf_params", t, true);
+    {
+      torch::NoGradGuard no_grad;
+      params.copy_(t);
+    }
+    torch::serialize::InputArchive la;
+    ar.read("lcf_optimizer", la);
+    optimizer.load(la);
+  }
+  void copy_weights_from(const AlgorithmState& other) override {
+    torch::NoGradGuard no_grad;
+    params.copy_(static_cast<const LcfState&>(other).params);
+  }
+  LcfDist lcf() const override {
+    torch::NoGradGuard no_grad;
+    return {mean().item<double>(), std_dev().item<double>()};
+  }
+  std::array<double, 2> lcf_parameters() const override {
+    const torch::Tensor p = params.detach();
+    return {p[0].item<double>(), p[1].item<double>()};
+  }
+
+  torch::Tensor params;  // [tanh^-1(mean), log std]
+  GaussianPolicy old_policy;
+  mutable torch::optim::Adam optimizer;  // save() is const; torch's Adam::save is not
+};
+
+std::unique_ptr<AlgorithmState> make_lcf_state(LearnerCore& core) { return std::make_unique<LcfState>(core); }
+
+// The trainer's side: each agent-episode's LCF, drawn from N(mean, std) clipped to [-1, 1] with a
+// generator of its own (seeded by the run's seed), the policy seeing (lcf + 1) / 2.
+class LcfDraws final : public EpisodeInput {
+ public:
+  explicit LcfDraws(std::uint64_t seed) : rng_(seed ^ 0x9e3779b97f4a7c15ULL) {}
+  float draw(const Learner& learner, bool deterministic) override {
+    const LcfDist dist = learner.lcf();
+    if (deterministic) return static_cast<float>(dist.mean);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    return static_cast<float>(std::clamp(dist.mean + dist.std * normal(rng_), -1.0, 1.0));
+  }
+  float feature(float value) const override { return (value + 1.0f) / 2.0f; }
+  void write(std::ostream& out) const override { out << rng_; }
+  void read(std::istream& in) override { in >> rng_; }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+std::unique_ptr<EpisodeInput> make_lcf_draws(std::uint64_t seed) { return std::make_unique<LcfDraws>(seed); }
 
 std::vector<double> copo_gammas(const PpoDef& ppo, const LcfDef& lcf) { return {ppo.gamma, ppo.gamma, lcf.gamma_global}; }
 
@@ -36,6 +116,7 @@ void copo_rewards(const StepView& step, std::span<float> out, std::vector<float>
 }
 
 UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, double progress) {
+  LcfState& lcf = static_cast<LcfState&>(*core.algorithm_state);
   const Batch b = core.tensors(ro);
   const LearnerDef& def = core.def;
   UpdateStats out;
@@ -55,7 +136,7 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   {
     torch::NoGradGuard no_grad;
     const auto src = core.policy->parameters();
-    auto dst = core.old_policy->parameters();
+    auto dst = lcf.old_policy->parameters();
     for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
   }
 
@@ -72,7 +153,7 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   // The two gradients come from the taped passes (nets.hpp) and loss_grad.hpp like the PPO
   // step's: g_new lands in the policy's slice of the flat gradient buffer (parameter order =
   // old_policy->parameters() order, the same class), g_old in the old policy's own .grads.
-  const auto old_params = core.old_policy->parameters();
+  const auto old_params = lcf.old_policy->parameters();
   for (auto p : old_params) {
     if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
   }
@@ -98,14 +179,14 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       core.policy->backward_taped(tape_new, d_mean_new, d_ls_new);
       // g_old = grad mean(log pi_old(a|s)) through the policy that collected the data.
       for (auto p : old_params) p.mutable_grad().zero_();
-      const torch::Tensor mean_old = core.old_policy->net->forward(obs, &tape_old).contiguous();
+      const torch::Tensor mean_old = lcf.old_policy->net->forward(obs, &tape_old).contiguous();
       torch::Tensor d_mean_old = torch::empty_like(mean_old);
       double d_ls_old[kActionDim] = {};
       d_logp_old.assign(rows.size(), 1.0f / static_cast<float>(rows.size()));  // d mean / d logp_r
       // The minibatch's actions as surrogate() gathered them.
-      gaussian_log_prob_backward(span_of(mean_old), core.gathered.actions, span_of(core.old_policy->log_std.detach()),
+      gaussian_log_prob_backward(span_of(mean_old), core.gathered.actions, span_of(lcf.old_policy->log_std.detach()),
                                  d_logp_old, mutable_span_of(d_mean_old), d_ls_old);
-      core.old_policy->backward_taped(tape_old, d_mean_old, d_ls_old);
+      lcf.old_policy->backward_taped(tape_old, d_mean_old, d_ls_old);
       // c = <g_new, g_old> over the policy's parameters, tensor by tensor (same order, same shapes).
       double c = 0.0;
       {
@@ -125,7 +206,7 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       const torch::Tensor eps = torch::randn({idx.size(0)}, core.gen, torch::kFloat32);
       gather_rows(b.advantages[0], rows, 1, adv_own);
       gather_rows(b.advantages[1], rows, 1, adv_nb);
-      const torch::Tensor lcf_p = core.lcf_params.detach().contiguous();
+      const torch::Tensor lcf_p = lcf.params.detach().contiguous();
       double d_lcf[2] = {};
       const double lcf_loss = lcf_loss_grad(span_of(lcf_p).first<2>(), span_of(eps), adv_own, adv_nb, mixed_mean,
                                             mixed_std, c, d_lcf);
@@ -133,15 +214,15 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
       if (!std::isfinite(d_lcf[0]) || !std::isfinite(d_lcf[1])) {
         throw SimulationError("non-finite LCF gradient in training iteration " + std::to_string(iteration));
       }
-      core.lcf_params.mutable_grad() = torch::tensor({static_cast<float>(d_lcf[0]), static_cast<float>(d_lcf[1])});
-      core.lcf_optimizer->step();
+      lcf.params.mutable_grad() = torch::tensor({static_cast<float>(d_lcf[0]), static_cast<float>(d_lcf[1])});
+      lcf.optimizer.step();
       grad_value_sum += c;
       ++meta_steps;
     }
   }
   out.lcf_grad_value = meta_steps > 0 ? grad_value_sum / meta_steps : 0.0;
-  out.lcf_mean = core.lcf_mean().item<double>();
-  out.lcf_std = core.lcf_std().item<double>();
+  out.lcf_mean = lcf.mean().item<double>();
+  out.lcf_std = lcf.std_dev().item<double>();
   return out;
 }
 
@@ -152,13 +233,14 @@ const AlgorithmSpec& copo_algorithm() {
       .name = "copo",
       .summary = "own, neighbourhood and global value heads; advantage cos(phi) A_own + sin(phi) A_nb; LCF meta step",
       .uses_neighbourhoods = true,
-      .uses_lcf = true,
       .heads = 3,
       .gammas = copo_gammas,
       .rewards = copo_rewards,
       .critic_dim = policy_sized_critic,
       .critic_input = nullptr,
       .update = copo_update,
+      .make_state = make_lcf_state,
+      .episode_input = make_lcf_draws,
   };
   return spec;
 }

@@ -18,7 +18,6 @@ const AlgorithmSpec& ippo_algorithm() {
       .name = "ippo",
       .summary = "own reward; one value net on the policy obs; advantage A_own",
       .uses_neighbourhoods = false,
-      .uses_lcf = false,
       .heads = 1,
       .gammas = own_gamma,
       .rewards = own_reward,

@@ -18,7 +18,6 @@ const AlgorithmSpec& ippo_local_algorithm() {
       .name = "ippo-local",
       .summary = "mean of own and neighbours' rewards; one value net on the policy obs; advantage A_local",
       .uses_neighbourhoods = true,
-      .uses_lcf = false,
       .heads = 1,
       .gammas = own_gamma,
       .rewards = local_reward,

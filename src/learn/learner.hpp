@@ -101,3 +101,10 @@ class Learner {
 };
 
 }  // namespace starling::learn
+
+namespace starling {
+
+// The LibTorch version this build links, for RunInfo::torch_version.
+std::string torch_version();
+
+}  // namespace starling

@@ -1,14 +1,24 @@
-// learn (internal, LibTorch): the learner's state (networks, optimisers, LCF, normaliser, RNG)
-// and the PPO pieces every algorithm's update is written with. Included only by learner.cpp and
-// by the algorithm files whose update needs LibTorch (copo.cpp); the facade is learn/learner.hpp.
+// learn (internal, LibTorch): the learner's state (networks, optimisers, normaliser, RNG, and an
+// algorithm's own state beside them) and the PPO pieces every algorithm's update is written with.
+// Who owns what:
+//   learner_core.cpp  this state's construction, the lr schedule, the flat parameter buffers and
+//                     their conversion to and from torch's Adam state
+//   ppo_update.cpp    the PPO update (Batch, surrogate, step, ppo_epochs, ppo_update)
+//   inference.cpp     acting, log-probs, values, a rollout's completion (the facade's inference)
+//   learner_io.cpp    checkpoint save and load
+//   learner.cpp       the facade (learn/learner.hpp) over these
+//   copo.cpp          CoPO's LCF state (an AlgorithmState) and its meta step
+// Included only by those files; nothing outside src/learn sees it.
 #pragma once
 
 #include "learn/learner.hpp"
 #include "learn/loss_grad.hpp"
 #include "learn/nets.hpp"
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -18,8 +28,21 @@ namespace starling::learn {
 
 constexpr int kActionDim = 2;
 
-// Throws SimulationError("non-finite <what> in training iteration N") unless every entry is finite.
-void require_finite(const torch::Tensor& t, const std::string& what, int iteration);
+struct LearnerCore;
+
+// An algorithm's learner state beyond PPO's (CoPO: the LCF parameters, their optimiser and the
+// collecting policy's copy, copo.cpp), made by AlgorithmSpec::make_state when the learner is
+// built and owned by it: saved into and loaded from its checkpoints, and copied into an acting
+// copy of the learner (--overlap) with the networks.
+class AlgorithmState {
+ public:
+  virtual ~AlgorithmState() = default;
+  virtual void save(torch::serialize::OutputArchive& ar) const = 0;
+  virtual void load(torch::serialize::InputArchive& ar) = 0;  // c10::Error on a missing record
+  virtual void copy_weights_from(const AlgorithmState& other) = 0;
+  virtual LcfDist lcf() const = 0;                        // the LCF distribution
+  virtual std::array<double, 2> lcf_parameters() const = 0;  // its trained parameters
+};
 
 // out[r * width + k] = src[idx[r] * width + k] for k < width: a minibatch's rows of a contiguous
 // float32 tensor [n] (width 1) or [n, width].
@@ -68,7 +91,6 @@ struct LearnerCore {
   int policy_dim = 0, critic_dim = 0, heads = 1;
   torch::Generator gen;
   GaussianPolicy policy{nullptr};
-  GaussianPolicy old_policy{nullptr};  // uses_lcf: the policy that collected the rollout
   std::vector<ValueNet> value_nets;    // [heads]
   std::unique_ptr<torch::optim::Adam> optimizer;  // checkpoint format of the moments (FlatParams)
   FlatParams flat;
@@ -77,15 +99,12 @@ struct LearnerCore {
   struct Gathered {                    // the per-row inputs of one minibatch's losses
     std::vector<float> actions, logp, d_logp, logp_ref, weights, v_old, returns, mean_ref;
   } gathered;
-  torch::Tensor lcf_params;            // [tanh^-1(mean), log std] (trained when uses_lcf)
-  std::unique_ptr<torch::optim::Adam> lcf_optimizer;
+  std::unique_ptr<AlgorithmState> algorithm_state;  // AlgorithmSpec::make_state's (null: PPO's state only)
   RunningNorm norm;
   double kl_coeff = 0;                 // the adaptive KL penalty's current weight (PpoDef::kl_coeff at start)
 
   explicit LearnerCore(const LearnerDef& d);
 
-  torch::Tensor lcf_mean() const;  // clamp(tanh(param0), +-(1 - 1e-6))
-  torch::Tensor lcf_std() const;   // exp(clamp(param1, -20, 2))
   void set_lr(double progress);    // the lr schedule (PpoDef::lr_anneal)
   // Points every trained parameter and its gradient at the flat buffers, copying the current
   // values in (after construction, and after a checkpoint's load replaced the tensors' storage).
@@ -114,6 +133,15 @@ struct LearnerCore {
   // times the sum of every head's clipped value loss, minus entropy_coef times the entropy.
   // Writes the means of the losses and diagnostics into out.
   void ppo_epochs(const Batch& b, const torch::Tensor& advantage, int iteration, UpdateStats& out);
+
+  // Checkpoints (learner_io.cpp): Learner::save / Learner::load.
+  void save(const std::string& path, const std::string& extra) const;
+  std::string load(const std::string& path);
+};
+
+// The facade's state (learn/learner.hpp keeps it behind a pointer).
+struct Learner::Impl : LearnerCore {
+  using LearnerCore::LearnerCore;
 };
 
 }  // namespace starling::learn

@@ -33,19 +33,22 @@ std::size_t rows_of(std::span<const float> mean, std::span<const float> actions,
 
 }  // namespace
 
+float gaussian_log_density(std::span<const float> z, std::span<const float> log_std) {
+  static const auto half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * std::numbers::pi));
+  float lp = 0.0f;
+  for (std::size_t j = 0; j < log_std.size(); ++j) lp += -0.5f * z[j] * z[j] - log_std[j] - half_log_2pi;
+  return lp;
+}
+
 void gaussian_log_prob(std::span<const float> mean, std::span<const float> actions, std::span<const float> log_std,
                        std::span<float> logp) {
   float inv_std[kMaxDim];
   const std::size_t rows = rows_of(mean, actions, log_std, inv_std), dim = log_std.size();
   require(logp.size() == rows, "row counts differ");
-  const auto half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * std::numbers::pi));
+  float z[kMaxDim];
   for (std::size_t r = 0; r < rows; ++r) {
-    float lp = 0.0f;
-    for (std::size_t j = 0; j < dim; ++j) {
-      const float z = (actions[r * dim + j] - mean[r * dim + j]) * inv_std[j];
-      lp += -0.5f * z * z - log_std[j] - half_log_2pi;
-    }
-    logp[r] = lp;
+    for (std::size_t j = 0; j < dim; ++j) z[j] = (actions[r * dim + j] - mean[r * dim + j]) * inv_std[j];
+    logp[r] = gaussian_log_density(std::span<const float>(z, dim), log_std);
   }
 }
 

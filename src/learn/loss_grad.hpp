@@ -5,7 +5,8 @@
 // losses' ~60 kernels were a fifth of the update).
 //
 // Each gradient is LibTorch autograd's of the same loss written with tensors (the reference
-// implementations in nets.hpp; ppo_loss_test compares them), including autograd's conventions:
+// implementations in tests/support/learn_reference.hpp; ppo_loss_test compares them), including
+// autograd's conventions:
 // min and max split the gradient evenly at a tie, and clamp passes it at its bounds.
 //
 // Rows are samples of one minibatch; log_std.size() action dimensions per row, row-major.
@@ -24,9 +25,17 @@ struct PolicyTerm {
   double dual_clip_fraction = 0;  // mean_r (A_r < 0 and the dual clip held the term at dual_clip A_r)
 };
 
+// The one log-prob of the learning layer. A row's diagonal Gaussian log-density from its
+// standardised deviations z_j = (a_j - mean_j) / sigma_j, accumulated in float dimension by
+// dimension:
+//   sum_j (-z_j^2 / 2 - log_std_j - log(2 pi) / 2)
+// gaussian_log_prob below computes z from actions and means; the learner's sampling
+// (Learner::act) passes its noise, the z it drew.
+float gaussian_log_density(std::span<const float> z, std::span<const float> log_std);
+
 // Diagonal Gaussian log-probabilities of the rows of `actions` under means `mean` and log
-// standard deviations `log_std` (one per action dimension):
-//   logp_r = sum_j (-z_rj^2 / 2 - log_std_j - log(2 pi) / 2),  z_rj = (a_rj - mean_rj) exp(-log_std_j)
+// standard deviations `log_std` (one per action dimension), gaussian_log_density of
+//   z_rj = (a_rj - mean_rj) exp(-log_std_j)
 void gaussian_log_prob(std::span<const float> mean, std::span<const float> actions, std::span<const float> log_std,
                        std::span<float> logp);
 // Its backward: given d_logp (d something / d logp_r), writes d/dmean = d_logp_r z_rj / sigma_j into

@@ -27,7 +27,6 @@ const AlgorithmSpec& mfpo_algorithm() {
       .name = "mfpo",
       .summary = "own reward; one central value net on [own obs, mean neighbour obs, mean neighbour action]",
       .uses_neighbourhoods = true,
-      .uses_lcf = false,
       .heads = 1,
       .gammas = own_gamma,
       .rewards = own_reward,

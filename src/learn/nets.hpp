@@ -1,6 +1,7 @@
-// learn (internal, LibTorch): the networks and PPO loss terms. Included only by the learn
-// layer's own .cpp files (model.cpp, learner.cpp); nothing outside src/learn sees LibTorch.
-// Plain-C++ entry points for tests and benchmarks are in learn/probe.hpp.
+// learn (internal, LibTorch): the networks, the minibatch shuffle and the compute threads.
+// Included by the learn layer's own .cpp files (through learn/learner_core.hpp) and by the test
+// support's LibTorch probe (tests/support/learn_probe.cpp); nothing else outside src/learn sees
+// LibTorch. The update's losses are learn/loss_grad.hpp (plain arrays).
 #pragma once
 
 #include <torch/torch.h>
@@ -84,38 +85,6 @@ struct ValueNetImpl : torch::nn::Module {
   Mlp net{nullptr};
 };
 TORCH_MODULE(ValueNet);
-
-// The PPO losses as LibTorch tensor expressions. The update runs their hand-written twins with
-// gradients (loss_grad.hpp); these stay as the autograd reference ppo_loss_test differentiates
-// (and Learner::log_prob uses the log-prob).
-//
-// log N(a; mean, diag(exp(log_std))^2) summed over action dimensions: [batch].
-//   sum_j [ -(a_j - mu_j)^2 / (2 sigma_j^2) - log sigma_j - log(2 pi) / 2 ]
-torch::Tensor diag_gaussian_log_prob(const torch::Tensor& mean, const torch::Tensor& log_std,
-                                     const torch::Tensor& action);
-
-// PPO clipped surrogate (Schulman et al. 2017), as a loss to minimise:
-//   ratio = exp(logp_new - logp_old),  loss = -mean(min(ratio A, clip(ratio, 1-c, 1+c) A))
-// plus the diagnostics over the same samples (detached):
-//   clip_fraction = mean(|ratio - 1| > c),  approx_kl = mean((ratio - 1) - log ratio)
-struct Surrogate {
-  torch::Tensor loss, clip_fraction, approx_kl;
-};
-// With `weights` (decoupled PPO), loss = -mean(w * min(ratio A, clip(ratio) A)); the diagnostics
-// stay unweighted. dual_clip > 0: where A < 0 the term is max(min(...), dual_clip A) (Ye et al. 2020).
-Surrogate clipped_surrogate(const torch::Tensor& logp_new, const torch::Tensor& logp_old,
-                            const torch::Tensor& advantages, double clip, const torch::Tensor& weights = {},
-                            double dual_clip = 0.0);
-
-// Clipped value loss (PPO2 / RLlib "old_value_loss"):
-//   v_clip = v_old + clip(v - v_old, -vf_clip, vf_clip)
-//   loss   = 0.5 * mean(max((v - R)^2, (v_clip - R)^2))
-// vf_clip <= 0 disables clipping: 0.5 * mean((v - R)^2).
-torch::Tensor clipped_value_loss(const torch::Tensor& v, const torch::Tensor& v_old,
-                                 const torch::Tensor& returns, double vf_clip);
-
-// Per-minibatch advantage normalisation: (A - mean(A)) / (std(A) + 1e-8), population std.
-torch::Tensor normalize_advantages(const torch::Tensor& advantages);
 
 // One epoch's minibatches: a random permutation of 0..n-1 split into k = max(1, round(n / size))
 // contiguous chunks whose sizes differ by at most one (so there is never a tiny tail minibatch).

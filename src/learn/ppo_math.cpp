@@ -1,3 +1,4 @@
+// learn: GAE, the per-head rewards, the MFPO critic input, the CoPO mix and the normaliser (ppo_math.hpp).
 #include "learn/ppo_math.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// learn: the rollout storage and its finishing (GAE per head) (rollout.hpp).
 #include "learn/rollout.hpp"
 
 #include "core/errors.hpp"

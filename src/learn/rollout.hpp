@@ -73,7 +73,6 @@ class Rollout {
   std::span<const float> returns(int head) const { return ret_[static_cast<std::size_t>(head)]; }
   std::span<const int> next() const { return next_; }
   std::span<const int> rows() const { return row_; }
-  std::span<const std::int64_t> agent_ids() const { return agent_; }
   std::span<const std::uint8_t> ended() const { return ended_; }
 
  private:

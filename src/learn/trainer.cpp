@@ -19,7 +19,6 @@
 #include <mutex>
 #include <optional>
 #include <thread>
-#include <random>
 #include <tuple>
 #include <utility>
 #include <sstream>
@@ -151,13 +150,14 @@ struct Trainer::Impl {
   bool have_pending = false;
   TrainProgress prog;
   int total_iterations = 0;
-  std::mt19937_64 lcf_rng;
+  // The algorithm's per-agent-episode policy input (CoPO's LCF draws, copo.cpp); null: none.
+  std::unique_ptr<learn::EpisodeInput> input;
   bool need_reset = true;
 
   // Per row and scratch, sized once for the env's capacity.
   int cap = 0, d = 0, pd = 0, cd = 0, heads = 1;
   StepBatch batch;
-  std::vector<float> row_lcf;
+  std::vector<float> row_input;  // each row's agent-episode input (CoPO: its LCF; 0 without one)
   std::vector<std::uint8_t> acted;
   std::vector<std::int64_t> acted_id;
   std::vector<float> norm_obs, policy_obs, critic_obs, next_norm, next_policy, next_critic;
@@ -179,7 +179,7 @@ struct Trainer::Impl {
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
         rollout(learner.policy_dim(), learner.critic_dim(), learner.heads()),
         pending(learner.policy_dim(), learner.critic_dim(), learner.heads()),
-        lcf_rng(t.seed ^ 0x9e3779b97f4a7c15ULL) {
+        input(t.algorithm->episode_input ? t.algorithm->episode_input(t.seed) : nullptr) {
     total_iterations = static_cast<int>((def.total_env_steps + def.env_steps_per_iteration - 1) / def.env_steps_per_iteration);
     cap = env.capacity();
     d = env.obs_dim();
@@ -187,7 +187,7 @@ struct Trainer::Impl {
     cd = learner.critic_dim();
     heads = learner.heads();
     const auto c = static_cast<std::size_t>(cap);
-    row_lcf.assign(c, 0.0f);
+    row_input.assign(c, 0.0f);
     norm_obs.resize(c * static_cast<std::size_t>(d));
     next_norm.resize(norm_obs.size());
     policy_obs.resize(c * static_cast<std::size_t>(pd));
@@ -216,16 +216,11 @@ struct Trainer::Impl {
     if (job.valid()) job.wait();  // the worker reads `pending` and the learner
   }
 
-  float draw_lcf() {
-    if (!def.algorithm->uses_lcf) return 0.0f;
-    const learn::LcfDist dist = actor->lcf();
-    std::normal_distribution<double> normal(0.0, 1.0);
-    return static_cast<float>(std::clamp(dist.mean + dist.std * normal(lcf_rng), -1.0, 1.0));
-  }
-
-  void assign_lcf_to_spawned() {
+  // Every spawned agent's input for its agent-episode (deterministic: the distribution's mean).
+  void draw_inputs_of_spawned(bool deterministic = false) {
+    if (!input) return;
     for (int r = 0; r < cap; ++r) {
-      if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = draw_lcf();
+      if (batch.spawned[static_cast<std::size_t>(r)]) row_input[static_cast<std::size_t>(r)] = input->draw(*actor, deterministic);
     }
   }
 
@@ -233,12 +228,12 @@ struct Trainer::Impl {
     return {batch.reward, acted, batch.neighbour_offsets, batch.neighbour_rows};
   }
 
-  // [normalised obs, (lcf + 1) / 2 when the algorithm uses the LCF] of every row.
+  // [normalised obs, the feature of the row's input when the algorithm has one] of every row.
   void build_policy_obs(const std::vector<float>& norm, std::vector<float>& out) const {
     for (int r = 0; r < cap; ++r) {
       const auto k = static_cast<std::size_t>(r);
       std::copy_n(norm.data() + k * static_cast<std::size_t>(d), d, out.data() + k * static_cast<std::size_t>(pd));
-      if (pd > d) out[k * static_cast<std::size_t>(pd) + static_cast<std::size_t>(d)] = (row_lcf[k] + 1.0f) / 2.0f;
+      if (input) out[k * static_cast<std::size_t>(pd) + static_cast<std::size_t>(d)] = input->feature(row_input[k]);
     }
   }
 
@@ -255,7 +250,7 @@ struct Trainer::Impl {
     if (need_reset) {
       seam.reset(prog.env_episode, batch);
       need_reset = false;
-      assign_lcf_to_spawned();
+      draw_inputs_of_spawned();
     }
     // 1. Observe and act, one batch over all rows.
     acted = batch.alive;
@@ -320,7 +315,7 @@ struct Trainer::Impl {
       rollout.add(r, acted_id[k], {policy_obs.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)},
                   {critic.data() + k * static_cast<std::size_t>(cd), static_cast<std::size_t>(cd)},
                   {stored[2 * k], stored[2 * k + 1]}, replaced ? logp_recorded[k] : logp[k],
-                  {}, {rewards.data() + k * h, h}, row_lcf[k]);
+                  {}, {rewards.data() + k * h, h}, row_input[k]);
       ++iter_agent_steps;
     }
 
@@ -352,7 +347,7 @@ struct Trainer::Impl {
       ended.push_back(rec);
     }
     attacks.insert(attacks.end(), seam.attack_log().begin(), seam.attack_log().end());
-    assign_lcf_to_spawned();
+    draw_inputs_of_spawned();
     if (episode_over) {
       need_reset = true;
       ++prog.env_episode;
@@ -520,15 +515,11 @@ struct Trainer::Impl {
   std::vector<AgentEpisodeRecord> evaluate(int episodes, bool deterministic, RunStore* out_store) {
     if (episodes < 1) throw InputError("evaluate: episodes must be >= 1");
     std::vector<AgentEpisodeRecord> records;
-    const learn::LcfDist dist = actor->lcf();
-    auto eval_lcf = [&]() { return deterministic ? static_cast<float>(dist.mean) : draw_lcf(); };
     for (int e = 0; e < episodes; ++e) {
       if (!need_reset) ++prog.env_episode;  // never continue a training episode
       seam.reset(prog.env_episode, batch);
       need_reset = false;
-      for (int r = 0; r < cap; ++r) {
-        if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = eval_lcf();
-      }
+      draw_inputs_of_spawned(deterministic);
       while (!env.episode_done()) {
         if (const int sig = interrupt_signal()) {
           throw Interrupted(sig, "in evaluation env episode " + std::to_string(prog.env_episode) + " at step " +
@@ -555,9 +546,7 @@ struct Trainer::Impl {
         if (out_store) {
           for (const AttackStepRecord& rec : seam.attack_log()) out_store->add(rec);
         }
-        for (int r = 0; r < cap; ++r) {
-          if (batch.spawned[static_cast<std::size_t>(r)]) row_lcf[static_cast<std::size_t>(r)] = eval_lcf();
-        }
+        draw_inputs_of_spawned(deterministic);
       }
       if (out_store) out_store->flush();
       ++prog.env_episode;
@@ -566,7 +555,8 @@ struct Trainer::Impl {
     return records;
   }
 
-  // The trainer's part of a checkpoint: progress, the run it records into and the LCF draw RNG.
+  // The trainer's part of a checkpoint: progress, the run it records into and the random state of
+  // the algorithm's episode input (CoPO: the LCF draws' generator; a line of its own).
   // An env episode cannot be checkpointed (SUMO's state is not saved): the scheduled checkpoints
   // come after the episode was ended, and a checkpoint taken mid-episode (save_checkpoint) makes
   // a resumed run start the next env episode.
@@ -575,8 +565,11 @@ struct Trainer::Impl {
     s << "starling-trainer-3\n"
       << prog.iteration << ' ' << prog.env_steps << ' ' << prog.agent_steps << ' '
       << (need_reset ? prog.env_episode : prog.env_episode + 1) << ' ' << (store ? store->run_id() : prog.run_id) << ' '
-      << def.seed << '\n'
-      << lcf_rng << '\n';
+      << def.seed << '\n';
+    if (input) {
+      input->write(s);
+      s << '\n';
+    }
     return s.str();
   }
 
@@ -596,7 +589,9 @@ struct Trainer::Impl {
       std::uint64_t seed = 0;
       s >> seed;  // the seed of the run that wrote it (checkpoint_seed); the resuming run's own is checked by the CLI
     }
-    s >> lcf_rng;
+    // Checkpoints of every algorithm written before the input was CoPO's own hold a generator
+    // line too; one without an input skips it.
+    if (input) input->read(s);
     if ((magic != "starling-trainer-1" && magic != "starling-trainer-2" && magic != "starling-trainer-3") || !s) {
       throw InputError("checkpoint " + path + " holds no readable trainer state");
     }

@@ -128,7 +128,4 @@ class Trainer {
 // written since starling-trainer-3; nullopt for older checkpoints.
 std::optional<std::uint64_t> trainer_state_seed(const std::string& state_text);
 
-// The LibTorch version this build links, for RunInfo::torch_version.
-std::string torch_version();
-
 }  // namespace starling

@@ -82,7 +82,6 @@ class SumoBridge {
   double time_s() const;
 
  private:
-  std::vector<std::string> route_for(const std::vector<std::string>& edges);
   std::string route_id(const std::vector<std::string>& edges);
   struct Controlled {
     std::string route_id;

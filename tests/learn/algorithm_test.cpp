@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -71,8 +72,10 @@ TEST(Algorithm, GammasCriticInputsAndPolicyInputs) {
   ppo.gamma = 0.9;
   LcfDef lcf;
   lcf.gamma_global = 0.5;
-  EXPECT_EQ(parse_algorithm("ippo")->gammas(ppo, lcf), (std::vector<double>{0.9}));
-  EXPECT_EQ(parse_algorithm("copo")->gammas(ppo, lcf), (std::vector<double>{0.9, 0.9, 0.5}));
+  // The study's discounts (docs/learning.md section 3): every head of the own, local or
+  // neighbourhood reward by gamma; CoPO's global head by gamma_global.
+  const std::map<std::string, std::vector<double>> study_gammas = {
+      {"ippo", {0.9}}, {"ippo-local", {0.9}}, {"mfpo", {0.9}}, {"copo", {0.9, 0.9, 0.5}}};
   for (const Algorithm& a : algorithms()) {
     LearnerDef def;
     def.algorithm = a;
@@ -85,7 +88,7 @@ TEST(Algorithm, GammasCriticInputsAndPolicyInputs) {
     EXPECT_EQ(learner.policy_dim(), copo ? 6 : 5) << a.name();  // copo sees (lcf + 1) / 2 too
     EXPECT_EQ(learner.critic_dim(), a.name() == "mfpo" ? 2 * 5 + 2 : learner.policy_dim()) << a.name();
     EXPECT_EQ(learner.heads(), copo ? 3 : 1) << a.name();
-    EXPECT_EQ(learner.gammas(), a->gammas(def.ppo, def.lcf)) << a.name();
+    EXPECT_EQ(learner.gammas(), study_gammas.at(std::string(a.name()))) << a.name();
     EXPECT_EQ(a->uses_neighbourhoods, a.name() != "ippo") << a.name();
     EXPECT_EQ(a->critic_input != nullptr, a.name() == "mfpo") << a.name();
   }

@@ -1,6 +1,7 @@
 // Learner checkpoints: a round trip restores networks, normaliser, LCF, RNG and the caller's
 // state; a checkpoint of another algorithm or observation size, or a corrupt file, is an InputError.
 #include "core/errors.hpp"
+#include "support/temp_dir.hpp"
 #include "learn/learner.hpp"
 
 #include <gtest/gtest.h>
@@ -16,10 +17,10 @@
 namespace starling::learn {
 namespace {
 
+// A file in this test process's temporary directory (removed when the process exits).
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("starling_learn_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static const testing::TempDir dir("starling_learn_test");
+  return dir.file(name);
 }
 
 LearnerDef copo_def(int obs_dim, std::uint64_t seed) {

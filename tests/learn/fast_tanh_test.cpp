@@ -2,7 +2,7 @@
 // useful range, bfloat16 rounding against an independent nearest-even search, the special values,
 // every tail length, and its gradient through autograd against 1 - tanh^2.
 #include "learn/fast_tanh.hpp"
-#include "learn/probe.hpp"
+#include "support/learn_probe.hpp"
 
 #include <gtest/gtest.h>
 

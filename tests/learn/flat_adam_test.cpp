@@ -1,7 +1,7 @@
 // The learner's flat optimiser arithmetic (learn/flat_adam.hpp): the Adam step against the
 // formula by hand and against torch::optim::Adam itself, and the clipping helpers.
 #include "learn/flat_adam.hpp"
-#include "learn/probe.hpp"
+#include "support/learn_probe.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The Gaussian policy and the value nets: log-prob and entropy against the formula,
 // orthogonal initialisation, and the learner's batch inference.
 #include "learn/learner.hpp"
-#include "learn/probe.hpp"
+#include "support/learn_probe.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // PPO loss terms against hand-computed values, through learn/probe.hpp, which runs the update's
 // hand-written losses (learn/loss_grad.hpp); and their gradients against LibTorch autograd.
-#include "learn/probe.hpp"
+#include "support/learn_probe.hpp"
 
 #include <gtest/gtest.h>
 

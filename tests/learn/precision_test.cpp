@@ -2,12 +2,12 @@
 // weights (a bf16 learner's checkpoint is an ordinary one), outputs near the fp32 networks' of the
 // same seed, learning, and the same results twice for the same seed.
 #include "core/errors.hpp"
+#include "support/temp_dir.hpp"
 #include "learn/learner.hpp"
 #include "learn/precision.hpp"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -84,8 +84,8 @@ TEST(Precision, Bf16NetworksStayNearFp32AndLearn) {
   EXPECT_LT(std::hypot(mean[0] - 0.5, mean[1] + 0.3), 0.5 * before) << mean[0] << ", " << mean[1];
 
   // Master weights are float32: the bf16 learner's checkpoint loads into an fp32 learner.
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("starling_precision_" + std::to_string(::getpid()) + ".ckpt")).string();
+  const testing::TempDir tmp("starling_precision");
+  const std::string path = tmp.file("bf16.ckpt");
   bf.save(path, "x");
   Learner back(small(Precision::Fp32));
   EXPECT_EQ(back.load(path), "x");
@@ -93,7 +93,6 @@ TEST(Precision, Bf16NetworksStayNearFp32AndLearn) {
   // learner's means equal, bit for bit, those of a fresh bf16 learner loaded from its checkpoint.
   Learner bf_back(small(Precision::Bf16));
   bf_back.load(path);
-  std::filesystem::remove(path);
   std::vector<float> mean_bf_back(2);
   bf_back.policy_mean(x, 1, mean_bf_back);
   EXPECT_EQ(mean_bf_back, mean);
@@ -103,16 +102,22 @@ TEST(Precision, Bf16NetworksStayNearFp32AndLearn) {
   EXPECT_NEAR(mean_back[1], mean[1], 0.02);
 }
 
+// The same seed twice gives the same policy bit for bit; another seed (other initial weights,
+// samples and minibatches) another one, so the equality is the seed's doing.
 TEST(Precision, Bf16IsReproducibleForTheSameSeed) {
-  std::vector<float> means[2];
-  for (auto& m : means) {
-    Learner l(small(Precision::Bf16));
+  const auto trained_mean = [](std::uint64_t seed) {
+    LearnerDef def = small(Precision::Bf16);
+    def.seed = seed;
+    Learner l(def);
     for (int it = 0; it < 2; ++it) l.update(bandit(l, 512), it, 0.0);
-    m.resize(2);
+    std::vector<float> m(2);
     const std::vector<float> x(8, 0.25f);
     l.policy_mean(x, 1, m);
-  }
-  EXPECT_EQ(means[0], means[1]);
+    return m;
+  };
+  const std::vector<float> first = trained_mean(11);
+  EXPECT_EQ(trained_mean(11), first);
+  EXPECT_NE(trained_mean(12), first);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // hand-written backward ppo_epochs trains with, including the head kernels of
 // learn/head_kernels.hpp) against autograd through MlpImpl::forward: outputs and every
 // parameter's gradient, for 1-3 hidden layers and 1-2 outputs, in float32 and bfloat16.
-#include "learn/probe.hpp"
+#include "support/learn_probe.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 // One SUMO world for the whole test (libsumo holds one simulation per process).
 #include "attack/attacker.hpp"
 #include "core/errors.hpp"
+#include "support/temp_dir.hpp"
 #include "learn/trainer.hpp"
 #include "seam/attacked_env.hpp"
 #include "store/run_store.hpp"
@@ -19,10 +20,10 @@
 namespace starling {
 namespace {
 
+// A file in this test process's temporary directory (removed when the process exits).
 std::string temp_file(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("starling_trainer_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static const testing::TempDir dir("starling_trainer_test");
+  return dir.file(name);
 }
 
 TrainDef small_def(learn::Algorithm algorithm, std::int64_t total_env_steps) {

@@ -1,7 +1,10 @@
-// learn: plain-C++ entry points into the LibTorch code, for tests and benchmarks that must not
-// compile LibTorch headers. Each one runs the very function the learner uses (learn/nets.hpp),
-// converting std::vector in and out. The losses (clipped_surrogate ... gaussian_log_prob) are the
-// update's hand-written ones (learn/loss_grad.hpp).
+// tests/support: plain-C++ entry points into the learning layer's LibTorch code, for tests that
+// must not compile LibTorch headers (built as the starling_learn_probe library, tests/CMakeLists.txt:
+// test support, not part of the production library). Each one runs the very function the learner
+// uses (src/learn/nets.hpp, loss_grad.hpp, flat_adam.hpp), converting std::vector in and out; the
+// losses (clipped_surrogate ... gaussian_log_prob) are the update's hand-written ones. The
+// compare_* functions differentiate them a second time by autograd through their LibTorch tensor
+// reference, which lives here, in learn_probe.cpp.
 #pragma once
 
 #include <cstdint>
@@ -33,13 +36,13 @@ std::vector<float> gaussian_log_prob(std::span<const float> mean, std::span<cons
 double gaussian_entropy(std::span<const float> log_std);
 
 // The gradient d/dx sum(upstream * fast_tanh(x)) as autograd computes it through the learner's
-// tanh (learn/nets.hpp fast_tanh), in float32.
+// tanh (src/learn/nets.hpp fast_tanh), in float32.
 std::vector<float> fast_tanh_gradient(std::span<const float> x, std::span<const float> upstream);
 
 // Seeded minibatch losses (rows samples, 2 action dimensions; some advantages zero, some value
 // ties v == v_old) differentiated twice: by hand (loss_grad.hpp, as the update runs them) and by
-// autograd through their tensor reference (nets.hpp diag_gaussian_log_prob, clipped_surrogate,
-// clipped_value_loss). The largest differences of the losses, the diagnostics and the gradients
+// autograd through their tensor reference (learn_probe.cpp: diag_gaussian_log_prob,
+// clipped_surrogate, clipped_value_loss). The largest differences of the losses, the diagnostics and the gradients
 // with respect to the means, the log-stds and the values; the gradients' magnitudes; and which
 // fractions of the rows the policy and value clips cut (so a test can see both branches ran).
 struct LossGradComparison {
@@ -71,7 +74,7 @@ AdamComparison compare_adam(int n, int steps, double lr, double eps, std::uint64
 
 // A seeded MLP (in -> hidden x layers -> out) on `rows` seeded inputs, differentiated twice for
 // sum(c * output) (seeded c): by autograd through MlpImpl::forward, and by the update's taped
-// forward and hand-written backward (nets.hpp MlpImpl::forward with a tape, MlpImpl::backward_taped). Returns the
+// forward and hand-written backward (src/learn/nets.hpp MlpImpl::forward with a tape, MlpImpl::backward_taped). Returns the
 // largest differences of the outputs and of every parameter's gradient, and their magnitudes.
 struct TapeComparison {
   double output_diff = 0, grad_diff = 0, output_scale = 0, grad_scale = 0;
@@ -86,10 +89,5 @@ struct Layer {
 // kind: "policy" (GaussianPolicy, 2 outputs) or "value" (ValueNet).
 std::vector<Layer> initial_layers(const char* kind, int in, int hidden, std::uint64_t seed);
 std::vector<float> policy_initial_log_std(int in, int hidden, double init_log_std, std::uint64_t seed);
-
-// Wall seconds of `reps` torch::mm products [rows x inner] x [inner x cols] on `threads` intra-op
-// threads (0 = LibTorch's default), in float32 or (bf16) bfloat16: the benchmarks' dense-compute
-// baseline.
-double matmul_seconds(int rows, int inner, int cols, int reps, int threads, bool bf16 = false);
 
 }  // namespace starling::learn::probe
