@@ -1,7 +1,8 @@
 // cli: `starling sweep GRID.ini`: the expanded grid run as a local pool of `starling train` (and
 // `starling eval`) processes writing to one run store, resumable; `--status` lists every run's
 // state; `--task I` runs one run (a Slurm array task); `--emit-slurm DIR` writes the job array,
-// its merge step and a submit script. Grid files and the decisions are src/sweep; the semantics
+// its merge step and a submit script. Grid files, the decisions and the process pool are
+// src/sweep (the CLI parses, gives the pool the store through a RunLedger, and prints); the semantics
 // are docs/sweeps.md.
 #include "cli/attack_options.hpp"
 #include "cli/commands.hpp"
@@ -45,40 +46,30 @@ using sweep::Action;
 using sweep::Grid;
 using sweep::GridRun;
 
-std::string clock_text() {
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char buf[16];
-  std::strftime(buf, sizeof buf, "%H:%M:%S", &local);
-  return buf;
+// What the pool reads of a task's state in the store.
+sweep::TaskRecord record_of(const SweepTaskState& s) {
+  return {.train_run = s.train_run, .eval_run = s.eval_run, .train_status = s.train_status, .eval_status = s.eval_status,
+          .failures = s.failures, .train_env_steps = s.train_env_steps, .train_seconds = s.train_seconds};
 }
 
-std::string duration_text(double secs) {
-  const long s = static_cast<long>(secs + 0.5);
-  char buf[32];
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  } else if (s >= 60) {
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%lds", s);
-  }
-  return buf;
+std::vector<sweep::TaskRecord> records_of(const std::vector<SweepTaskState>& states) {
+  std::vector<sweep::TaskRecord> out;
+  for (const SweepTaskState& s : states) out.push_back(record_of(s));
+  return out;
 }
 
-std::string checkpoint_of(const GridRun& r) { return (fs::path(r.checkpoint_dir) / ("latest-" + r.algorithm + ".ckpt")).string(); }
+// The pool's view of the run store.
+class StoreLedger final : public sweep::RunLedger {
+ public:
+  StoreLedger(RunStore& store, std::string sweep) : store_(store), sweep_(std::move(sweep)) {}
+  std::vector<sweep::TaskRecord> read() override { return records_of(store_.sweep_state(sweep_)); }
+  void mark_killed(std::int64_t run_id, const std::string& why) override { store_.mark_killed(run_id, why); }
+  void count_attempt(int task, bool failed) override { store_.count_attempt(sweep_, task, failed); }
 
-sweep::RunFacts facts_of(const GridRun& r, const SweepTaskState& s) {
-  sweep::RunFacts f;
-  f.train_status = s.train_run >= 0 ? s.train_status : "";
-  f.eval_status = s.eval_run >= 0 ? s.eval_status : "";
-  f.checkpoint_exists = fs::exists(checkpoint_of(r));
-  f.lock_held = sweep::lock_held(checkpoint_of(r) + ".lock");
-  f.eval_lock_held = sweep::lock_held(checkpoint_of(r) + ".eval.lock");
-  f.failures = s.failures;
-  return f;
-}
+ private:
+  RunStore& store_;
+  std::string sweep_;
+};
 
 // The eval arguments of a run: its axis values and the grid's settings eval takes too (the
 // environment and attacker flags), its final checkpoint, the grid's eval-episodes.
@@ -90,7 +81,7 @@ std::vector<std::string> eval_args(const Grid& g, const GridRun& r) {
   AttackFlags attack;
   add_environment_options(shared, env, scenario, sumo);
   add_attack_options(shared, attack);
-  std::vector<std::string> args = {"--checkpoint", checkpoint_of(r), "--algo", r.algorithm, "--scenario", r.scenario_path,
+  std::vector<std::string> args = {"--checkpoint", sweep::checkpoint_of(r), "--algo", r.algorithm, "--scenario", r.scenario_path,
                                    "--attack", r.attack, "--seed", std::to_string(r.seed), "--episodes",
                                    std::to_string(g.eval_episodes), "--db", g.db, "--run-name", r.name};
   // eval also takes the network's shape and precision, which must match the checkpoint's.
@@ -177,7 +168,7 @@ void print_status(const Grid& g, const std::vector<GridRun>& all, const std::vec
             << "failures\n";
   for (const GridRun& r : runs) {
     const SweepTaskState& s = states.at(static_cast<std::size_t>(r.task));
-    const std::string state = sweep::state_label(g, facts_of(r, s));
+    const std::string state = sweep::state_label(g, sweep::facts_of(r, record_of(s)));
     ++counts[state];
     std::string its = "-", success = "-";
     if (s.train_run >= 0) {
@@ -202,7 +193,7 @@ void print_status(const Grid& g, const std::vector<GridRun>& all, const std::vec
   // that failed before its row was written, e.g. when SUMO refused to start, has only its log).
   for (const GridRun& r : runs) {
     const SweepTaskState& s = states.at(static_cast<std::size_t>(r.task));
-    if (s.failures == 0 || sweep::next_action(g, facts_of(r, s)) == Action::Done) continue;
+    if (s.failures == 0 || sweep::next_action(g, sweep::facts_of(r, record_of(s))) == Action::Done) continue;
     std::string why = s.train_status == "failed" ? s.train_message : "";
     if (why.empty()) {
       std::ifstream log(r.log);
@@ -382,26 +373,6 @@ void emit_slurm(const Grid& g, const std::vector<GridRun>& runs, const std::stri
   }
 }
 
-// The seconds a running train still needs, from the last progress line in its log ("... N s left").
-double seconds_left(const std::string& log) {
-  std::ifstream in(log, std::ios::binary);
-  if (!in) return -1;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  const std::streamoff from = std::max<std::streamoff>(0, size - 600);
-  in.seekg(from);
-  std::string tail(static_cast<std::size_t>(size - from), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  const auto p = tail.rfind(" s left");
-  if (p == std::string::npos) return -1;
-  const auto start = tail.find_last_of(' ', p - 1);
-  try {
-    return std::stod(tail.substr(start + 1, p - start - 1));
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
 // "0-11", "0,4,8-9": task indices, each in 0..n-1, each once, ascending as given.
 std::vector<int> parse_tasks(const std::string& text, int n) {
   std::vector<int> out;
@@ -434,18 +405,6 @@ std::vector<int> parse_tasks(const std::string& text, int n) {
   return out;
 }
 
-struct Running {
-  int task;
-  Action action;
-  std::chrono::steady_clock::time_point started;
-};
-
-// --deadline: a run starts only when its estimated duration fits before the deadline.
-struct Deadline {
-  std::chrono::steady_clock::time_point at;
-  double throughput = 0;  // --throughput: env steps per second where nothing was measured (0 = none)
-};
-
 // `starling train`'s budget when a grid gives no env-steps (TrainDef's default where the build
 // has the learning layer).
 #ifdef STARLING_WITH_TORCH
@@ -454,210 +413,17 @@ const long long kTrainDefaultEnvSteps = TrainDef{}.total_env_steps;
 const long long kTrainDefaultEnvSteps = 1'000'000;
 #endif
 
-long long setting_integer(const GridRun& r, const std::string& key, long long fallback) {
-  for (const auto& [k, v] : r.settings) {
-    if (k == key) return std::stoll(v);  // checked by train --dry-run before the sweep starts
-  }
-  return fallback;
-}
-
-// Env steps per second of each (scenario, algorithm), measured over the store's completed train
-// runs: their env steps over their wall time.
-std::map<std::pair<std::string, std::string>, double> measured_rates(const std::vector<GridRun>& runs,
-                                                                    const std::vector<SweepTaskState>& states) {
-  std::map<std::pair<std::string, std::string>, std::pair<double, double>> sums;
-  for (const GridRun& r : runs) {
-    const SweepTaskState& s = states.at(static_cast<std::size_t>(r.task));
-    if (s.train_status != "completed" || s.train_seconds <= 0 || s.train_env_steps <= 0) continue;
-    auto& [steps, secs] = sums[{r.scenario, r.algorithm}];
-    steps += static_cast<double>(s.train_env_steps);
-    secs += s.train_seconds;
-  }
-  std::map<std::pair<std::string, std::string>, double> out;
-  for (const auto& [key, v] : sums) out[key] = v.first / v.second;
-  return out;
-}
-
-// The seconds a run still needs at `rate` env steps per second: a train its whole budget, a
-// resume what is left of it, an eval its episodes at 1100 env steps each (an episode lasts the
-// horizon, 1000 steps, and the last cars' time after it) at the training rate.
-double estimate_seconds(const Grid& g, const GridRun& r, Action a, const SweepTaskState& s, double rate) {
-  const double total = static_cast<double>(setting_integer(r, "env-steps", kTrainDefaultEnvSteps));
-  double steps = total;
-  if (a == Action::Resume) steps = std::max(0.0, total - static_cast<double>(s.train_env_steps));
-  if (a == Action::Eval) steps = 1100.0 * g.eval_episodes;
-  return steps / rate;
-}
-
-// Runs the tasks in `wanted` (all, or the one of --task) until each is done, gave up or is busy
-// elsewhere. Returns the exit status.
-int run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::vector<int>& wanted, int jobs, RunStore& store,
-             bool forward_signals, const Deadline* deadline) {
-  const std::string self = sweep::self_executable();
-  std::map<pid_t, Running> running;
-  std::vector<double> durations;  // of the train runs finished by this process
-  auto last_report = std::chrono::steady_clock::now();
-  const auto t0 = last_report;
-  int failed_now = 0, done = 0, pending = 0;
-  std::set<int> gave_up, busy, deferred;
-  bool decided = false, slot_freed = false;
-  auto last_decision = t0;
-  for (;;) {
-    if (const int sig = interrupt_signal()) {
-      std::cerr << "[" << clock_text() << "] " << signal_name(sig) << ": stopping " << running.size()
-                << " runs (they end 'interrupted' and resume when the sweep runs again)\n";
-      for (const auto& [pid, r] : running) {
-        if (forward_signals) ::kill(pid, SIGTERM);
-      }
-      while (!running.empty()) {
-        const sweep::Exit e = sweep::wait_any(1000);
-        if (e.pid > 0) running.erase(e.pid);
-      }
-      return 128 + sig;
-    }
-    // The store and the locks are read again only when a run of this process ended (its slot is
-    // free, its row changed) or every 10 s (runs of other processes), not on every poll.
-    if (!decided || slot_freed || std::chrono::steady_clock::now() - last_decision >= std::chrono::seconds(10)) {
-      decided = true;
-      slot_freed = false;
-      last_decision = std::chrono::steady_clock::now();
-      const std::vector<SweepTaskState> states = store.sweep_state(g.name);
-      gave_up.clear();
-      busy.clear();
-      deferred.clear();
-      const auto rates = deadline ? measured_rates(runs, states) : std::map<std::pair<std::string, std::string>, double>{};
-      done = 0;
-      pending = 0;
-      for (int task : wanted) {
-        const GridRun& r = runs.at(static_cast<std::size_t>(task));
-        const bool mine = std::any_of(running.begin(), running.end(), [&](const auto& p) { return p.second.task == task; });
-        if (mine) continue;
-        const Action a = sweep::next_action(g, facts_of(r, states.at(static_cast<std::size_t>(task))));
-        if (a == Action::Done) {
-          ++done;
-          continue;
-        }
-        if (a == Action::GaveUp) {
-          gave_up.insert(task);
-          continue;
-        }
-        if (a == Action::Busy) {
-          busy.insert(task);
-          continue;
-        }
-        if (static_cast<int>(running.size()) >= jobs) {
-          ++pending;
-          continue;
-        }
-        if (deadline) {
-          const auto it = rates.find({r.scenario, r.algorithm});
-          const double rate = it != rates.end() ? it->second : deadline->throughput;
-          // 10% margin; with several jobs at once each run's measured rate already includes sharing the cores.
-          const double need = 1.1 * estimate_seconds(g, r, a, states.at(static_cast<std::size_t>(task)), rate);
-          if (std::chrono::steady_clock::now() + std::chrono::duration<double>(need) > deadline->at) {
-            deferred.insert(task);
-            continue;
-          }
-        }
-        // A row left 'running' by a killed process (nobody holds its lock, or the sweep would
-        // have seen Busy) that this start supersedes: a new eval, or a train begun afresh (no
-        // checkpoint to resume). A resume continues the same row.
-        {
-          const SweepTaskState& st = states.at(static_cast<std::size_t>(task));
-          if (a == Action::Eval && st.eval_run >= 0 && st.eval_status == "running") {
-            store.mark_killed(st.eval_run, "killed: no process was evaluating it when the sweep started its eval again");
-          }
-          if (a == Action::Train && st.train_run >= 0 && st.train_status == "running") {
-            store.mark_killed(st.train_run, "killed: no process was training it and it had no checkpoint to resume; the "
-                                            "sweep trains it again as a new run");
-          }
-        }
-        std::vector<std::string> args;
-        if (a == Action::Eval) {
-          args = eval_args(g, r);
-          args.insert(args.begin(), "eval");
-        } else {
-          args = sweep::train_args(g, r);
-          args.insert(args.begin(), "train");
-          if (a == Action::Resume) args.push_back("--resume");
-        }
-        fs::create_directories(fs::path(r.log).parent_path());
-        {
-          std::ofstream log(r.log, std::ios::app);
-          log << "== " << clock_text() << " sweep " << g.name << " task " << task << ": starling";
-          for (const std::string& a2 : args) log << " " << a2;
-          log << "\n";
-        }
-        const pid_t pid = sweep::start_process(self, args, r.log);
-        // A terminal's Ctrl-C then reaches the sweep only, which forwards SIGTERM once (a second
-        // signal would end a run at once, unflushed). Under Slurm the scheduler signals every
-        // process of the task itself, and the sweep forwards nothing.
-        if (forward_signals) ::setpgid(pid, pid);
-        store.count_attempt(g.name, task, false);
-        running[pid] = Running{task, a, std::chrono::steady_clock::now()};
-        const char* what = a == Action::Eval ? "eval" : a == Action::Resume ? "resume" : "train";
-        std::cerr << "[" << clock_text() << "] start  " << r.name << " (task " << task << ", " << what << "), log " << r.log << "\n";
-      }
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (running.empty()) {
-      std::cerr << "[" << clock_text() << "] sweep " << g.name << ": " << done << " done";
-      if (!gave_up.empty()) std::cerr << ", " << gave_up.size() << " gave up after " << g.retries + 1 << " failed attempts";
-      if (!busy.empty()) std::cerr << ", " << busy.size() << " running in another process";
-      if (!deferred.empty()) std::cerr << ", " << deferred.size() << " left for a later part (they would not finish before the --deadline)";
-      std::cerr << " (" << duration_text(std::chrono::duration<double>(now - t0).count()) << "); `starling sweep " << g.file
-                << " --out " << shell_quoted(g.out) << " --status` lists them\n";
-      for (int task : gave_up) {
-        std::cerr << "  gave up: " << runs[static_cast<std::size_t>(task)].name << " (log " << runs[static_cast<std::size_t>(task)].log
-                  << ")\n";
-      }
-      return gave_up.empty() && busy.empty() ? 0 : 1;
-    }
-    if (now - last_report > std::chrono::seconds(60)) {
-      // Time left: the running trains' own estimates, plus the pending runs at the mean duration
-      // of the runs this process finished (or of the running ones' estimates), over the jobs.
-      double left_running = 0, estimate = 0;
-      int estimates = 0;
-      for (const auto& [pid, r] : running) {
-        const double left = seconds_left(runs[static_cast<std::size_t>(r.task)].log);
-        const double elapsed = std::chrono::duration<double>(now - r.started).count();
-        if (left >= 0) {
-          left_running += left;
-          estimate += elapsed + left;
-          ++estimates;
-        }
-      }
-      double mean = 0;
-      for (double d : durations) mean += d;
-      mean = !durations.empty() ? mean / static_cast<double>(durations.size()) : estimates ? estimate / estimates : 0;
-      const double left = (left_running + mean * pending) / std::max(1, std::min<int>(jobs, static_cast<int>(running.size()) + pending));
-      std::cerr << "[" << clock_text() << "] sweep " << g.name << ": " << done << "/" << wanted.size() << " done, "
-                << running.size() << " running, " << pending << " pending, " << failed_now << " failed so far"
-                << (mean > 0 ? ", about " + duration_text(left) + " left" : std::string()) << "\n";
-      last_report = now;
-    }
-    const sweep::Exit e = sweep::wait_any(1000);
-    if (e.pid <= 0) continue;
-    const auto it = running.find(e.pid);
-    if (it == running.end()) continue;
-    const Running r = it->second;
-    running.erase(it);
-    slot_freed = true;
-    const GridRun& run = runs[static_cast<std::size_t>(r.task)];
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
-    if (e.code == 0) {
-      if (r.action != Action::Eval) durations.push_back(secs);
-      std::cerr << "[" << clock_text() << "] done   " << run.name << " (" << duration_text(secs) << ")\n";
-    } else if (interrupt_signal() == 0 && sweep::lock_held(checkpoint_of(run) + ".lock")) {
-      // Another process (a `--task` of the same run, another sweep) trains it now: it lost the race
-      // for the checkpoint, which is no failure of the run.
-      std::cerr << "[" << clock_text() << "] busy   " << run.name << " (another process trains it now)\n";
-    } else if (interrupt_signal() == 0) {
-      ++failed_now;
-      store.count_attempt(g.name, r.task, true);
-      std::cerr << "[" << clock_text() << "] FAILED " << run.name << " (exit " << e.code << " after " << duration_text(secs)
-                << "; log " << run.log << ")\n";
-    }
+// The pool's last line: what was done, gave up, runs elsewhere or waits for a later part.
+void print_summary(const Grid& g, const std::vector<GridRun>& runs, const sweep::PoolResult& r) {
+  std::cerr << "[" << sweep::clock_text() << "] sweep " << g.name << ": " << r.done << " done";
+  if (!r.gave_up.empty()) std::cerr << ", " << r.gave_up.size() << " gave up after " << g.retries + 1 << " failed attempts";
+  if (r.busy > 0) std::cerr << ", " << r.busy << " running in another process";
+  if (r.deferred > 0) std::cerr << ", " << r.deferred << " left for a later part (they would not finish before the --deadline)";
+  std::cerr << " (" << sweep::duration_text(r.seconds) << "); `starling sweep " << g.file << " --out " << shell_quoted(g.out)
+            << " --status` lists them\n";
+  for (int task : r.gave_up) {
+    const GridRun& run = runs[static_cast<std::size_t>(task)];
+    std::cerr << "  gave up: " << run.name << " (log " << run.log << ")\n";
   }
 }
 
@@ -787,18 +553,21 @@ int sweep_command(const std::vector<std::string>& args) {
     if (wanted.empty()) {
       for (const GridRun& r : runs) wanted.push_back(r.task);
     }
-    std::optional<Deadline> deadline;
+    sweep::PoolDef pool;
+    pool.jobs = task >= 0 ? 1 : jobs;
+    pool.default_env_steps = kTrainDefaultEnvSteps;
+    pool.eval_args = [&g](const GridRun& r) { return eval_args(g, r); };
     try {
       opened.emplace(g.db);
       opened->register_sweep(def);
       if (task < 0) lock = take_sweep_lock(g);
       if (vm.count("deadline")) {
-        deadline = Deadline{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                   std::chrono::duration<double>(60.0 * deadline_min)),
-                            throughput};
+        pool.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                std::chrono::duration<double>(60.0 * deadline_min));
+        pool.throughput = throughput;
         // Every (scenario, algorithm) with work left needs a rate before anything starts.
         const std::vector<SweepTaskState> states = opened->sweep_state(g.name);
-        const auto rates = measured_rates(runs, states);
+        const auto rates = sweep::measured_rates(runs, records_of(states));
         for (int t : wanted) {
           const GridRun& r = runs.at(static_cast<std::size_t>(t));
           if (states.at(static_cast<std::size_t>(t)).train_status == "completed" || rates.count({r.scenario, r.algorithm}) || throughput > 0) continue;
@@ -827,10 +596,13 @@ int sweep_command(const std::vector<std::string>& args) {
     } else {
       std::cerr << "sweep " << g.name << ": " << runs.size() << " runs, " << jobs << " at a time; records in " << g.db << "\n";
     }
-    const bool forward = std::getenv("SLURM_JOB_ID") == nullptr;
-    const int rc = run_pool(g, runs, wanted, task >= 0 ? 1 : jobs, store, forward, deadline ? &*deadline : nullptr);
+    // Under Slurm the scheduler signals every process of the task itself: nothing to forward.
+    pool.forward_signals = std::getenv("SLURM_JOB_ID") == nullptr;
+    StoreLedger ledger(store, g.name);
+    const sweep::PoolResult r = sweep::run_pool(g, runs, wanted, pool, ledger, std::cerr);
     if (lock >= 0) ::close(lock);
-    return rc;
+    if (r.exit_code <= 1) print_summary(g, runs, r);
+    return r.exit_code;
   });
 }
 

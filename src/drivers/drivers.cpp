@@ -1,3 +1,4 @@
+// drivers: the random, idle and lane-keeper drivers (drivers.hpp).
 #include "drivers/drivers.hpp"
 
 #include "core/errors.hpp"

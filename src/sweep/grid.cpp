@@ -1,3 +1,4 @@
+// sweep: grid files read, expanded, named and hashed, and the decisions about a run (grid.hpp).
 #include "sweep/grid.hpp"
 
 #include "core/errors.hpp"
@@ -308,6 +309,10 @@ std::string state_label(const Grid& g, const RunFacts& f) {
       return f.train_status;  // interrupted, failed
   }
   return "?";
+}
+
+std::string checkpoint_of(const GridRun& run) {
+  return (std::filesystem::path(run.checkpoint_dir) / ("latest-" + run.algorithm + ".ckpt")).string();
 }
 
 }  // namespace starling::sweep

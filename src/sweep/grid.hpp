@@ -60,6 +60,10 @@ std::string normalised(const Grid& grid);
 // FNV-1a 64 of normalised(grid), 16 hex digits.
 std::string grid_hash(const Grid& grid);
 
+// A run's final checkpoint, <checkpoint_dir>/latest-<algorithm>.ckpt (and beside it the train
+// and eval locks, <checkpoint>.lock and <checkpoint>.eval.lock).
+std::string checkpoint_of(const GridRun& run);
+
 // The `starling train` arguments of a run (after the subcommand): its axis values (the scenario
 // as its path), --db, --checkpoint-dir <out>/runs, --run-name, then every setting as --key=value.
 std::vector<std::string> train_args(const Grid& grid, const GridRun& run);

@@ -3,6 +3,7 @@
 #include "sweep/grid.hpp"
 
 #include "core/errors.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,27 +11,22 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
 using namespace starling;
 using namespace starling::sweep;
 
+// A grid file in a temporary directory of its own (removed with it).
 class GridFile {
  public:
-  explicit GridFile(const std::string& text, const std::string& name = "g.ini") {
-    dir_ = std::filesystem::temp_directory_path() / ("starling-grid-" + std::to_string(::getpid()) + "-" + std::to_string(++n_));
-    std::filesystem::create_directories(dir_);
-    path_ = (dir_ / name).string();
+  explicit GridFile(const std::string& text, const std::string& name = "g.ini") : path_(dir_.file(name)) {
     std::ofstream(path_) << text;
   }
-  ~GridFile() { std::filesystem::remove_all(dir_); }
   const std::string& path() const { return path_; }
 
  private:
-  static inline int n_ = 0;
-  std::filesystem::path dir_;
+  starling::testing::TempDir dir_{"starling_grid"};
   std::string path_;
 };
 
