@@ -2,6 +2,8 @@
 // what it wrote (exit status, stdout, stderr, the results database).
 #pragma once
 
+#include "support/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -29,25 +31,7 @@ inline fs::path source_dir() { return fs::path(STARLING_SOURCE_DIR); }
 inline std::string scenario(const std::string& name) { return (source_dir() / "sumo_scenarios" / name).string(); }
 
 // A fresh directory under the system temp dir, removed with everything in it at scope exit.
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "starling_cli_XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using TempDir = testing::TempDir;
 
 inline std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);

@@ -262,8 +262,8 @@ TEST_F(Cli, DefaultDatabaseIsUnderResults) {
   EXPECT_NE(r.out.find("recorded in results/starling.sqlite as run 1"), std::string::npos) << r;
 }
 
-// Disabled: src/sim/sumo_bridge.cpp drops def.extra_options (it erases the fixed option of the same
-// key but never appends the extra ones), so --sumo-option reaches SUMO not at all. Enable once fixed.
+// A --sumo-option reaches SUMO: the FCD output it asks for is written (src/sim/sumo_bridge.cpp
+// appends EnvDef::extra_options after the testbed's own options).
 TEST_F(Cli, SumoOptionReachesSumo) {
   const std::string fcd = work / "fcd.xml";
   const Result r = run_starling({"simulate", "--scenario", scenario("intersection"), "--db", db, "--quiet", "--agents", "2",

@@ -15,7 +15,7 @@
 
 namespace {
 
-// Exact in binary floating point, so Python computes the same doubles (tests/python/test_api.py).
+// Exact in binary floating point, so Python computes the same doubles (tests/python/test_obs_match_cpp.py).
 starling::Action python_actions(std::int64_t agent_id, int step) {
   return {static_cast<double>((agent_id * 7 + step * 3) % 11 - 5) / 8.0,
           static_cast<double>((agent_id * 5 + step) % 7 - 2) / 4.0};

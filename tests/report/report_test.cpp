@@ -232,6 +232,8 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_NEAR(benign.mean.back(), 0.2015, 1e-12);
 }
 
+// The bootstrap seed decides the intervals and nothing else: the same seed gives the same tables,
+// another seed other intervals around the same means.
 TEST(Report, SameSeedSameReport) {
   ReportStoreDir d;
   testing::write_report_store(d.db);
@@ -248,7 +250,10 @@ TEST(Report, SameSeedSameReport) {
     }
     return all;
   };
-  EXPECT_EQ(csv(1), csv(1));
+  const std::string one = csv(1);
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(csv(1), one);
+  EXPECT_NE(csv(2), one) << "the bootstrap seed changed no interval";
 }
 
 TEST(Report, NoCompletedTrainRunIsAnInputError) {

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "store/run_store.hpp"
+#include "support/temp_dir.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -26,21 +27,11 @@
 
 namespace starling::testing {
 
+// A temporary directory (removed at scope exit) and the path of the store in it.
 struct ReportStoreDir {
-  std::filesystem::path dir;
-  std::string db;
-  ReportStoreDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "starling_report_XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) std::abort();
-    dir = tmpl;
-    db = (dir / "r.sqlite").string();
-  }
-  ~ReportStoreDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
-  ReportStoreDir(const ReportStoreDir&) = delete;
-  ReportStoreDir& operator=(const ReportStoreDir&) = delete;
+  TempDir tmp{"starling_report"};
+  std::filesystem::path dir = tmp.path();
+  std::string db = tmp.file("r.sqlite");
 };
 
 namespace report_store_detail {
