@@ -5,8 +5,6 @@
 #include "learn/learner_core.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace starling::learn {
 
@@ -42,13 +40,10 @@ void Learner::log_prob(std::span<const float> obs, std::span<const float> action
                        std::span<float> logp) const {
   c10::InferenceMode inference;  // cheaper than NoGradGuard: no autograd or version tracking
   const torch::Tensor x = torch::from_blob(const_cast<float*>(obs.data()), {rows, impl_->policy_dim}, torch::kFloat32);
-  const torch::Tensor a = torch::from_blob(const_cast<float*>(actions.data()), {rows, kActionDim}, torch::kFloat32);
-  const torch::Tensor mean = impl_->policy->mean(x);
-  const torch::Tensor log_std = impl_->policy->log_std;
-  const double half_log_2pi = 0.5 * std::log(2.0 * std::numbers::pi);
-  const torch::Tensor z = (a - mean) * torch::exp(-log_std);
-  const torch::Tensor lp = (-0.5 * z * z - log_std - half_log_2pi).sum(-1).contiguous();
-  std::copy_n(lp.data_ptr<float>(), lp.numel(), logp.data());
+  const torch::Tensor mean = impl_->policy->mean(x).contiguous();
+  const torch::Tensor log_std = impl_->policy->log_std.detach().contiguous();
+  const auto n = static_cast<std::size_t>(rows);
+  gaussian_log_prob(span_of(mean), actions.first(n * kActionDim), span_of(log_std), logp.first(n));
 }
 
 void Learner::policy_mean(std::span<const float> obs, int rows, std::span<float> mean) const {
