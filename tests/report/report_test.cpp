@@ -232,14 +232,27 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_NEAR(benign.mean.back(), 0.2015, 1e-12);
 }
 
-// The bootstrap seed decides the intervals and nothing else: the same seed gives the same tables,
-// another seed other intervals around the same means.
+// The bootstrap seed decides the intervals: the same seed gives the same tables twice; another
+// seed other intervals. Seven seeds of one cell, k of 8 victims successful in seed k, so the
+// resamples' means spread and their percentiles move with the resampling (50 resamples); the
+// shared report store's two seeds per cell leave every interval the same whatever the seed.
 TEST(Report, SameSeedSameReport) {
   ReportStoreDir d;
-  testing::write_report_store(d.db);
+  {
+    using namespace testing::report_store_detail;
+    RunStore s(d.db);
+    int agent = 0;
+    for (std::uint64_t seed = 1; seed <= 7; ++seed) {
+      begin(s, "train", "ippo", "benign", seed);
+      iterations(s, 20, seed);
+      episodes(s, 20, std::string(seed, 's') + std::string(8 - seed, 'c'), &agent);
+      s.end_run(RunStatus::Completed);
+    }
+  }
   ReportReader reader(d.db);
   const auto csv = [&](std::uint64_t seed) {
     ReportDef def = small_def();
+    def.resamples = 50;
     def.bootstrap_seed = seed;
     const Report r = build_report(reader, d.db, def);
     std::string all;
@@ -251,7 +264,7 @@ TEST(Report, SameSeedSameReport) {
     return all;
   };
   const std::string one = csv(1);
-  EXPECT_FALSE(one.empty());
+  EXPECT_NE(one.find("benign,success,,7,0.5,"), std::string::npos) << one;  // mean of k / 8, k = 1..7
   EXPECT_EQ(csv(1), one);
   EXPECT_NE(csv(2), one) << "the bootstrap seed changed no interval";
 }
