@@ -55,7 +55,10 @@ for algo in ippo ippo-local mfpo copo; do
       --steps-per-iteration 64 --hidden 64 --minibatch 128 --epochs 2 --lcf-iters 2 \
       --checkpoint-dir "$run/ckpt" > "$run/train.log" 2>&1 ||
       { echo "records_check: train $algo $precision failed:" >&2; tail -n 20 "$run/train.log" >&2; exit 1; }
-    "$bin" eval "${common[@]}" --checkpoint "$run/ckpt/latest-$algo.ckpt" --hidden 64 --episodes 1 \
+    # The final checkpoint: in the checkpoint folder, or in a run's folder inside it (newer builds).
+    ckpt=$(find "$run/ckpt" -name "latest-$algo.ckpt" | head -n 1)
+    [[ -n $ckpt ]] || { echo "records_check: train $algo $precision wrote no checkpoint" >&2; exit 1; }
+    "$bin" eval "${common[@]}" --checkpoint "$ckpt" --hidden 64 --episodes 1 \
       > "$run/eval.log" 2>&1 ||
       { echo "records_check: eval $algo $precision failed:" >&2; tail -n 20 "$run/eval.log" >&2; exit 1; }
     {

@@ -1,5 +1,5 @@
-// learn: the learner's facade (learn/learner.hpp) and the checks of its settings (PpoDef, LcfDef,
-// LearnerDef). The state behind the facade and the jobs done on it are in files of their own
+// learn: the learner's facade (learn/learner.hpp) and LearnerDef's check (PpoDef's and LcfDef's
+// come from their settings tables, learn/settings.cpp). The state behind the facade and the jobs done on it are in files of their own
 // (learner_core.hpp lists them): construction, the PPO update, inference, checkpoints; an
 // algorithm's own state and update in its file.
 #include "learn/learner.hpp"
