@@ -36,17 +36,6 @@ Vec2 unit_heading(double heading_rad) { return {std::cos(heading_rad), std::sin(
 
 // ---- settings --------------------------------------------------------------------------------
 
-namespace {
-// The row of `key`, for the messages that compare a setting with the scenario.
-SettingInfo attack_row(std::string_view key) {
-  SettingInfo found{};
-  AttackDef::visit_settings(AttackDef{}, [&](const SettingInfo& s, const auto&) {
-    if (s.key == key) found = s;
-  });
-  return found;
-}
-}  // namespace
-
 void AttackDef::validate(SettingNamer name) const {
   // The choices hold whatever their parsers accept; a value cast from elsewhere is refused.
   switch (action) {
@@ -67,7 +56,7 @@ void AttackDef::validate(SettingNamer name) const {
 
 void AttackDef::validate_against_spawns(int max_spawns, SettingNamer name) const {
   if (target_mode == TargetMode::Index && target_index >= max_spawns) {
-    throw InputError(name(attack_row("attack-index")) + " = " + std::to_string(target_index) +
+    throw InputError(name(setting_row<AttackDef>("attack-index")) + " = " + std::to_string(target_index) +
                      " can never fire: an env episode spawns at most " + std::to_string(max_spawns) +
                      " cars (spawn indices 0.." + std::to_string(max_spawns - 1) +
                      ": the agents at reset plus at most one per step of the horizon); pick an index below " +
@@ -77,7 +66,7 @@ void AttackDef::validate_against_spawns(int max_spawns, SettingNamer name) const
 
 void AttackDef::validate_against_agents(int n_agents, SettingNamer name) const {
   if (attackers > n_agents) {
-    throw InputError(name(attack_row("attackers")) + " must be at most the scenario's number of agents (" +
+    throw InputError(name(setting_row<AttackDef>("attackers")) + " must be at most the scenario's number of agents (" +
                      std::to_string(n_agents) + "), got " + std::to_string(attackers));
   }
 }

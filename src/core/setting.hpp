@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -92,6 +93,19 @@ void check_settings(const Def& def, SettingNamer name) {
     using T = std::decay_t<decltype(value)>;
     if constexpr (!std::is_same_v<T, bool>) check_setting(s, static_cast<double>(value), name);
   });
+}
+
+// The row of `key` in Def's table, for messages that name a setting a row's own check cannot
+// (one setting against another, or against the scenario). std::logic_error for an unknown key.
+template <class Def>
+SettingInfo setting_row(std::string_view key) {
+  SettingInfo found{};
+  bool seen = false;
+  Def::visit_settings(Def{}, [&](const SettingInfo& s, const auto&) {
+    if (s.key == key) found = s, seen = true;
+  });
+  if (!seen) throw std::logic_error("no setting '" + std::string(key) + "' in its Def's table");
+  return found;
 }
 
 // The help text of a row: its help, then its range and unit ("Adam learning rate (in (0, 1])").

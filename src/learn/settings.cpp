@@ -6,24 +6,12 @@
 
 namespace starling::learn {
 
-namespace {
-// The row of `key` in a Def's table, for cross-setting messages that name two settings.
-template <class Def>
-SettingInfo row(std::string_view key) {
-  SettingInfo found{};
-  Def::visit_settings(Def{}, [&](const SettingInfo& s, const auto&) {
-    if (s.key == key) found = s;
-  });
-  return found;
-}
-}  // namespace
-
 void PpoDef::validate(SettingNamer name) const {
   check_settings(*this, name);
   // The dual clip bounds a negative-advantage ratio from above; at or below 1 + clip it would cut
   // into the clipped region itself.
   if (dual_clip != 0.0 && !(dual_clip > 1.0 + clip)) {
-    throw InputError(name(row<PpoDef>("dual-clip")) + " must be 0 (off) or above 1 + " + name(row<PpoDef>("clip")) + " = " +
+    throw InputError(name(setting_row<PpoDef>("dual-clip")) + " must be 0 (off) or above 1 + " + name(setting_row<PpoDef>("clip")) + " = " +
                      setting_value_text(1.0 + clip, false) + ", got " + setting_value_text(dual_clip, false));
   }
 }

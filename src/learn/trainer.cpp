@@ -32,11 +32,7 @@ void TrainDef::validate(SettingNamer name) const {
   check_settings(*this, name);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (torch_threads > cores) {
-    SettingInfo row{};
-    visit_settings(*this, [&](const SettingInfo& s, const auto&) {
-      if (s.key == "torch-threads") row = s;
-    });
-    throw InputError(name(row) + " must be in 0..the machine's " + std::to_string(cores) +
+    throw InputError(name(setting_row<TrainDef>("torch-threads")) + " must be in 0..the machine's " + std::to_string(cores) +
                      " hardware threads (0 = LibTorch's default), got " + std::to_string(torch_threads));
   }
   ppo.validate(name);
