@@ -89,3 +89,9 @@ set_tests_properties(slurm_single_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90
 # anything (a clone of this checkout whose tagged tools/build.sh is a stub).
 add_test(NAME study_scripts_args COMMAND ${STARLING_SOURCE_DIR}/tests/tools/study_scripts_test.sh ${STARLING_SOURCE_DIR})
 set_tests_properties(study_scripts_args PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The HTML report of the study's committed parts, opened in headless Chromium: every figure drawn,
+# no script or console error, no page wider than the window, the headline first (docs/report.md).
+add_test(NAME report_in_browser COMMAND ${STARLING_SOURCE_DIR}/tests/tools/report_browser_test.sh
+  $<TARGET_FILE:starling> ${STARLING_SOURCE_DIR})
+set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(cmake g++ make git sqlite3 sumo sumo-tools libtorch-dev libopenblas0-pthread libeigen3-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev libsqlite3-dev zlib1g-dev
           pybind11-dev python3-dev python3-numpy python3-pytest xvfb xauth ffmpeg gnuplot-nox python3-scipy
-          slurm-wlm munge)
+          slurm-wlm munge chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

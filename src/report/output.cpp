@@ -82,74 +82,171 @@ std::string csv_text(const Table& t) {
   return out;
 }
 
-std::string markdown(const Report& r, const std::vector<std::string>& plot_files) {
+// A table as the page shows it: a value column followed by its two interval columns
+// (<x>ci95_low, <x>ci95_high) becomes one column, "value [low, high]" (the value alone when the
+// interval is one point or absent), so the wide tables fit a page; the CSV keeps every column.
+struct Shown {
+  std::vector<std::string> columns;
+  std::vector<bool> text;  // per column: left-aligned text (not a number)
+  std::vector<std::vector<std::string>> rows;
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+Shown shown(const Table& t) {
+  Shown out;
+  std::vector<std::pair<std::size_t, bool>> groups;  // first column, merged with the next two
+  for (std::size_t i = 0; i < t.columns.size(); ++i) {
+    const bool merged = i + 2 < t.columns.size() && ends_with(t.columns[i + 1], "ci95_low") &&
+                        ends_with(t.columns[i + 2], "ci95_high");
+    groups.emplace_back(i, merged);
+    out.columns.push_back(merged ? t.columns[i] + " [95% CI]" : t.columns[i]);
+    if (merged) i += 2;
+  }
+  out.text.assign(groups.size(), true);
+  for (const auto& row : t.rows) {
+    std::vector<std::string> cells;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const auto [i, merged] = groups[g];
+      const Cell& v = row[i];
+      if (!std::holds_alternative<std::string>(v) && !std::holds_alternative<std::monostate>(v)) out.text[g] = false;
+      std::string cell = display_cell(v);
+      if (merged && !std::holds_alternative<std::monostate>(v)) {
+        const std::string lo = display_cell(row[i + 1]), hi = display_cell(row[i + 2]);
+        if (!lo.empty() && !hi.empty() && lo != hi) cell += " [" + lo + ", " + hi + "]";
+      }
+      cells.push_back(std::move(cell));
+    }
+    out.rows.push_back(std::move(cells));
+  }
+  return out;
+}
+
+const char* const kCurvesText =
+    "Success rate per training iteration (iterations table: every agent that ended in the iteration, target cars "
+    "included) against env steps; one line per attack in its fixed colour (benign blue, anti-correlated red), the "
+    "mean over seeds with its 95% bootstrap band where a line has two seeds or more.";
+const char* const kForestText =
+    "Each attacked cell's victims: Starling's attack-minus-benign difference paired by seed (point, 95% bootstrap "
+    "interval) and the study's difference (open square) where it has the cell.";
+
+void markdown_table(std::ostringstream& md, const Table& t) {
+  md << "\n## " << t.title << (t.csv ? " (`" + t.name + ".csv`)" : std::string()) << "\n\n";
+  if (!t.note.empty()) md << t.note << "\n\n";
+  if (t.rows.empty()) {
+    md << "(none)\n";
+    return;
+  }
+  const Shown v = shown(t);
+  md << "|";
+  for (const auto& c : v.columns) md << " " << md_escape(c) << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < v.columns.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& row : v.rows) {
+    md << "|";
+    for (const std::string& c : row) md << " " << md_escape(c) << " |";
+    md << "\n";
+  }
+}
+
+// The report's order, in both documents: the headline (the study's question answered), the
+// figures (forest plots, then learning curves), exposure, then the details.
+std::string markdown(const Report& r, const std::vector<std::string>& forest_files, const std::vector<std::string>& curve_files) {
   std::ostringstream md;
   md << "# Starling report\n\nRun store: `" << r.db << "`\n\n";
   for (const auto& line : r.header) md << "- " << line << "\n";
-  md << "\nEvery table is also a CSV file of the same name in this folder (exact values; here rounded to 3 "
-        "decimals). Method: docs/report.md.\n";
+  md << "\nEvery table but the headline is also a CSV file of the same name in this folder (exact values; here "
+        "rounded to 3 decimals, a value and its 95% interval in one column); the headline shows columns of "
+        "`verdicts_*.csv`. Method: docs/report.md.\n";
   for (const Table& t : r.tables) {
-    if (!t.in_markdown) continue;
-    md << "\n## " << t.title << " (`" << t.name << ".csv`)\n\n";
-    if (!t.note.empty()) md << t.note << "\n\n";
-    if (t.rows.empty()) {
-      md << "(none)\n";
-      continue;
-    }
-    md << "|";
-    for (const auto& c : t.columns) md << " " << md_escape(c) << " |";
-    md << "\n|";
-    for (std::size_t i = 0; i < t.columns.size(); ++i) md << "---|";
-    md << "\n";
-    for (const auto& row : t.rows) {
-      md << "|";
-      for (const Cell& c : row) md << " " << md_escape(display_cell(c)) << " |";
-      md << "\n";
-    }
+    if (t.in_markdown && t.section == Section::headline) markdown_table(md, t);
   }
-  if (!plot_files.empty()) {
-    md << "\n## Learning curves (`curves.csv`)\n\nSuccess rate per training iteration (iterations table: every agent "
-          "that ended in the iteration, target cars included) against env steps; one line per attack, the mean over "
-          "seeds with its 95% bootstrap band.\n\n";
-    for (const auto& f : plot_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+  if (!forest_files.empty()) {
+    md << "\n## Paired differences, attack minus benign (forest plots)\n\n" << kForestText << "\n\n";
+    for (const auto& f : forest_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+  }
+  if (!curve_files.empty()) {
+    md << "\n## Learning curves (`curves.csv`)\n\n" << kCurvesText << "\n\n";
+    for (const auto& f : curve_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+  }
+  for (const Table& t : r.tables) {
+    if (t.in_markdown && t.section == Section::exposure) markdown_table(md, t);
+  }
+  md << "\n# Details\n";
+  for (const Table& t : r.tables) {
+    if (t.in_markdown && t.section == Section::details) markdown_table(md, t);
   }
   return md.str();
 }
 
-std::string html(const Report& r, const std::vector<std::pair<std::string, std::string>>& svgs) {
+void html_table(std::ostringstream& h, const Table& t) {
+  if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
+  if (t.rows.empty()) {
+    h << "<p>(none)</p>\n";
+    return;
+  }
+  const Shown v = shown(t);
+  // The box scrolls sideways if a table is still wider than the page; the page itself never does.
+  h << "<div class=\"wide\"><table><tr>";
+  for (std::size_t i = 0; i < v.columns.size(); ++i) {
+    h << (v.text[i] ? "<th class=\"t\">" : "<th>") << html_escape(v.columns[i]) << "</th>";
+  }
+  h << "</tr>\n";
+  for (const auto& row : v.rows) {
+    h << "<tr>";
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      h << (v.text[i] ? "<td class=\"t\">" : "<td>") << html_escape(row[i]) << "</td>";
+    }
+    h << "</tr>\n";
+  }
+  h << "</table></div>\n";
+}
+
+std::string html_heading(const Table& t) {
+  return html_escape(t.title) + (t.csv ? " (" + html_escape(t.name) + ".csv)" : std::string());
+}
+
+std::string html(const Report& r, const std::vector<std::pair<std::string, std::string>>& forests,
+                 const std::vector<std::pair<std::string, std::string>>& curves) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Starling report</title>\n<style>\n"
-       "body{font-family:sans-serif;margin:2em;max-width:80em}table{border-collapse:collapse;margin:0.5em 0 1.5em}"
-       "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;font-size:90%}th{background:#eee}"
-       "td.t{text-align:left}svg{max-width:100%;height:auto}\n</style></head><body>\n<h1>Starling report</h1>\n<p>Run store: <code>"
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>Starling report</title>\n<style>\n"
+       "body{font-family:sans-serif;margin:1.5em auto;padding:0 1em;max-width:72em}"
+       "table{border-collapse:collapse;margin:0.5em 0 1em}"
+       "td,th{border:1px solid #bbb;padding:2px 5px;text-align:right;font-size:85%;white-space:nowrap}"
+       "th{background:#eee}td.t,th.t{text-align:left}div.wide{max-width:100%;overflow-x:auto}"
+       "svg{max-width:100%;height:auto}figure{margin:0.5em 0}details{margin:0.3em 0}"
+       "summary{cursor:pointer;font-weight:bold}code{word-break:break-all}\n"
+       "</style></head><body>\n<h1>Starling report</h1>\n<p>Run store: <code>"
     << html_escape(r.db) << "</code></p>\n<ul>\n";
   for (const auto& line : r.header) h << "<li>" << html_escape(line) << "</li>\n";
   h << "</ul>\n";
   for (const Table& t : r.tables) {
-    if (!t.in_markdown) continue;
-    h << "<h2>" << html_escape(t.title) << " (" << html_escape(t.name) << ".csv)</h2>\n";
-    if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
-    if (t.rows.empty()) {
-      h << "<p>(none)</p>\n";
-      continue;
-    }
-    h << "<table><tr>";
-    for (const auto& c : t.columns) h << "<th>" << html_escape(c) << "</th>";
-    h << "</tr>\n";
-    for (const auto& row : t.rows) {
-      h << "<tr>";
-      for (const Cell& c : row) {
-        h << (std::holds_alternative<std::string>(c) ? "<td class=\"t\">" : "<td>") << html_escape(display_cell(c))
-          << "</td>";
-      }
-      h << "</tr>\n";
-    }
-    h << "</table>\n";
+    if (!t.in_markdown || t.section != Section::headline) continue;
+    h << "<h2>" << html_heading(t) << "</h2>\n";
+    html_table(h, t);
   }
-  if (!svgs.empty()) {
-    h << "<h2>Learning curves</h2>\n<p>Success rate per training iteration (target cars included) against env steps; "
-         "one line per attack, the mean over seeds with its 95% bootstrap band.</p>\n";
+  auto figures = [&](const char* title, const char* text, const std::vector<std::pair<std::string, std::string>>& svgs) {
+    if (svgs.empty()) return;
+    h << "<h2>" << title << "</h2>\n<p>" << html_escape(text) << "</p>\n";
     for (const auto& [name, svg] : svgs) h << "<figure>" << svg << "<figcaption>" << html_escape(name) << "</figcaption></figure>\n";
+  };
+  figures("Paired differences, attack minus benign", kForestText, forests);
+  figures("Learning curves", kCurvesText, curves);
+  for (const Table& t : r.tables) {
+    if (!t.in_markdown || t.section != Section::exposure) continue;
+    h << "<h2>" << html_heading(t) << "</h2>\n";
+    html_table(h, t);
+  }
+  h << "<h2>Details</h2>\n<p>Per-run and per-cell tables, collapsed: click a title to open it.</p>\n";
+  for (const Table& t : r.tables) {
+    if (!t.in_markdown || t.section != Section::details) continue;
+    h << "<details><summary>" << html_heading(t) << "</summary>\n";
+    html_table(h, t);
+    h << "</details>\n";
   }
   h << "</body></html>\n";
   return h.str();
@@ -411,6 +508,7 @@ std::string display_cell(const Cell& c) {
     std::snprintf(buf, sizeof buf, "%.3f", a < 1e-9 ? 0.0 : *d);
     return buf;
   }
+  if (const auto* text = std::get_if<std::string>(&c)) return *text;  // as it reads, not CSV-quoted
   return csv_cell(c);
 }
 
@@ -495,28 +593,29 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
     // A handled signal (the CLI installs the handlers) stops the write between files; the
     // temporary folder is removed below, so nothing is left behind.
     for (const Table& t : report.tables) {
+      if (!t.csv) continue;
       throw_if_interrupted("while writing " + t.name + ".csv");
       write_file(tmp / (t.name + ".csv"), csv_text(t));
       ++w.csv_files;
     }
-    std::vector<std::string> plot_files;
-    std::vector<std::pair<std::string, std::string>> svgs;
+    std::vector<std::string> forest_files, curve_files;
+    std::vector<std::pair<std::string, std::string>> forest_svgs, curve_svgs;
     if (def.plots) {
       fs::create_directory(tmp / "plots");
       for (const ForestPlot& f : report.forests) {
-        svgs.emplace_back(f.stem, forest(f, tmp / "plots"));
-        plot_files.push_back(f.stem);
+        forest_svgs.emplace_back(f.stem, forest(f, tmp / "plots"));
+        forest_files.push_back(f.stem);
         ++w.plots;
       }
       for (const CurvePlot& p : report.plots) {
-        svgs.emplace_back(p.stem, plot(p, tmp / "plots"));
-        plot_files.push_back(p.stem);
+        curve_svgs.emplace_back(p.stem, plot(p, tmp / "plots"));
+        curve_files.push_back(p.stem);
         ++w.plots;
       }
     }
     throw_if_interrupted("before writing report.md");
-    write_file(tmp / "report.md", markdown(report, plot_files));
-    write_file(tmp / "report.html", html(report, svgs));
+    write_file(tmp / "report.md", markdown(report, forest_files, curve_files));
+    write_file(tmp / "report.html", html(report, forest_svgs, curve_svgs));
     {
       std::string listed;
       std::error_code ec;

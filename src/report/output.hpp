@@ -32,7 +32,8 @@ struct Written {
 Written write_report(const Report& report, const std::string& out_dir, const WriteDef& def);
 
 // Formatting, exposed for the tests: a cell as CSV writes it (reals in the shortest form that reads
-// back as the same double, text quoted when needed) and as Markdown shows it (reals to 3 decimals).
+// back as the same double, text quoted when needed) and as Markdown and HTML show it (reals to 3
+// decimals, text as it reads).
 std::string csv_cell(const Cell& c);
 std::string display_cell(const Cell& c);
 

@@ -215,23 +215,27 @@ class Builder {
     }
     rep.tables.push_back(exposure_runs_table());
     rep.tables.push_back(exposure_cells_table());
+    rep.tables.back().section = Section::exposure;
     rep.tables.push_back(std::move(excluded_));
     rep.plots = curves();
     rep.tables.push_back(curves_table(rep.plots));
     rep.tables.push_back(references_table(rep.plots));
     // The study's verdicts first: the table a reader comes for, joined from the tables above.
-    std::vector<Table> verdicts;
+    std::vector<Table> headlines, verdicts;
     for (const std::string command : {"train", "eval"}) {
       const Table* cells = find_table(rep, "cells_" + command + "_victims");
       const Table* diffs = find_table(rep, "differences_" + command);
       if (!cells || !diffs) continue;
-      verdicts.push_back(verdict_table(command, *cells, *diffs, *find_table(rep, "exposure_cells")));
+      Table full = verdict_table(command, *cells, *diffs, *find_table(rep, "exposure_cells"));
+      headlines.push_back(headline_table(full));
+      verdicts.push_back(std::move(full));
       for (const char* m : {"success", "crash"}) {
         ForestPlot f = forest(command, m, *diffs);
         if (!f.rows.empty()) rep.forests.push_back(std::move(f));
       }
     }
     rep.tables.insert(rep.tables.begin(), std::make_move_iterator(verdicts.begin()), std::make_move_iterator(verdicts.end()));
+    rep.tables.insert(rep.tables.begin(), std::make_move_iterator(headlines.begin()), std::make_move_iterator(headlines.end()));
     return rep;
   }
 
@@ -548,6 +552,37 @@ class Builder {
         row.push_back(e ? at(exposure, *e, k) : Cell());
       }
       t.rows.push_back(std::move(row));
+    }
+    return t;
+  }
+
+  // The headline: the verdict table's columns a reader needs to answer the study's question, as a
+  // page-only view (no CSV of its own: the numbers are verdicts_<command>.csv's). The writers show
+  // each value with its interval in one cell, so it fits a page.
+  static Table headline_table(const Table& verdicts) {
+    Table t;
+    const std::string command = verdicts.name.substr(verdicts.name.find('_') + 1);
+    t.name = "headline_" + command;
+    t.csv = false;
+    t.section = Section::headline;
+    t.title = verdicts.title;
+    t.note = "Victims' rates per cell: the study's single run (Tables 1-2), Starling's mean over its seeds with its 95% "
+             "bootstrap interval, Starling's attack minus benign paired by seed with its interval next to the study's "
+             "difference, and the verdict (the study's difference inside Starling's interval, outside it with the same "
+             "sign, or of the opposite sign). Exposure: the attack's triggered steps as a share of the target cars' "
+             "steps. IQMs and counts: `" + verdicts.name + ".csv`, the first table under Details.";
+    const std::vector<std::string> keep = {"scenario", "algorithm", "attack", "metric", "study", "seeds", "mean",
+                                           "ci95_low", "ci95_high", "difference", "difference_ci95_low",
+                                           "difference_ci95_high", "study_difference", "verdict",
+                                           "triggered_share_of_target_steps"};
+    std::vector<std::size_t> cols;
+    for (const std::string& k : keep) cols.push_back(column(verdicts, k));
+    t.columns = keep;
+    t.columns.back() = "exposure";
+    for (const auto& row : verdicts.rows) {
+      std::vector<Cell> r;
+      for (std::size_t c : cols) r.push_back(row[c]);
+      t.rows.push_back(std::move(r));
     }
     return t;
   }

@@ -30,6 +30,11 @@ struct ReportDef {
 // Markdown and HTML); std::monostate is an empty cell (no value, e.g. no study number).
 using Cell = std::variant<std::monostate, std::string, std::int64_t, double>;
 
+// Where a table stands in report.md / report.html: the headline (the study's question answered)
+// first, the figures after it, then exposure, then the details (per-run and per-cell tables,
+// collapsed in the HTML page).
+enum class Section { headline, exposure, details };
+
 struct Table {
   std::string name;   // file stem of its CSV (cells_train_victims -> cells_train_victims.csv)
   std::string title;  // heading in report.md / report.html
@@ -37,6 +42,8 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
   bool in_markdown = true;  // false: CSV only (long tables such as the curve points)
+  bool csv = true;          // false: a page-only view of other tables' columns (the headline)
+  Section section = Section::details;
 };
 
 // One line of a learning-curve plot: one attack's mean success over its seeds with an interval.

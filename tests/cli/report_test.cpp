@@ -191,7 +191,10 @@ TEST_F(ReportCli, NumbersMatchSqlFilesExistAndHtmlEmbedsPlots) {
   EXPECT_EQ(html.find("src="), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);
-  EXPECT_NE(html.find("<h2>Victims' rates at the end of training"), std::string::npos);
+  // The answer first; the per-cell and per-run tables collapsed under Details.
+  EXPECT_NE(html.find("<details><summary>Victims' rates at the end of training"), std::string::npos);
+  EXPECT_LT(html.find("<h2>The study's question"), html.find("<h2>Paired differences"));
+  EXPECT_LT(html.find("<h2>Paired differences"), html.find("<details>"));
   const std::string md = read_text(fs::path(out) / "report.md");
   EXPECT_NE(md.find("last 5% of each train run's iterations"), std::string::npos);
 

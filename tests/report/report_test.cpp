@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "support/report_store.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -176,7 +177,12 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_EQ(text(ds, diff, "verdict"), "");  // no study cell
   EXPECT_DOUBLE_EQ(real(row(diff, {"intersection", "ippo", "random", "victims", "out"}), diff, "mean_difference"), 0.25);
   // The verdicts table: the cells' and differences' own numbers side by side, exposure of the cell.
-  ASSERT_EQ(rep.tables.front().name, "verdicts_train");
+  // The headline first: a page-only view of the verdicts' columns (no CSV of its own).
+  ASSERT_EQ(rep.tables.front().name, "headline_train");
+  EXPECT_FALSE(rep.tables.front().csv);
+  EXPECT_EQ(rep.tables.front().section, Section::headline);
+  EXPECT_EQ(table(rep, "exposure_cells").section, Section::exposure);
+  EXPECT_EQ(table(rep, "runs_train").section, Section::details);
   const Table& ver = table(rep, "verdicts_train");
   const auto& vr = row(ver, {"intersection", "ippo", "random", "success"});
   EXPECT_DOUBLE_EQ(real(vr, ver, "mean"), 0.25);
@@ -185,6 +191,11 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_DOUBLE_EQ(real(vr, ver, "difference_ci95_high"), -0.25);
   EXPECT_EQ(text(vr, ver, "triggered_steps"), "3");
   EXPECT_DOUBLE_EQ(real(vr, ver, "triggered_share_of_agent_steps"), 3.0 / 4000);
+  const Table& head = rep.tables.front();
+  const auto& hr = row(head, {"intersection", "ippo", "random", "success"});
+  EXPECT_DOUBLE_EQ(real(hr, head, "difference"), -0.375);
+  EXPECT_DOUBLE_EQ(real(hr, head, "exposure"), real(vr, ver, "triggered_share_of_target_steps"));
+  EXPECT_EQ(head.rows.size(), ver.rows.size());
   const auto& vb = row(ver, {"intersection", "ippo", "benign", "success"});
   EXPECT_DOUBLE_EQ(real(vb, ver, "mean"), 0.625);
   EXPECT_EQ(text(vb, ver, "difference"), "");  // benign is the baseline
@@ -303,6 +314,8 @@ TEST(ReportOutput, CellFormatting) {
   EXPECT_EQ(display_cell(Cell(-1e-17)), "0.000");
   EXPECT_EQ(display_cell(Cell(-0.0)), "0.000");
   EXPECT_EQ(display_cell(Cell(0.0006)), "0.001");
+  EXPECT_EQ(display_cell(Cell(std::string("outside, same sign"))), "outside, same sign");  // not CSV-quoted
+  EXPECT_EQ(csv_cell(Cell(std::string("outside, same sign"))), "\"outside, same sign\"");
 }
 
 TEST(ReportOutput, WritesFilesAndReplacesOnlyAnEarlierReport) {
@@ -314,12 +327,19 @@ TEST(ReportOutput, WritesFilesAndReplacesOnlyAnEarlierReport) {
   WriteDef no_plots;
   no_plots.plots = false;
   const Written w = write_report(rep, out.string(), no_plots);
-  EXPECT_EQ(w.csv_files, static_cast<int>(rep.tables.size()));
+  const auto csv_tables = std::count_if(rep.tables.begin(), rep.tables.end(), [](const Table& t) { return t.csv; });
+  EXPECT_EQ(w.csv_files, static_cast<int>(csv_tables));
+  for (const Table& t : rep.tables) {  // the page-only tables are the headlines, one per verdicts table
+    if (!t.csv) {
+      EXPECT_EQ(t.name.rfind("headline_", 0), 0u) << t.name;
+    }
+  }
   EXPECT_EQ(w.plots, 0);
-  for (const Table& t : rep.tables) EXPECT_TRUE(fs::exists(out / (t.name + ".csv"))) << t.name;
+  for (const Table& t : rep.tables) EXPECT_EQ(fs::exists(out / (t.name + ".csv")), t.csv) << t.name;
   EXPECT_FALSE(fs::exists(out / "plots"));
   const std::string md = read(out / "report.md");
-  EXPECT_NE(md.find("| intersection | ippo | random | victims | success | 2 | -0.375 | -0.500 | -0.250 |"),
+  // A value and its interval share a cell on the page.
+  EXPECT_NE(md.find("| intersection | ippo | random | victims | success | 2 | -0.375 [-0.500, -0.250] |"),
             std::string::npos) << md;
   EXPECT_EQ(read(out / "runs_train.csv").substr(0, 36), "run_id,scenario,algorithm,attack,see");
 
