@@ -1,12 +1,14 @@
 #!/usr/bin/python3
-"""A scripted numpy policy drives one env episode of the intersection under the anti-correlated
-attack, through the PettingZoo-style ParallelEnv, and records it (with trajectories) in a run
-store that `starling replay` can play. Nothing is trained.
+"""A policy drives one env episode of the intersection under the anti-correlated attack, through
+the PettingZoo-style ParallelEnv, and records it (with trajectories) in a run store that
+`starling replay` can play: a trained checkpoint's policy (--checkpoint, starling.Policy), or
+without one a scripted numpy policy.
 
     PYTHONPATH=build/python SUMO_HOME=/usr/share/sumo /usr/bin/python3 python/examples/attack_episode.py \
-        --db results/python.sqlite
+        --db results/python.sqlite \
+        --checkpoint results/study/checkpoints/study_intersection/intersection-ippo-local-benign-s1.ckpt
 
-The policy reads three observation fields (docs/observation.md): the heading error to the
+The scripted policy reads three observation fields (docs/observation.md): the heading error to the
 reference line (0), the lateral offset from the lane centre (8) and the nearest car ahead on the
 LiDAR (rays within +-15 degrees of the heading, 19..90): it steers back to the lane centre and
 brakes when a car is close ahead.
@@ -40,7 +42,13 @@ def main():
     ap.add_argument("--agents", type=int, default=0, help="0 = the scenario's")
     ap.add_argument("--horizon", type=int, default=0, help="0 = the scenario's")
     ap.add_argument("--attack", default="anti-correlated")
+    ap.add_argument("--checkpoint", help="a checkpoint of `starling train` to drive with (default: the scripted policy)")
     args = ap.parse_args()
+    act = policy
+    if args.checkpoint:
+        trained = starling.Policy.load(args.checkpoint)
+        print(f"driving with {trained.algorithm} policy {args.checkpoint}")
+        act = trained.act
 
     env = starling.ParallelEnv(args.scenario, agents=args.agents, horizon=args.horizon, seed=args.seed,
                                attack=args.attack)
@@ -54,7 +62,7 @@ def main():
     attacked_steps = 0
     while env.agents:
         names = env.agents
-        acts = policy(np.stack([obs[a] for a in names]))
+        acts = act(np.stack([obs[a] for a in names]))
         obs, rewards, terms, truncs, infos = env.step(dict(zip(names, acts)))
         attacked_steps += sum(i["attacked"] for i in infos.values())
         for a, i in infos.items():

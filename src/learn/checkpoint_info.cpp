@@ -56,4 +56,26 @@ std::optional<std::uint64_t> checkpoint_seed(const std::string& path) {
   }
 }
 
+CheckpointShape checkpoint_shape(const std::string& path) {
+  CheckpointShape shape;
+  shape.algorithm = checkpoint_algorithm(path);  // the same checks, and their messages
+  const std::string bytes = read_verified_checkpoint(path);
+  try {
+    torch::serialize::InputArchive ar;
+    ar.load_from(bytes.data(), bytes.size());
+    c10::IValue v;
+    // The records Learner::save writes (learner_io.cpp); before the depth was a setting: 2 layers.
+    ar.read("obs_dim", v);
+    shape.obs_dim = static_cast<int>(v.toInt());
+    ar.read("hidden", v);
+    shape.hidden = static_cast<int>(v.toInt());
+    shape.layers = ar.try_read("layers", v) ? static_cast<int>(v.toInt()) : 2;
+    ar.read("norm_count", v);
+    shape.normalised = v.toDouble() > 0;
+    return shape;
+  } catch (const c10::Error& e) {
+    throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
+  }
+}
+
 }  // namespace starling::learn

@@ -18,4 +18,13 @@ std::string checkpoint_algorithm(const std::string& path);
 // (trainer state older than starling-trainer-3).
 std::optional<std::uint64_t> checkpoint_seed(const std::string& path);
 
+// The shape of the checkpoint's learner, as its run was given it: what a learner that loads it
+// must be built with (Learner::load refuses another), after the same checks.
+struct CheckpointShape {
+  std::string algorithm;
+  int obs_dim = 0, hidden = 0, layers = 0;
+  bool normalised = false;  // the run normalised observations (--obs-norm): its normaliser saw data
+};
+CheckpointShape checkpoint_shape(const std::string& path);
+
 }  // namespace starling::learn
