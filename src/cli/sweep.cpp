@@ -427,6 +427,113 @@ void print_summary(const Grid& g, const std::vector<GridRun>& runs, const sweep:
   }
 }
 
+// A calibration probe's wall seconds: the run's own `starling train` (its settings, attack and
+// seed) for `iterations` iterations into a throwaway store and folder.
+double probe_seconds(const Grid& g, const GridRun& r, int iterations, const fs::path& dir) {
+  Grid pg = g;
+  pg.out = (dir / ("probe-" + std::to_string(iterations))).string();
+  pg.db = (dir / ("probe-" + std::to_string(iterations) + ".sqlite")).string();
+  GridRun pr = r;
+  long long per = 1024;
+  std::vector<sweep::Setting> kept;
+  for (const auto& [k, v] : r.settings) {
+    if (k == "steps-per-iteration") per = std::stoll(v);
+    if (k != "env-steps" && k != "checkpoint-every") kept.emplace_back(k, v);
+  }
+  kept.emplace_back("env-steps", std::to_string(per * iterations));
+  kept.emplace_back("checkpoint-every", std::to_string(iterations));
+  pr.settings = kept;
+  const std::string log = (dir / ("probe-" + std::to_string(iterations) + ".log")).string();
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = sweep::start_process(sweep::self_executable(), [&] {
+    std::vector<std::string> a = {"train"};
+    for (std::string& x : sweep::train_args(pg, pr)) a.push_back(std::move(x));
+    return a;
+  }(), log);
+  for (;;) {
+    throw_if_interrupted("while calibrating " + r.scenario + " " + r.algorithm);
+    const sweep::Exit e = sweep::wait_any(200);
+    if (e.pid != pid) continue;
+    if (e.code != 0) {
+      std::ifstream in(log);
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      throw SimulationError("the calibration run of " + r.scenario + " " + r.algorithm + " failed (exit " +
+                            std::to_string(e.code) + "): " + text.substr(text.size() > 600 ? text.size() - 600 : 0));
+    }
+    break;
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// `--estimate`: each (scenario, algorithm) with work left at the rate measured by this sweep's
+// completed runs, else --throughput, else a calibration: its first run's train for 1 and for 4
+// iterations, one process at a time; the difference is 3 iterations' time without start-up.
+void print_estimate(const Grid& g, const std::vector<GridRun>& runs, const std::vector<int>& wanted,
+                    const std::vector<sweep::TaskRecord>& records, double throughput, int jobs) {
+  sweep::Rates rates;
+  std::map<std::pair<std::string, std::string>, int> completed;
+  for (const GridRun& r : runs) {
+    if (records.at(static_cast<std::size_t>(r.task)).train_status == "completed") ++completed[{r.scenario, r.algorithm}];
+  }
+  for (const auto& [key, rate] : sweep::measured_rates(runs, records)) {
+    rates[key] = {rate, "measured: " + std::to_string(completed[key]) + " completed run(s) of this sweep"};
+  }
+  std::optional<fs::path> tmp;
+  for (int t : wanted) {
+    const GridRun& r = runs.at(static_cast<std::size_t>(t));
+    if (rates.count({r.scenario, r.algorithm})) continue;
+    if (sweep::next_action(g, sweep::facts_of(r, records.at(static_cast<std::size_t>(t)))) == Action::Done) continue;
+    if (throughput > 0) {
+      rates[{r.scenario, r.algorithm}] = {throughput, "--throughput"};
+      continue;
+    }
+    if (!tmp) {
+      std::string tmpl = (fs::temp_directory_path() / "starling-estimate-XXXXXX").string();
+      if (!::mkdtemp(tmpl.data())) throw SimulationError("cannot create a temporary folder for the calibration runs");
+      tmp = tmpl;
+    }
+    long long per = 1024;
+    for (const auto& [k, v] : r.settings) {
+      if (k == "steps-per-iteration") per = std::stoll(v);
+    }
+    std::cerr << "sweep " << g.name << ": calibrating " << r.scenario << " " << r.algorithm << " (" << r.name
+              << "'s settings, 1 and 4 iterations of " << per << " env steps)\n";
+    const fs::path dir = *tmp / std::to_string(t);
+    fs::create_directories(dir);
+    const double one = probe_seconds(g, r, 1, dir), four = probe_seconds(g, r, 4, dir);
+    const double rate = 3.0 * static_cast<double>(per) / std::max(1e-3, four - one);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "calibrated: 3 iterations in %.1f s", four - one);
+    rates[{r.scenario, r.algorithm}] = {rate, buf};
+  }
+  if (tmp) {
+    std::error_code ec;
+    fs::remove_all(*tmp, ec);
+  }
+  const sweep::Cost c = sweep::sweep_cost(g, runs, wanted, records, rates, jobs, kTrainDefaultEnvSteps);
+  std::cout << "sweep " << g.name << " (grid " << g.file << "): " << wanted.size() << " runs wanted, " << c.done
+            << " done; the rest, " << jobs << " at a time" << (g.eval_episodes > 0 ? ", each with its eval of " +
+                                                                   std::to_string(g.eval_episodes) + " env episodes" : "")
+            << ":\n";
+  std::size_t sw = 9, aw = 10;
+  for (const sweep::CostLine& l : c.lines) sw = std::max(sw, l.scenario.size() + 1), aw = std::max(aw, l.algorithm.size() + 1);
+  std::cout << std::left << std::setw(static_cast<int>(sw)) << "scenario" << std::setw(static_cast<int>(aw)) << "algorithm"
+            << std::setw(6) << "runs" << std::setw(12) << "env steps" << std::setw(12) << "steps/s" << std::setw(11)
+            << "per run" << "rate from\n";
+  for (const sweep::CostLine& l : c.lines) {
+    char steps[32], rate[32];
+    std::snprintf(steps, sizeof steps, "%.3gM", l.env_steps / 1e6);
+    std::snprintf(rate, sizeof rate, "%.0f", l.rate.env_steps_per_s);
+    std::cout << std::setw(static_cast<int>(sw)) << l.scenario << std::setw(static_cast<int>(aw)) << l.algorithm << std::setw(6)
+              << l.runs << std::setw(12) << steps << std::setw(12) << rate << std::setw(11)
+              << sweep::duration_text(l.run_seconds / std::max(1, l.runs)) << l.rate.source << "\n";
+  }
+  std::cout << "total: " << sweep::duration_text(c.run_seconds) << " of runs; about " << sweep::duration_text(c.wall_seconds)
+            << " of wall time with --jobs " << jobs << " (runs started in task order on the first free slot)\n";
+  std::cout << "a calibration's rate is of a run's first iterations alone on the machine; runs sharing the cores, and "
+               "the later iterations of a run as its flock learns, can be slower\n";
+}
+
 }  // namespace
 
 int sweep_command(const std::vector<std::string>& args) {
@@ -436,7 +543,7 @@ int sweep_command(const std::vector<std::string>& args) {
     int jobs = cores, task = -1, parallel = 32;
     std::string tasks_text;
     double deadline_min = 0, throughput = 0;
-    bool status = false, shared_store = false;
+    bool status = false, shared_store = false, estimate = false;
     std::vector<std::string> slurm_options;
     po::options_description desc("Options");
     desc.add_options()
@@ -444,11 +551,12 @@ int sweep_command(const std::vector<std::string>& args) {
         ("grid", po::value(&grid_file)->required(), "the grid file (the first argument), e.g. configs/smoke.ini")
         ("jobs,j", from_def(&jobs), "runs at once, each a process of its own (default: the machine's hardware threads)")
         ("out", po::value(&out_dir), "the sweep's folder, instead of the grid's [sweep] out (and its db, unless [sweep] db names one)")
+        ("estimate", po::bool_switch(&estimate), "print the wall time of the runs left (per scenario and algorithm, from this sweep's completed runs, else --throughput, else a calibration run of each: 1 and 4 iterations) and exit")
         ("status", po::bool_switch(&status), "list every run's state (done, pending, running, killed, interrupted, failed, gave-up, eval-pending) and exit")
         ("task", po::value(&task), "run only task I of the expanded grid (a Slurm array task: --task \"$SLURM_ARRAY_TASK_ID\")")
         ("tasks", po::value(&tasks_text), "run only these tasks, e.g. 0-11 or 0,4,8-9: one part of the grid, with --out giving the part its own store (merge the parts with `starling merge`)")
         ("deadline", po::value(&deadline_min), "start no run that cannot finish within MINUTES from now (estimated from the store's completed runs of the same scenario and algorithm, else --throughput); the part then ends cleanly, the rest left pending")
-        ("throughput", po::value(&throughput), "with --deadline: env steps per second to assume where the store has no completed train run of a scenario and algorithm yet")
+        ("throughput", po::value(&throughput), "with --deadline or --estimate: env steps per second to assume where the store has no completed train run of a scenario and algorithm yet")
         ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run, each with its own store under <out>/tasks/), DIR/merge.sbatch (merges them into <out>/sweep.sqlite), DIR/submit.sh (submits both) and DIR/tasks.tsv, and exit")
         ("slurm-shared-store", po::bool_switch(&shared_store), "with --emit-slurm: every array task writes to the grid's one store instead (no merge step; only on a file system with working locks, never NFS)")
         ("slurm-parallel", from_def(&parallel), "with --emit-slurm: array tasks running at once (--array=0-N%K)")
@@ -457,7 +565,7 @@ int sweep_command(const std::vector<std::string>& args) {
     positional.add("grid", 1);
     po::variables_map vm;
     const std::string usage =
-        "usage: starling sweep GRID.ini [--jobs N] [--status] [--task I] [--emit-slurm DIR]\n\n"
+        "usage: starling sweep GRID.ini [--jobs N] [--status] [--estimate] [--task I] [--emit-slurm DIR]\n\n"
         "Runs every run of a grid (scenarios x algorithms x attacks x seeds; docs/sweeps.md) as `starling train`\n"
         "processes, --jobs at a time, all writing to the grid's run store ([sweep] db, default\n"
         "results/sweeps/<name>/sweep.sqlite), each with checkpoints in <out>/runs/<run> and a log in <out>/logs/<run>.log.\n"
@@ -492,7 +600,12 @@ int sweep_command(const std::vector<std::string>& args) {
     if (vm.count("throughput") && !(throughput > 0 && std::isfinite(throughput))) {
       throw InputError("--throughput must be a positive number of env steps per second, got " + number_text(throughput));
     }
-    if (vm.count("throughput") && !vm.count("deadline")) throw InputError("--throughput only matters with --deadline; add --deadline MINUTES or drop it");
+    if (vm.count("throughput") && !vm.count("deadline") && !estimate) {
+      throw InputError("--throughput only matters with --deadline or --estimate; add one or drop it");
+    }
+    if (estimate && (status || vm.count("deadline") || vm.count("emit-slurm"))) {
+      throw InputError("--estimate prints the cost and exits; drop --status, --deadline and --emit-slurm");
+    }
     const bool emit = vm.count("emit-slurm") > 0;
     if (emit && emit_dir.empty()) throw InputError("--emit-slurm must name a folder for the job scripts");
     if (emit && (status || task >= 0)) throw InputError("--emit-slurm writes a script and exits; drop --status and --task");
@@ -525,6 +638,21 @@ int sweep_command(const std::vector<std::string>& args) {
       RunStore store(g.db);
       store.register_sweep(def);  // refuses a database of another grid; writes only into an empty one
       print_status(g, runs, store.sweep_state(g.name), part);
+      return 0;
+    }
+    if (estimate) {
+      std::vector<int> wanted = task >= 0 ? std::vector<int>{task} : part;
+      if (wanted.empty()) {
+        for (const GridRun& r : runs) wanted.push_back(r.task);
+      }
+      std::vector<sweep::TaskRecord> records(runs.size());
+      if (fs::exists(g.db)) {
+        RunStore store(g.db);
+        store.register_sweep(def);  // refuses a database of another grid; writes only into an empty one
+        records = records_of(store.sweep_state(g.name));
+      }
+      install_interrupt_handlers();
+      print_estimate(g, runs, wanted, records, throughput, task >= 0 ? 1 : jobs);
       return 0;
     }
     if (vm.count("deadline") && throughput <= 0 && !fs::exists(g.db)) {

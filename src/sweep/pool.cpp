@@ -186,6 +186,48 @@ double estimate_seconds(const Grid& g, const GridRun& r, Action a, const TaskRec
   return steps / rate;
 }
 
+}  // namespace
+
+Cost sweep_cost(const Grid& g, const std::vector<GridRun>& runs, const std::vector<int>& wanted,
+                const std::vector<TaskRecord>& records, const Rates& rates, int jobs, long long default_env_steps) {
+  Cost cost;
+  std::vector<double> slots(static_cast<std::size_t>(std::max(1, jobs)), 0.0);
+  for (int task : wanted) {
+    const GridRun& r = runs.at(static_cast<std::size_t>(task));
+    const TaskRecord& rec = records.at(static_cast<std::size_t>(task));
+    Action a = next_action(g, facts_of(r, rec));
+    if (a == Action::Done) {
+      ++cost.done;
+      continue;
+    }
+    if (a == Action::Busy || a == Action::GaveUp) continue;  // not this sweep's to run
+    const Rate& rate = rates.at({r.scenario, r.algorithm});
+    double seconds = estimate_seconds(g, r, a, rec, rate.env_steps_per_s, default_env_steps);
+    double steps = seconds * rate.env_steps_per_s;
+    if (a != Action::Eval && g.eval_episodes > 0) {  // its eval follows the train
+      const double eval = estimate_seconds(g, r, Action::Eval, rec, rate.env_steps_per_s, default_env_steps);
+      seconds += eval;
+      steps += eval * rate.env_steps_per_s;
+    }
+    auto line = std::find_if(cost.lines.begin(), cost.lines.end(),
+                             [&](const CostLine& l) { return l.scenario == r.scenario && l.algorithm == r.algorithm; });
+    if (line == cost.lines.end()) {
+      cost.lines.push_back({r.scenario, r.algorithm, 0, 0, rate, 0});
+      line = cost.lines.end() - 1;
+    }
+    ++line->runs;
+    line->env_steps += steps;
+    line->run_seconds += seconds;
+    cost.run_seconds += seconds;
+    // The next run starts on the slot that frees first.
+    *std::min_element(slots.begin(), slots.end()) += seconds;
+  }
+  cost.wall_seconds = *std::max_element(slots.begin(), slots.end());
+  return cost;
+}
+
+namespace {
+
 // The mean duration of a run: of the train runs this process finished, else of the running
 // trains' own estimates (elapsed + the "N s left" of their logs); 0 when nothing is known.
 double mean_duration(const std::vector<double>& durations, const std::map<pid_t, Running>& running,

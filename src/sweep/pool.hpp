@@ -50,6 +50,32 @@ RunFacts facts_of(const GridRun& run, const TaskRecord& record);
 std::map<std::pair<std::string, std::string>, double> measured_rates(const std::vector<GridRun>& runs,
                                                                     const std::vector<TaskRecord>& records);
 
+// The cost of a grid before it runs (`starling sweep --estimate`): every wanted task that is not
+// done, at its (scenario, algorithm)'s rate, list-scheduled in task order onto `jobs` slots as
+// run_pool starts them (a train its budget, a resume what is left, an eval its episodes at 1100
+// env steps each, as the deadline's estimate).
+struct Rate {
+  double env_steps_per_s = 0;
+  std::string source;  // where it was measured, for the table
+};
+using Rates = std::map<std::pair<std::string, std::string>, Rate>;
+struct CostLine {
+  std::string scenario, algorithm;
+  int runs = 0;             // tasks with work left
+  double env_steps = 0;     // their env steps left (evals' included)
+  Rate rate;
+  double run_seconds = 0;   // their time, one after another
+};
+struct Cost {
+  std::vector<CostLine> lines;  // per (scenario, algorithm), in grid order
+  double run_seconds = 0;       // every run one after another
+  double wall_seconds = 0;      // on `jobs` slots
+  int done = 0;                 // wanted tasks already done
+};
+// std::out_of_range when a (scenario, algorithm) with work left has no rate (the caller checks).
+Cost sweep_cost(const Grid& grid, const std::vector<GridRun>& runs, const std::vector<int>& wanted,
+                const std::vector<TaskRecord>& records, const Rates& rates, int jobs, long long default_env_steps);
+
 struct PoolDef {
   int jobs = 1;                 // runs at once
   bool forward_signals = true;  // a stop signal is forwarded once to each child (false under Slurm)

@@ -74,6 +74,9 @@ TEST(Sweep, SmokeGridRunsEveryRunOnceAndASecondSweepSkipsThem) {
   ASSERT_EQ(status.exit_code, 0) << status;
   EXPECT_EQ(count_of(status.out, " done "), 8u + 1u) << status.out;  // each run's line and the summary
   EXPECT_NE(status.out.find("states: done 8\n"), std::string::npos) << status.out;
+  const Result cost = run_starling({"sweep", grid, "--out", tmp / "out", "--estimate"}, source_dir());
+  ASSERT_EQ(cost.exit_code, 0) << cost;
+  EXPECT_NE(cost.out.find("8 runs wanted, 8 done"), std::string::npos) << cost.out;
 
   // The sweep's database through the report: one cell per algorithm and attack, over both seeds.
   const Result report = run_starling({"report", "--db", db_path, "--out", tmp / "report", "--resamples", "200"}, source_dir());
@@ -86,6 +89,32 @@ TEST(Sweep, SmokeGridRunsEveryRunOnceAndASecondSweepSkipsThem) {
   EXPECT_EQ(lines_of(read_text(tmp / "report/runs_train.csv")).size(), 1u + 8u);
   EXPECT_EQ(lines_of(read_text(tmp / "report/runs_eval.csv")).size(), 1u + 8u);
   EXPECT_TRUE(fs::exists(tmp / "report/report.html"));
+}
+
+TEST(Sweep, EstimatePrintsTheGridsWallTimeFromARateAndFromACalibration) {
+  TempDir tmp;
+  // Three runs of 6000 env steps at --throughput 100: 60 s each, 3m00s in all, on two jobs 2m00s
+  // (two at once, then the third). Nothing runs and no store is made.
+  write_text(tmp / "g.ini", tiny_grid(tmp / "g", "1-3", "", 6000));
+  const Result r = run_starling({"sweep", tmp / "g.ini", "--estimate", "--throughput", "100", "--jobs", "2"}, tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("3 runs wanted, 0 done"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1m00s"), std::string::npos) << r.out;  // per run
+  EXPECT_NE(r.out.find("--throughput"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total: 3m00s of runs; about 2m00s of wall time with --jobs 2"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(tmp / "g"));
+  // Without a rate: each (scenario, algorithm) is calibrated by its first run's settings for 1 and
+  // 4 iterations; its rate is positive and its temporary folders are gone.
+  const Result c = run_starling({"sweep", tmp / "g.ini", "--estimate", "--tasks", "0-1"}, tmp.path());
+  ASSERT_EQ(c.exit_code, 0) << c;
+  EXPECT_NE(c.err.find("calibrating"), std::string::npos) << c.err;
+  EXPECT_NE(c.out.find("2 runs wanted, 0 done"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("calibrated: 3 iterations in"), std::string::npos) << c.out;
+  EXPECT_FALSE(fs::exists(tmp / "g"));
+  // Refused where it means nothing.
+  const Result bad = run_starling({"sweep", tmp / "g.ini", "--estimate", "--status"}, tmp.path());
+  EXPECT_EQ(bad.exit_code, 2) << bad;
+  EXPECT_NE(bad.err.find("--estimate prints the cost and exits"), std::string::npos) << bad.err;
 }
 
 TEST(Sweep, InterruptedSweepResumesToTheRecordsOfAnUninterruptedOne) {

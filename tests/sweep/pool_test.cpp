@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,44 @@ TEST(Pool, MeasuredRatesPoolEveryCompletedRunOfAScenarioAndAlgorithm) {
   ASSERT_EQ(rates.size(), 2u);
   EXPECT_DOUBLE_EQ(rates.at({"intersection", "copo"}), 4000.0 / 30.0);  // (1000 + 3000) / (10 + 20)
   EXPECT_DOUBLE_EQ(rates.at({"roundabout", "copo"}), 200.0);
+}
+
+TEST(Pool, CostListSchedulesTheRunsLeftInTaskOrderOnTheJobs) {
+  // Five runs on two slots, in task order on the first free slot: budgets 10k, 10k, 30k, 10k env
+  // steps (the first done already) and one halfway through a 20k budget, at 1000 (intersection)
+  // and 500 (roundabout) env steps per second; each with an eval of 2 episodes (1100 env steps each).
+  const starling::testing::TempDir tmp("starling_pool");
+  const auto dir = [&](int i) { return (tmp.path() / std::to_string(i)).string(); };
+  std::vector<GridRun> runs = {run_in(dir(0), 0, "intersection", "ippo"), run_in(dir(1), 1, "intersection", "ippo"),
+                               run_in(dir(2), 2, "intersection", "ippo"), run_in(dir(3), 3, "roundabout", "ippo"),
+                               run_in(dir(4), 4, "roundabout", "ippo")};
+  const long long budgets[] = {10000, 10000, 30000, 10000, 20000};
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].settings = {{"env-steps", std::to_string(budgets[i])}};
+  Grid g;
+  g.eval_episodes = 2;
+  std::vector<TaskRecord> recs(5);
+  recs[0] = train(1, "completed", 10000, 10);
+  recs[0].eval_run = 2;
+  recs[0].eval_status = "completed";
+  recs[4] = train(3, "interrupted", 10000, 0);
+  std::filesystem::create_directories(dir(4));
+  std::ofstream(checkpoint_of(runs[4])) << "x";  // a checkpoint to resume from
+  const Rates rates = {{{"intersection", "ippo"}, {1000, "a"}}, {{"roundabout", "ippo"}, {500, "b"}}};
+  const Cost c = sweep_cost(g, runs, {0, 1, 2, 3, 4}, recs, rates, 2, 1'000'000);
+  EXPECT_EQ(c.done, 1);
+  // Seconds: task 1 10 + 2.2 (eval), task 2 30 + 2.2, task 3 20 + 4.4, task 4 (10k left) 20 + 4.4.
+  const double t1 = 12.2, t2 = 32.2, t3 = 24.4, t4 = 24.4;
+  EXPECT_NEAR(c.run_seconds, t1 + t2 + t3 + t4, 1e-9);
+  // Slots: 1 -> A (12.2), 2 -> B (32.2), 3 -> A (36.6), 4 -> B (56.6): the wall is B's.
+  EXPECT_NEAR(c.wall_seconds, t2 + t4, 1e-9);
+  ASSERT_EQ(c.lines.size(), 2u);
+  EXPECT_EQ(c.lines[0].scenario, "intersection");
+  EXPECT_EQ(c.lines[0].runs, 2);
+  EXPECT_NEAR(c.lines[0].env_steps, 10000 + 30000 + 2 * 2200, 1e-6);
+  EXPECT_EQ(c.lines[1].rate.source, "b");
+  EXPECT_NEAR(c.lines[1].run_seconds, t3 + t4, 1e-9);
+  // A (scenario, algorithm) with work left and no rate is the caller's to catch.
+  EXPECT_THROW(sweep_cost(g, runs, {1}, recs, {{{"roundabout", "ippo"}, {500, "b"}}}, 2, 1'000'000), std::out_of_range);
 }
 
 TEST(Pool, DoneRunsStartNothingAndGivenUpOnesEndWithStatusOne) {
