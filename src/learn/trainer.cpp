@@ -35,6 +35,21 @@ void TrainDef::validate(SettingNamer name) const {
     throw InputError(name(setting_row<TrainDef>("torch-threads")) + " must be in 0..the machine's " + std::to_string(cores) +
                      " hardware threads (0 = LibTorch's default), got " + std::to_string(torch_threads));
   }
+  // --overlap runs the collector's thread beside the updater's LibTorch threads: more threads than
+  // cores and each waits for the other (measured: --torch-threads 2 --overlap true on 2 cores ran
+  // at 0.79x of --torch-threads 1, issue 23), so the pair must fit the machine.
+  if (overlap && (torch_threads == 0 || torch_threads + 1 > cores)) {
+    const std::string flag = name(setting_row<TrainDef>("overlap"));
+    if (cores < 2) {
+      throw InputError(flag + " true needs 2 hardware threads (the collector's beside the update's); this machine has 1: "
+                       "pass " + flag + " false");
+    }
+    throw InputError(flag + " true runs the collector's thread beside the update's " +
+                     (torch_threads == 0 ? std::string("LibTorch default of one thread per core")
+                                         : std::to_string(torch_threads) + " LibTorch thread(s)") +
+                     ": more threads than the machine's " + std::to_string(cores) + " hardware threads; pass " +
+                     name(setting_row<TrainDef>("torch-threads")) + " " + std::to_string(cores - 1) + " or " + flag + " false");
+  }
   ppo.validate(name);
   lcf.validate(name);
 }

@@ -273,6 +273,13 @@ TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
   expect_error(train({"--torch-threads", std::to_string(cores + 1)}),
                {"--torch-threads must be in 0..the machine's " + std::to_string(cores), "got " + std::to_string(cores + 1)});
   expect_error(train({"--torch-threads", "-1"}), {"--torch-threads", "got -1"});
+  // --overlap's collector thread beside the update's threads must fit the cores (issue 23).
+  if (cores >= 2) {
+    expect_error(train({"--overlap", "true", "--torch-threads", std::to_string(cores)}),
+                 {"--overlap true runs the collector's thread beside the update's " + std::to_string(cores) + " LibTorch",
+                  "pass --torch-threads " + std::to_string(cores - 1) + " or --overlap false"});
+    expect_error(train({"--overlap", "true", "--torch-threads", "0"}), {"LibTorch default of one thread per core"});
+  }
   expect_error(with_option(train({}), "--seed", "-1"), {"--seed must be a non-negative integer, got -1"});
   // The PpoDef / LcfDef settings: each bound, the flag named.
   expect_error(train({"--gamma", "0"}), {"--gamma must be in (0, 1], got 0"});
