@@ -66,7 +66,7 @@ double env_rate(const std::string& scenario, int agents, int steps, double& mean
 // routes at 10 m/s, then SUMO steps. Nothing else.
 double baseline_rate(const std::string& scenario, int agents, int steps) {
   ManifestDef m = read_manifest(dir_of(scenario));
-  SumoBridge bridge(SumoStartDef{m.sumocfg_file, 1, 0.1, {}});
+  SumoBridge bridge(SumoStartDef{m.sumocfg_file, 1, 0.1, {}, m.net_file});
   Scenario s(m, bridge.read_geometry());
   struct Car { std::string id; const RouteLine* route; double s_m; };
   std::vector<Car> cars;

@@ -142,10 +142,10 @@ bool parse_flags(const std::string& command, const std::vector<std::string>& arg
     if (vm.count("config")) {
       const std::string file = vm["config"].as<std::string>();
       if (std::filesystem::is_directory(file)) {
-        throw InputError("config file '" + file + "' is a directory; pass an INI file (e.g. configs/simulate.ini)");
+        throw InputError("config file '" + file + "' is a directory; pass an INI file of settings (one `key = value` per line, the flags' names without --; docs/learning.md)");
       }
       std::ifstream in(file);
-      if (!in) throw InputError("config file '" + file + "' cannot be read; check the path (e.g. configs/simulate.ini)");
+      if (!in) throw InputError("config file '" + file + "' cannot be read; check the path and its permissions");
       if (in.peek() == 0xEF) {  // a UTF-8 byte order mark would become part of the first key
         char bom[3] = {};
         in.read(bom, 3);

@@ -272,7 +272,7 @@ ReplayResult replay(const ReplayDef& def, std::span<const TrajectoryRecord> rows
       }
       libtraci::Simulation::step();
       if (settle) {
-        for (int k = 0; k < kSettleSteps; ++k) libtraci::Simulation::step();
+        for (int settled = 0; settled < kSettleSteps; ++settled) libtraci::Simulation::step();
         continue;
       }
       ++result.frames;

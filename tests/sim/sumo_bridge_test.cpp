@@ -12,7 +12,7 @@ namespace {
 
 SumoStartDef intersection() {
   const ManifestDef m = read_manifest(std::string(STARLING_SOURCE_DIR) + "/sumo_scenarios/intersection");
-  return SumoStartDef{m.sumocfg_file, 1, 0.1, {}};
+  return SumoStartDef{m.sumocfg_file, 1, 0.1, {}, m.net_file};
 }
 
 TEST(SumoBridge, HeadingAndSumoAngleConvert) {
