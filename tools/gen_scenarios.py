@@ -116,48 +116,143 @@ def intersection():
 
 
 # ---------------------------------------------------------------- roundabout
-def arc(r, a0, a1, step=7.5):
-    """Points of a counterclockwise arc of radius r from angle a0 to a1 (degrees)."""
-    n = max(2, int(round((a1 - a0) / step)))
-    pts = []
-    for i in range(n + 1):
-        a = math.radians(a0 + (a1 - a0) * i / n)
-        pts.append(f'{r * math.cos(a):.2f},{r * math.sin(a):.2f}')
-    return ' '.join(pts)
+# MetaDrive's Roundabout block as the MARL roundabout builds it (MetaDrive 0.2.5, the version CoPO
+# pins; docs: sumo_scenarios/README.md, "The roundabout as MetaDrive builds it"):
+# marl_inout_roundabout.py:24 exit_length=60, lane_num=2; :59-61 exit_radius=10, inner_radius=30,
+# angle=70; lane width 3.5 (metadrive_env.py:28). Per leg, roundabout.py::_create_circular_part
+# chains, on the RIGHT lane of the road it starts from, tangent arcs:
+#   entry bend   right turn, radius exit_radius, angle (roundabout.py:64)
+#   merge arc    left turn, radius (2*lanes-1)*width + inner_radius = 40.5, 2*angle-90 = 50 deg (:56, :92)
+#   exit bend    right turn, radius exit_radius, angle, then a straight of exit_length (:118)
+#   between arc  left turn from the merge arc's end, radius ((2*lanes-1)*width/2 + exit_radius)
+#                / cos(angle) - exit_radius = 34.588, 180-2*angle = 40 deg (:164-169)
+# and CreateRoadFrom (create_pg_block_utils.py:104-106) puts the other lane 3.5 m to the left on the
+# same centre (radius +3.5 on right turns, -3.5 on left turns). SUMO lane 0 (right) is MetaDrive's
+# lane 1 (its right lane), SUMO lane 1 is MetaDrive's lane 0.
+RB = dict(exit_length=60.0, exit_radius=10.0, inner_radius=30.0, angle=70.0, lanes=2, width=3.5)
+RB_ARC_STEP = 1.0  # degrees between the sampled points of every arc
 
 
-def roundabout(D=None):
-    R = 30.0   # ring edge line = inner ring border; 2 lanes spread outwards: centres at 31.75 and 35.25 m
-    if D is None:
-        D = RB_LEG
-    ring = [('e', 0), ('n', 90), ('w', 180), ('s', 270)]
+class Arc:
+    """A circular lane centre: centre c, radius r, start angle a0 (deg, of the point seen from c),
+    signed sweep (deg, > 0 counterclockwise = left turn)."""
+
+    def __init__(self, c, r, a0, sweep):
+        self.c, self.r, self.a0, self.sweep = c, r, a0, sweep
+
+    def point(self, t, dr=0.0):
+        a = math.radians(self.a0 + self.sweep * t)
+        return (self.c[0] + (self.r + dr) * math.cos(a), self.c[1] + (self.r + dr) * math.sin(a))
+
+    def points(self, dr=0.0, reverse=False):
+        n = max(2, int(math.ceil(abs(self.sweep) / RB_ARC_STEP)))
+        ts = [i / n for i in range(n + 1)]
+        return [self.point(t, dr) for t in (reversed(ts) if reverse else ts)]
+
+    def length(self):
+        return abs(math.radians(self.sweep)) * self.r
+
+
+def turn(p, heading, r, sweep):
+    """The arc of radius r that starts at p with heading (deg) and turns by sweep (deg, > 0 left)."""
+    side = 1.0 if sweep > 0 else -1.0
+    h = math.radians(heading)
+    c = (p[0] - side * r * math.sin(h), p[1] + side * r * math.cos(h))
+    a0 = math.degrees(math.atan2(p[1] - c[1], p[0] - c[0]))
+    return Arc(c, r, a0, sweep)
+
+
+def rotate(p, deg):
+    a = math.radians(deg)
+    return (p[0] * math.cos(a) - p[1] * math.sin(a), p[0] * math.sin(a) + p[1] * math.cos(a))
+
+
+def roundabout_geometry(g=RB):
+    """One part of the block for the leg at 180 deg (traffic entering eastbound, heading 0), with
+    the block centre at the origin: dict of arcs for the right lane (SUMO lane 0), the radius step
+    to the left lane, and where the leg's straight ends. The other legs are this rotated by 90 deg
+    steps (counterclockwise: 180 -> 270 -> 0 -> 90), as the block's four parts are."""
+    w, n, ang, rx = g['width'], g['lanes'], g['angle'], g['exit_radius']
+    r_merge = (2 * n - 1) * w + g['inner_radius']
+    r_between = ((2 * n - 1) * w / 2 + rx) / math.cos(math.radians(ang)) - rx
+    # Build from an arbitrary start (the entry straight's right-lane end at x=0), then shift so the
+    # block centre -- the crossing of the leg axes -- is the origin.
+    right = (n - 0.5) * w                      # right lane centre, metres right of the leg axis
+    entry = turn((0.0, -right), 0.0, rx, -ang)
+    m = entry.point(1)
+    merge = turn(m, -ang, r_merge, 2 * ang - 90)
+    d = merge.point(1)
+    exit_ = turn(d, -ang + (2 * ang - 90), rx, -ang)     # heading at d: -20 deg
+    between = turn(d, -ang + (2 * ang - 90), r_between, 180 - 2 * ang)
+    # The exit straight runs south (heading -90) with its right lane 'right' m west of the axis of
+    # the leg at 270 deg: that axis is x = x_c, and the block centre is (x_c, 0).
+    x_c = exit_.point(1)[0] + right
+    shift = lambda p: (p[0] - x_c, p[1])
+    for a in (entry, merge, exit_, between):
+        a.c = shift(a.c)
+    return dict(entry=entry, merge=merge, exit=exit_, between=between, straight_end=-x_c,
+                r_merge=r_merge, r_between=r_between)
+
+
+def roundabout():
+    g = RB
+    geo = roundabout_geometry(g)
+    w, L = g['width'], g['exit_length']
+    x0 = geo['straight_end']            # the leg straights end here (negative: leg at 180 deg)
+    legs = [('w', 0), ('s', 90), ('e', 180), ('n', 270)]   # rotation of the canonical part
+    fmt = lambda pts: ' '.join(f'{x:.3f},{y:.3f}' for x, y in pts)
+    # The lane 3.5 m left of an arc's right lane: radius + w on right turns, - w on left turns.
+    left = lambda arc: w if arc.sweep < 0 else -w
     nodes, edges, cons = [], [], ['<!-- entry lane i -> ring lane i; ring lane i -> next ring lane i and exit lane i,'
-                                  ' so every entry lane reaches every exit (U-turn = full lap) -->']
-    for k, a in ring:
-        x, y = R * math.cos(math.radians(a)), R * math.sin(math.radians(a))
-        nodes.append(node(f'r{k.upper()}', x, y, 'unregulated'))
-        fx, fy = D * math.cos(math.radians(a)), D * math.sin(math.radians(a))
-        nodes.append(node(k.upper(), fx, fy, 'dead_end', ' fringe="outer"'))
-        edges.append(edge(f'in_{k}', k.upper(), f'r{k.upper()}', 2, ' priority="1"'))
-        edges.append(edge(f'out_{k}', f'r{k.upper()}', k.upper(), 2, ' priority="1"'))
-    ids = []
-    for i, (k, a) in enumerate(ring):
-        k2, a2 = ring[(i + 1) % 4]
-        a2 = a + 90
-        eid = f'ring_{k}{k2}'
-        ids.append(eid)
-        edges.append(edge(eid, f'r{k.upper()}', f'r{k2.upper()}', 2, f' priority="2" shape="{arc(R, a, a2)}"'))
-    for i, (k, a) in enumerate(ring):
-        into, outof = ids[i - 1], ids[i]
-        for lane in (0, 1):
-            cons.append(con(f'in_{k}', outof, lane, lane))
-            cons.append(con(into, outof, lane, lane))
-            cons.append(con(into, f'out_{k}', lane, lane))
-    extra = [f'<roundabout nodes="{" ".join("r" + k.upper() for k, _ in ring)}" edges="{" ".join(ids)}"/>']
+                                  ' so every entry lane reaches every exit (U-turn = full lap); every internal lane'
+                                  ' has the shape of its MetaDrive lane (tools/gen_scenarios.py) -->']
+    ids = {}
+    for i, (k, rot) in enumerate(legs):
+        nxt = legs[(i + 1) % 4][0]
+        ids[k] = f'ring_{k}{nxt}'
+    prev = {legs[(i + 1) % 4][0]: legs[i] for i in range(4)}
+    lane_pts = lambda arc, lane, rot, dr=0.0, reverse=False: [rotate(p, rot) for p in arc.points(
+        (left(arc) if lane == 1 else 0.0) + dr, reverse)]
+    for i, (k, rot) in enumerate(legs):
+        K, J = k.upper(), f'r{k.upper()}'
+        fx, fy = rotate((x0 - L, 0.0), rot)
+        nodes.append(node(K, fx, fy, 'dead_end', ' fringe="outer"'))
+        # Junction: the leg's exit bend (from the previous part), its entry bend, the ring between
+        # them, and the island between the bends (MetaDrive draws no line there); bounded by the
+        # bends' outer edges, the leg's end and the ring's inner edge.
+        pk, prot = prev[k]
+        ex, bw, en = geo['exit'], geo['between'], geo['entry']
+        half = 0.5 * w
+        poly = []
+        poly += [rotate(p, prot) for p in bw.points(-w - half)]            # ring inner edge D -> M
+        poly += [rotate(p, rot) for p in en.points(-half, reverse=True)]    # entry bend outer edge M -> leg
+        poly += [rotate(p, prot) for p in ex.points(-half, reverse=True)]   # exit bend outer edge leg -> D
+        jx, jy = rotate((x0 + 2.0, 0.0), rot)
+        nodes.append(node(J, jx, jy, 'unregulated', f' shape="{fmt(poly)}"'))
+        # Leg straights: axis from the fringe to the junction, lanes spread to the right.
+        a, b = rotate((x0 - L, 0.0), rot), rotate((x0, 0.0), rot)
+        edges.append(edge(f'in_{k}', K, J, 2, f' priority="1" shape="{fmt([a, b])}"'))
+        edges.append(edge(f'out_{k}', J, K, 2, f' priority="1" shape="{fmt([b, a])}"'))
+    for i, (k, rot) in enumerate(legs):
+        nxt = legs[(i + 1) % 4][0]
+        mg = geo['merge']
+        centre = [rotate(p, rot) for p in mg.points(-0.5 * w)]  # between the two lanes
+        lanes = ''.join(f'<lane index="{ln}" shape="{fmt(lane_pts(mg, ln, rot))}"/>' for ln in (0, 1))
+        edges.append(f'<edge id="{ids[k]}" from="r{k.upper()}" to="r{nxt.upper()}" numLanes="2"{LANE} priority="2"'
+                     f' spreadType="center" shape="{fmt(centre)}">{lanes}</edge>')
+    for i, (k, rot) in enumerate(legs):
+        pk, prot = prev[k]
+        into, outof = ids[pk], ids[k]
+        for ln in (0, 1):
+            cons.append(f'<connection from="in_{k}" to="{outof}" fromLane="{ln}" toLane="{ln}"'
+                        f' shape="{fmt(lane_pts(geo["entry"], ln, rot))}"/>')
+            cons.append(f'<connection from="{into}" to="{outof}" fromLane="{ln}" toLane="{ln}"'
+                        f' shape="{fmt(lane_pts(geo["between"], ln, prot))}"/>')
+            cons.append(f'<connection from="{into}" to="out_{k}" fromLane="{ln}" toLane="{ln}"'
+                        f' shape="{fmt(lane_pts(geo["exit"], ln, prot))}"/>')
+    extra = [f'<roundabout nodes="{" ".join("r" + k.upper() for k, _ in legs)}" edges="{" ".join(ids[k] for k, _ in legs)}"/>']
     emit('roundabout', nodes, edges, cons, extra)
 
-
-RB_LEG = 100.0
 
 # ---------------------------------------------------------------- bottleneck
 def bottleneck():
