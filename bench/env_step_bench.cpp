@@ -1,6 +1,8 @@
 // Environment step throughput (agent-steps per second) against a baseline measured in the same
 // run: a bare bridge loop that only places the same number of cars with moveToXY + setSpeed and
-// steps SUMO. Also the per-agent cost at 40, 80, 160 and 320 agents on the grid net.
+// steps SUMO. Also the per-agent cost at 40, 80, 160 and 320 agents on the grid net. Every env
+// case runs twice, with SUMO's default placement search (moveToXY's matchThreshold 100 m) and with
+// the env's own (EnvDef::sumo_match_radius_m): the ratio of the two is the placement's saving.
 // Usage: env_step_bench [steps_per_case=600]   (prints a table; tee it into bench/results/)
 #include "drivers/drivers.hpp"
 #include "env/environment.hpp"
@@ -27,8 +29,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Full environment: random actions, dynamics, SUMO placement and step, outcomes, rewards,
 // neighbourhoods, observations with LiDAR, respawning. Returns agent-steps per second.
-double env_rate(const std::string& scenario, int agents, int steps, double& mean_live) {
+double env_rate(const std::string& scenario, int agents, int steps, double& mean_live, double match_radius_m) {
   EnvDef def;
+  def.sumo_match_radius_m = match_radius_m;
   def.agents = agents;
   def.seed = 1;
   def.horizon_steps = 100000;
@@ -97,24 +100,32 @@ double baseline_rate(const std::string& scenario, int agents, int steps) {
 
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 600;
-  std::printf("Environment step vs bare moveToXY loop, %d steps per case (agent-steps/s; higher is better)\n\n", steps);
-  std::printf("%-14s %7s %9s %14s %14s %12s\n", "scenario", "agents", "mean live", "env", "baseline", "env cost x");
-  for (const auto& [name, n] : std::vector<std::pair<std::string, int>>{{"intersection", 30}, {"roundabout", 40}, {"bottleneck", 20}}) {
-    double live = 0;
-    const double e = env_rate(name, n, steps, live);
+  const double sumo_default = 100.0, env_radius = EnvDef{}.sumo_match_radius_m;
+  std::printf("Environment step vs bare moveToXY loop, %d steps per case (agent-steps/s; higher is better);\n"
+              "env at moveToXY's matchThreshold %.0f m (SUMO's default) and %.0f m (the env's)\n\n",
+              steps, sumo_default, env_radius);
+  std::printf("%-14s %7s %9s %12s %12s %12s %10s %12s\n", "scenario", "agents", "mean live", "env 100 m", "env", "baseline",
+              "step x", "env cost x");
+  for (const auto& [name, n] : std::vector<std::pair<std::string, int>>{{"intersection", 30}, {"roundabout", 40}, {"bottleneck", 20}, {"grid", 160}}) {
+    double live = 0, live_default = 0;
+    const double d = env_rate(name, n, steps, live_default, sumo_default);
+    const double e = env_rate(name, n, steps, live, env_radius);
     const double b = baseline_rate(name, static_cast<int>(std::lround(live)), steps);
-    std::printf("%-14s %7d %9.1f %14.0f %14.0f %12.2f\n", name.c_str(), n, live, e, b, b / e);
+    // step x: the env step's time with the env's radius over its time with SUMO's default.
+    std::printf("%-14s %7d %9.1f %12.0f %12.0f %12.0f %10.2f %12.2f\n", name.c_str(), n, live, d, e, b, d / e, b / e);
   }
   std::printf("\nPer-agent cost on the grid net (microseconds per agent-step)\n\n");
-  std::printf("%7s %9s %12s %12s %12s %14s\n", "agents", "mean live", "env us", "baseline us", "env cost x", "growth vs 40");
+  std::printf("%7s %9s %12s %12s %12s %12s %14s\n", "agents", "mean live", "env 100 m us", "env us", "baseline us",
+              "step x", "growth vs 40");
   double first = 0;
   for (int n : {40, 80, 160, 320}) {
-    double live = 0;
-    const double e = env_rate("grid", n, steps / 2, live);
+    double live = 0, live_default = 0;
+    const double d = env_rate("grid", n, steps / 2, live_default, sumo_default);
+    const double e = env_rate("grid", n, steps / 2, live, env_radius);
     const double b = baseline_rate("grid", static_cast<int>(std::lround(live)), steps / 2);
     const double us = 1e6 / e;
     if (first == 0) first = us;
-    std::printf("%7d %9.1f %12.2f %12.2f %12.2f %14.2f\n", n, live, us, 1e6 / b, b / e, us / first);
+    std::printf("%7d %9.1f %12.2f %12.2f %12.2f %12.2f %14.2f\n", n, live, 1e6 / d, us, 1e6 / b, d / e, us / first);
   }
   return 0;
 }

@@ -66,6 +66,7 @@ struct EnvDef {
   bool centre_line_boundary = true;  // outside junctions, a corner in an oncoming edge's lane is out
   double spawn_jitter_long_m = 1.0;  // initial spawns: longitudinal jitter, uniform +-
   double spawn_jitter_lat_m = 0.25;  // initial spawns: lateral jitter, uniform +-
+  double sumo_match_radius_m = 10.0;   // SumoStartDef::match_radius_m of the env's bridge (open_world; SUMO: 100)
   VehicleDef vehicle;              // dynamics and footprint
   RewardDef reward;                // reward terms
 

@@ -46,6 +46,7 @@ World open_world(const std::filesystem::path& scenario_dir, const EnvDef& def,
   start.sumocfg = manifest.sumocfg_file;
   start.net_file = manifest.net_file;
   start.seed = def.seed;
+  start.match_radius_m = def.sumo_match_radius_m;
   // "--a=b" is split into "--a" "b" so SUMO's own parser sees the usual form.
   for (const std::string& opt : sumo_options) {
     check_sumo_option(opt);

@@ -32,7 +32,7 @@ double sumo_angle_from_heading(double heading_rad) {
 
 double heading_from_sumo_angle(double angle_deg) { return (90.0 - angle_deg) * kPi / 180.0; }
 
-SumoBridge::SumoBridge(const SumoStartDef& def) {
+SumoBridge::SumoBridge(const SumoStartDef& def) : match_radius_m_(def.match_radius_m) {
   if (g_running.exchange(true)) {
     throw SimulationError("a SUMO simulation is already running in this process; libsumo holds one per process, "
                           "so run further simulations in separate processes");
@@ -159,12 +159,12 @@ void SumoBridge::place_car(const std::string& id, const Vec2& centre_m, double h
   };
   with_context(where, [&] {
     try {
-      libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
+      libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2, match_radius_m_);
     } catch (const libsumo::TraCIException&) {
       const auto it = controlled_.find(id);
       if (it == controlled_.end()) throw;
       insert_car(id, it->second);  // SUMO let it arrive and removed it: put it back
-      libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2);
+      libsumo::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), angle, 2, match_radius_m_);
     }
   });
   try {
@@ -182,6 +182,15 @@ void SumoBridge::remove_car(const std::string& id) {
     // Already gone: SUMO removed it on arrival during the last step.
   }
   controlled_.erase(id);
+}
+
+std::vector<SumoBridge::SumoVehicle> SumoBridge::sumo_vehicles() const {
+  std::vector<SumoVehicle> out;
+  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+    const auto p = libsumo::Vehicle::getPosition(id);
+    out.push_back({id, libsumo::Vehicle::getLaneID(id), libsumo::Vehicle::getLanePosition(id), Vec2(p.x, p.y)});
+  }
+  return out;
 }
 
 bool SumoBridge::sumo_has_vehicle(const std::string& id) const {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace starling {
@@ -39,6 +40,11 @@ struct SumoStartDef {
   double step_length_s = 0.1;
   std::vector<std::string> extra_options;  // passed to SUMO verbatim, after the fixed ones
   std::filesystem::path net_file;  // the manifest's net, passed as --net-file (wins over the sumocfg's); empty = the sumocfg's
+  // moveToXY's matchThreshold: SUMO maps a placed car onto the best lane among the edges within
+  // this radius (libsumo Helper::moveToXYMap collects them from its edge tree, then rates every
+  // lane of each). SUMO's default is 100 m, which on a large net makes every placement rate
+  // dozens of lanes; a car the testbed drives is never more than a few metres from its lane.
+  double match_radius_m = 100.0;
 };
 
 // A car SUMO drives itself (background traffic), as seen this step.
@@ -72,6 +78,15 @@ class SumoBridge {
   void remove_car(const std::string& id);
   // Whether SUMO currently holds the vehicle (for tests and diagnostics).
   bool sumo_has_vehicle(const std::string& id) const;
+  // Every vehicle SUMO holds (controlled and background), as SUMO sees it: the lane it mapped the
+  // vehicle onto ("" when none), the position along it and the front bumper's position. For the
+  // tests of placement.
+  struct SumoVehicle {
+    std::string id, lane;
+    double lane_pos_m = 0;
+    Vec2 front_m;
+  };
+  std::vector<SumoVehicle> sumo_vehicles() const;
   void remove_all();
 
   // Background traffic: a SUMO-driven car on route_edges, departing now from the first lane.
@@ -91,6 +106,7 @@ class SumoBridge {
   std::unordered_map<std::string, Controlled> controlled_;
   std::vector<std::string> background_;
   std::vector<std::string> known_routes_;
+  double match_radius_m_ = 100.0;
 };
 
 // Converts between the world heading (radians, ccw from +x) and SUMO's angle (degrees, cw from north).
