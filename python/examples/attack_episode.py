@@ -42,6 +42,8 @@ def main():
     ap.add_argument("--agents", type=int, default=0, help="0 = the scenario's")
     ap.add_argument("--horizon", type=int, default=0, help="0 = the scenario's")
     ap.add_argument("--attack", default="anti-correlated")
+    ap.add_argument("--attack-threshold", type=int, default=4,
+                    help="neighbours within 10 m above which the target is attacked (the study's 4)")
     ap.add_argument("--checkpoint", help="a checkpoint of `starling train` to drive with (default: the scripted policy)")
     args = ap.parse_args()
     act = policy
@@ -51,7 +53,7 @@ def main():
         act = trained.act
 
     env = starling.ParallelEnv(args.scenario, agents=args.agents, horizon=args.horizon, seed=args.seed,
-                               attack=args.attack)
+                               attack=args.attack, attack_options={"threshold": args.attack_threshold})
     store = starling.RunStore(args.db)
     config = "\n".join(f"{k} = {v}" for k, v in sorted(vars(args).items())) + "\n"
     run = store.begin_run(scenario=env.batch.scenario, config_ini="[python example]\n" + config, seed=args.seed,

@@ -54,13 +54,16 @@ int free_port() {
   return ntohs(addr.sin_port);
 }
 
-// Starts argv[0] (PATH lookup) with argv; stdout and stderr go to log_file when given.
+// Starts argv[0] (PATH lookup) with argv; stdout and stderr go to log_file when given. Its stdin
+// is /dev/null: ffmpeg and xvfb-run read their stdin, which would swallow the input of a script
+// that runs `starling replay` (a shell loop's next lines).
 pid_t spawn(const std::vector<std::string>& argv, const std::string& log_file) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   if (!log_file.empty()) {
     posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
