@@ -91,7 +91,13 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
   const auto dual = static_cast<float>(dual_clip);
   double objective = 0.0, clipped_rows = 0.0, kl = 0.0, dual_rows = 0.0;
   for (std::size_t r = 0; r < rows; ++r) {
-    const float log_ratio = logp[r] - logp_ref[r];
+    // The ratio from a log-ratio of at most kMaxLogRatio: a sample far in the reference policy's
+    // tail (a poisoned action 10+ std from its mean) can reach log-ratios past float's exp range
+    // (88.7) once the policy moves, and ratio = inf made d_logp = 0 x inf = NaN. Past the bound
+    // every branch is clipped (its gradient is 0 anyway) and the clamp passes none.
+    const float raw_log_ratio = logp[r] - logp_ref[r];
+    const bool capped = raw_log_ratio > kMaxLogRatio;
+    const float log_ratio = capped ? kMaxLogRatio : raw_log_ratio;
     const float ratio = std::exp(log_ratio);
     const float a = advantages[r];
     const float w = weights.empty() ? 1.0f : weights[r];
@@ -112,7 +118,7 @@ PolicyTerm clipped_surrogate_grad(std::span<const float> logp, std::span<const f
     } else {
       objective += static_cast<double>(w * o);
     }
-    d_logp[r] = per_row * (w * d_ratio * ratio);  // d ratio / d logp = ratio
+    d_logp[r] = capped ? 0.0f : per_row * (w * d_ratio * ratio);  // d ratio / d logp = ratio (0 past the cap)
   }
   const auto n = static_cast<double>(rows);
   out.loss = -objective / n;

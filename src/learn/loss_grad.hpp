@@ -48,9 +48,13 @@ void gaussian_log_prob_backward(std::span<const float> mean, std::span<const flo
 // each log_std_j is 1.
 double gaussian_entropy(std::span<const float> log_std);
 
+// The log-ratio past which clipped_surrogate_grad caps a sample's ratio (exp(20) = 4.9e8, far past
+// any clip): float's exp overflows at 88.7.
+inline constexpr float kMaxLogRatio = 20.0f;
+
 // The clipped surrogate objective of one minibatch (Schulman et al. 2017), dual-clipped (Ye et
 // al. 2020, "Mastering complex control in MOBA games with deep RL"):
-//   ratio_r = exp(logp_r - logp_ref_r)
+//   ratio_r = exp(min(logp_r - logp_ref_r, kMaxLogRatio)), no gradient through the cap
 //   o_r     = min(ratio_r A_r, clamp(ratio_r, 1 - clip, 1 + clip) A_r)
 //   J       = mean_r w_r (A_r < 0 and dual_clip > 0 ? max(o_r, dual_clip A_r) : o_r)
 // with w_r = weights[r], or 1 when `weights` is empty. The dual clip bounds what a sample with a

@@ -230,3 +230,34 @@ TEST(PpoLoss, GaussianKlAndItsGradient) {
 
 }  // namespace
 }  // namespace starling::learn
+
+namespace starling {
+namespace {
+
+// A poisoned sample far in the reference policy's tail: once the policy moves, its log-ratio can
+// pass float's exp range (88.7). The ratio is capped at exp(kMaxLogRatio) with no gradient through
+// the cap, so the update stays finite (issue 18: a threshold-0 run died at iteration 502 with a
+// non-finite policy gradient, 0 x inf). By hand, coef 1, three rows (per row 1/3):
+//   log-ratio 120, A = -1, dual clip 3: max(min(-4.9e8, -1.2), -3) = -3, gradient 0
+//   log-ratio 120, A = +1: min(4.9e8, 1.2) = 1.2, gradient 0
+//   log-ratio 0,   A = +2: 2, d/dlogp = A ratio / 3 = 2/3
+//   loss = -(-3 + 1.2 + 2) / 3 = -0.2 / 3
+TEST(PpoLoss, ALogRatioPastFloatsExpRangeIsCappedWithNoGradient) {
+  const std::vector<float> logp{120.0f, 120.0f, -0.5f}, logp_ref{0.0f, 0.0f, -0.5f}, adv{-1.0f, 1.0f, 2.0f};
+  std::vector<float> d_logp(3, -7.0f);
+  const learn::PolicyTerm t = learn::clipped_surrogate_grad(logp, logp_ref, adv, {}, 0.2, 3.0, 1.0, d_logp);
+  EXPECT_NEAR(t.loss, -0.2 / 3.0, 1e-6);
+  EXPECT_EQ(d_logp[0], 0.0f);
+  EXPECT_EQ(d_logp[1], 0.0f);
+  EXPECT_NEAR(d_logp[2], 2.0 / 3.0, 1e-6);
+  EXPECT_TRUE(std::isfinite(t.approx_kl));
+  EXPECT_NEAR(t.dual_clip_fraction, 1.0 / 3.0, 1e-12);
+  // Just below the cap the gradient still flows where the branch passes it (A < 0, unclipped, no dual clip).
+  const std::vector<float> below{19.0f};
+  std::vector<float> d1(1);
+  learn::clipped_surrogate_grad(below, std::vector<float>{0.0f}, std::vector<float>{-1.0f}, {}, 0.2, 0.0, 1.0, d1);
+  EXPECT_NEAR(d1[0], -std::exp(19.0f), std::exp(19.0f) * 1e-5);
+}
+
+}  // namespace
+}  // namespace starling
