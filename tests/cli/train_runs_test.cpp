@@ -385,8 +385,10 @@ TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
 // many epochs over tiny minibatches): the run is marked failed with the message, and the failed
 // iteration records nothing.
 TEST_F(Cli, TrainWithNonFiniteLossMarksTheRunFailed) {
-  std::vector<std::string> args = with_option(with_option(train_args("ippo", 128, db, work / "ck", {"--lr", "1", "--max-grad-norm", "0", "--clip", "10", "--dual-clip", "0", "--kl-coeff", "0"}),
-                                                          "--epochs", "50"), "--minibatch", "8");
+  // A value loss weighted 1e300 overflows at the first minibatch. (The policy side no longer
+  // overflows even at lr 1 with every bound off: the ratio's cap keeps it finite.)
+  std::vector<std::string> args = with_option(train_args("ippo", 128, db, work / "ck", {"--lr", "1", "--max-grad-norm", "0", "--vf-coef", "1e300"}),
+                                              "--minibatch", "8");
   const Result r = run_starling(args, work.path());
   EXPECT_EQ(r.exit_code, 1) << r;
   const std::regex failed(R"(starling train: failed: non-finite [a-z ]+ in training iteration ([12]))");
