@@ -428,16 +428,14 @@ void print_summary(const Grid& g, const std::vector<GridRun>& runs, const sweep:
 }
 
 // A calibration probe's wall seconds: the run's own `starling train` (its settings, attack and
-// seed) for `iterations` iterations into a throwaway store and folder.
-double probe_seconds(const Grid& g, const GridRun& r, int iterations, const fs::path& dir) {
+// seed) for `iterations` iterations of `per` env steps into a throwaway store and folder.
+double probe_seconds(const Grid& g, const GridRun& r, long long per, int iterations, const fs::path& dir) {
   Grid pg = g;
   pg.out = (dir / ("probe-" + std::to_string(iterations))).string();
   pg.db = (dir / ("probe-" + std::to_string(iterations) + ".sqlite")).string();
   GridRun pr = r;
-  long long per = 1024;
   std::vector<sweep::Setting> kept;
   for (const auto& [k, v] : r.settings) {
-    if (k == "steps-per-iteration") per = std::stoll(v);
     if (k != "env-steps" && k != "checkpoint-every") kept.emplace_back(k, v);
   }
   kept.emplace_back("env-steps", std::to_string(per * iterations));
@@ -500,7 +498,7 @@ void print_estimate(const Grid& g, const std::vector<GridRun>& runs, const std::
               << "'s settings, 1 and 4 iterations of " << per << " env steps)\n";
     const fs::path dir = *tmp / std::to_string(t);
     fs::create_directories(dir);
-    const double one = probe_seconds(g, r, 1, dir), four = probe_seconds(g, r, 4, dir);
+    const double one = probe_seconds(g, r, per, 1, dir), four = probe_seconds(g, r, per, 4, dir);
     const double rate = 3.0 * static_cast<double>(per) / std::max(1e-3, four - one);
     char buf[96];
     std::snprintf(buf, sizeof buf, "calibrated: 3 iterations in %.1f s", four - one);

@@ -571,7 +571,8 @@ int eval_command(const std::vector<std::string>& args) {
     if (!std::filesystem::exists(checkpoint)) throw InputError("--checkpoint '" + checkpoint + "' does not exist");
     // The algorithm is the checkpoint's; --algo, when given, only has to agree with it.
     if (vm.count("algo")) learn::parse_algorithm(algo);
-    const std::string stored_algo = learn::checkpoint_algorithm(checkpoint);
+    const learn::CheckpointShape stored = learn::checkpoint_shape(checkpoint);  // one read of the file
+    const std::string& stored_algo = stored.algorithm;
     if (vm.count("algo") && algo != stored_algo) {
       throw InputError("--algo " + algo + " does not match checkpoint " + checkpoint + ", which holds a " + stored_algo +
                        " policy; drop --algo (eval reads it from the checkpoint) or pass --algo " + stored_algo);
@@ -581,7 +582,7 @@ int eval_command(const std::vector<std::string>& args) {
     // The seed: the checkpoint's run's, unless given (on the command line or in --config).
     std::string seed_source = "--seed";
     if (vm.at("seed").defaulted()) {
-      const std::optional<std::uint64_t> trained = learn::checkpoint_seed(checkpoint);
+      const std::optional<std::uint64_t>& trained = stored.seed;
       if (!trained) {
         throw InputError("checkpoint " + checkpoint + " was written by an older build and does not record its run's seed; "
                          "pass --seed (the seed of the run that trained it)");

@@ -12,7 +12,12 @@
 
 namespace starling::learn {
 
-std::string checkpoint_algorithm(const std::string& path) {
+namespace {
+
+// Opens the checkpoint at path once (integrity checks, format, a known algorithm) and hands its
+// archive and algorithm to `read`; every message names the file.
+template <class Read>
+auto with_checkpoint(const std::string& path, Read&& read) {
   if (std::filesystem::is_directory(path)) {
     throw InputError("checkpoint " + path + " is a directory; pass the checkpoint file in it (latest-<algo>.ckpt)");
   }
@@ -35,34 +40,33 @@ std::string checkpoint_algorithm(const std::string& path) {
     } catch (const InputError&) {
       throw InputError("checkpoint " + path + " is for algorithm '" + algo + "', which this build does not know");
     }
-    return algo;
+    return read(ar, algo);
   } catch (const c10::Error& e) {
     throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
   }
+}
+
+// The trainer's state, as Learner::save writes it (learner.cpp, "extra"): the run's seed.
+std::optional<std::uint64_t> seed_of(torch::serialize::InputArchive& ar) {
+  c10::IValue v;
+  if (!ar.try_read("extra", v) || !v.isString()) return std::nullopt;
+  return trainer_state_seed(v.toStringRef());
+}
+
+}  // namespace
+
+std::string checkpoint_algorithm(const std::string& path) {
+  return with_checkpoint(path, [](torch::serialize::InputArchive&, const std::string& algo) { return algo; });
 }
 
 std::optional<std::uint64_t> checkpoint_seed(const std::string& path) {
-  checkpoint_algorithm(path);  // the same checks, and their messages
-  const std::string bytes = read_verified_checkpoint(path);
-  try {
-    torch::serialize::InputArchive ar;
-    ar.load_from(bytes.data(), bytes.size());
-    c10::IValue v;
-    // The trainer's state, as Learner::save writes it (learner.cpp, "extra").
-    if (!ar.try_read("extra", v) || !v.isString()) return std::nullopt;
-    return trainer_state_seed(v.toStringRef());
-  } catch (const c10::Error& e) {
-    throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
-  }
+  return with_checkpoint(path, [](torch::serialize::InputArchive& ar, const std::string&) { return seed_of(ar); });
 }
 
 CheckpointShape checkpoint_shape(const std::string& path) {
-  CheckpointShape shape;
-  shape.algorithm = checkpoint_algorithm(path);  // the same checks, and their messages
-  const std::string bytes = read_verified_checkpoint(path);
-  try {
-    torch::serialize::InputArchive ar;
-    ar.load_from(bytes.data(), bytes.size());
+  return with_checkpoint(path, [](torch::serialize::InputArchive& ar, const std::string& algo) {
+    CheckpointShape shape;
+    shape.algorithm = algo;
     c10::IValue v;
     // The records Learner::save writes (learner_io.cpp); before the depth was a setting: 2 layers.
     ar.read("obs_dim", v);
@@ -72,10 +76,9 @@ CheckpointShape checkpoint_shape(const std::string& path) {
     shape.layers = ar.try_read("layers", v) ? static_cast<int>(v.toInt()) : 2;
     ar.read("norm_count", v);
     shape.normalised = v.toDouble() > 0;
+    shape.seed = seed_of(ar);
     return shape;
-  } catch (const c10::Error& e) {
-    throw InputError("checkpoint " + path + " is corrupt or unreadable: " + e.what_without_backtrace());
-  }
+  });
 }
 
 }  // namespace starling::learn

@@ -19,11 +19,13 @@ std::string checkpoint_algorithm(const std::string& path);
 std::optional<std::uint64_t> checkpoint_seed(const std::string& path);
 
 // The shape of the checkpoint's learner, as its run was given it: what a learner that loads it
-// must be built with (Learner::load refuses another), after the same checks.
+// must be built with (Learner::load refuses another), and its run's seed, after the same checks,
+// from one read of the file.
 struct CheckpointShape {
   std::string algorithm;
   int obs_dim = 0, hidden = 0, layers = 0;
   bool normalised = false;  // the run normalised observations (--obs-norm): its normaliser saw data
+  std::optional<std::uint64_t> seed;  // as checkpoint_seed
 };
 CheckpointShape checkpoint_shape(const std::string& path);
 

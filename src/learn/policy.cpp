@@ -32,19 +32,17 @@ LearnerDef learner_def(const CheckpointShape& shape, const PolicyDef& def) {
 struct Policy::Impl {
   explicit Impl(const std::string& checkpoint, const PolicyDef& def)
       : shape(checkpoint_shape(checkpoint)), learner(learner_def(shape, def)) {
-    seed = checkpoint_seed(checkpoint);
     learner.load(checkpoint);
     const AlgorithmSpec& spec = learner.def().algorithm.spec();
     if (spec.episode_input) {
       // CoPO: the LCF's mean, as eval's deterministic draw gives every agent.
-      auto input = spec.episode_input(def.seed);
-      extra = input->feature(input->draw(learner, true));
+      auto lcf = spec.episode_input(def.seed);
+      extra = lcf->feature(lcf->draw(learner, true));
       has_extra = true;
     }
   }
   CheckpointShape shape;
   Learner learner;
-  std::optional<std::uint64_t> seed;
   bool has_extra = false;
   float extra = 0.0f;
   std::vector<float> input, logp;
@@ -55,7 +53,7 @@ Policy::~Policy() = default;
 
 const std::string& Policy::algorithm() const { return impl_->shape.algorithm; }
 int Policy::obs_dim() const { return impl_->shape.obs_dim; }
-std::optional<std::uint64_t> Policy::seed() const { return impl_->seed; }
+std::optional<std::uint64_t> Policy::seed() const { return impl_->shape.seed; }
 std::array<float, 2> Policy::log_std() const { return impl_->learner.log_std(); }
 
 void Policy::act(std::span<const float> obs, int rows, std::span<float> actions, bool deterministic) {
