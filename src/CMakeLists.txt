@@ -1,6 +1,7 @@
 # One static library per layer; the dependency arrows below are the architecture.
 #   core <- geom <- sim (libsumo) <- scenario <- env <- drivers
-#   core <- attack;  env + attack <- seam;  core <- store (SQLite);  seam + store <- learn (LibTorch) <- cli
+#   core <- attack;  env + attack <- seam;  core <- store (SQLite);  seam + store + detect <- learn (LibTorch) <- cli
+#   env <- detect (the defender's detectors: scores from poses, speeds and sampled actions) <- cli
 #   core <- sweep (grid files, process pool) <- cli
 #   sim <- gui (libtraci: replays in a separate sumo-gui process) <- cli
 #   store <- report (statistics, tables, plots of `starling report`; no SQLite, no LibTorch) <- cli
@@ -47,6 +48,10 @@ starling_link(scenario PUBLIC starling_sim Boost::program_options)
 starling_layer(env)
 starling_link(env PUBLIC starling_scenario starling_geom)
 
+# The defender's detectors: pure scores over poses and actions (no SUMO, no LibTorch, no SQLite).
+starling_layer(detect)
+starling_link(detect PUBLIC starling_env)
+
 starling_layer(drivers)
 starling_link(drivers PUBLIC starling_env)
 
@@ -79,7 +84,7 @@ if(STARLING_WITH_TORCH)
   starling_layer(learn)
   # zlib: checkpoint integrity recomputes the CRC-32 of every record of the torch archive.
   find_package(ZLIB REQUIRED)
-  starling_link(learn PUBLIC starling_seam starling_store PRIVATE ${TORCH_LIBRARIES} ZLIB::ZLIB)
+  starling_link(learn PUBLIC starling_seam starling_store starling_detect PRIVATE ${TORCH_LIBRARIES} ZLIB::ZLIB)
   target_include_directories(starling_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   # The tanh and head kernels pass vectors between always-inlined helpers (learn/lanes.hpp): no
   # call crosses an ABI, so GCC's note that AVX vector arguments changed ABI does not apply.
@@ -94,7 +99,7 @@ add_executable(starling ${cli_srcs})
 target_compile_options(starling PRIVATE ${STARLING_WARNINGS})
 add_dependencies(starling git_commit)
 target_include_directories(starling PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(starling PRIVATE starling_drivers starling_seam starling_store starling_sweep starling_gui starling_report Boost::program_options)
+target_link_libraries(starling PRIVATE starling_drivers starling_detect starling_seam starling_store starling_sweep starling_gui starling_report Boost::program_options)
 if(STARLING_WITH_TORCH)
   target_link_libraries(starling PRIVATE starling_learn)
   target_compile_definitions(starling PRIVATE STARLING_WITH_TORCH=1)
