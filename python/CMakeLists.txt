@@ -6,7 +6,7 @@ set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is 
 find_package(pybind11 CONFIG REQUIRED)
 
 # The layers linked into a shared module are compiled as position-independent code.
-foreach(layer core geom sim scenario env attack seam store)
+foreach(layer core geom sim scenario env attack seam store detect)
   set_target_properties(starling_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 

@@ -338,6 +338,14 @@ int train_command(const std::vector<std::string>& args) {
     add_settings(flags.section("Training loop"), train);
     add_environment_options(flags.section("Scenario and environment"), env_def, scenario_dir, sumo_options);
     add_attack_options(flags.section("Attacker"), attack);
+    std::string defence = "none";
+    po::options_description& defence_section = flags.section("Defence (docs/defence.md)");
+    defence_section.add_options()
+        ("defence", po::value(&defence)->default_value(defence),
+         "none, or drop-flagged: the trainer checks every car's step (its sampled action against the actions its "
+         "motion admits, from its poses before and after) and leaves a flagged step out of the update and its "
+         "reward out of its neighbours' mixed rewards; iterations.flagged_transitions counts them");
+    add_settings(defence_section, train.defence);
     add_settings(flags.section("PPO (every algorithm)"), train.ppo, not_network_row);
     add_settings(flags.section("CoPO (--algo copo only)"), train.lcf);
     add_network_options(flags.section("Network and precision"), train.ppo, precision);
@@ -373,6 +381,10 @@ int train_command(const std::vector<std::string>& args) {
     const std::string config_ini = resolved_config_ini(desc, settings);
     train.algorithm = learn::parse_algorithm(algo);
     train.seed = env_def.seed;
+    if (defence != "none" && defence != "drop-flagged") {
+      throw InputError("--defence '" + defence + "' is not a defence: pass none or drop-flagged");
+    }
+    train.defence.drop_flagged = defence == "drop-flagged";
     const learn::ResolvedPrecision chosen = learn::resolve_precision(precision);
     train.precision = chosen.precision;
     // Every setting against its range before anything starts (a learning rate of inf or 1e300

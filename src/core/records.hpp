@@ -75,6 +75,7 @@ struct IterationRecord {
   double lcf_mean = 0.0, lcf_std = 0.0;  // CoPO only; 0 otherwise
   double mean_active_agents = 0.0;  // live agents after each env step, averaged over the iteration
   double mean_wrecks = 0.0;         // crashed / out / timed-out cars still standing, likewise
+  std::int64_t flagged_transitions = 0;  // --defence drop-flagged: this iteration's transitions left out of the update
   double agent_steps_per_s = 0.0;
   double sim_s = 0.0, inference_s = 0.0, update_s = 0.0;  // wall time split of this iteration
 };

@@ -46,6 +46,9 @@ struct StepView {
   std::span<const float> reward;          // env reward per row
   std::span<const std::uint8_t> acted;    // 1 = the row's agent acted this step
   std::span<const int> offsets, rows;     // the step's neighbourhoods (StepBatch CSR)
+  // Rows whose reward may enter another row's mixed reward (empty: every row that acted); the
+  // trainer's --defence drop-flagged leaves flagged cars out (learn/ppo_math.hpp).
+  std::span<const std::uint8_t> mix = {};
 };
 
 struct AlgorithmSpec {

@@ -106,8 +106,8 @@ std::vector<double> copo_gammas(const PpoDef& ppo, const LcfDef& lcf) { return {
 
 void copo_rewards(const StepView& step, std::span<float> out, std::vector<float>& nb) {
   nb.resize(step.reward.size());
-  neighbour_mean_rewards(step.reward, step.acted, step.offsets, step.rows, nb);
-  const float global = global_mean_reward(step.reward, step.acted);
+  neighbour_mean_rewards(step.reward, step.acted, step.offsets, step.rows, nb, step.mix);
+  const float global = global_mean_reward(step.reward, step.acted, step.mix);
   for (std::size_t k = 0; k < step.reward.size(); ++k) {
     out[3 * k] = step.reward[k];
     out[3 * k + 1] = nb[k];

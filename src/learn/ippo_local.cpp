@@ -8,7 +8,7 @@ namespace starling::learn {
 namespace {
 
 void local_reward(const StepView& step, std::span<float> out, std::vector<float>&) {
-  local_mean_rewards(step.reward, step.acted, step.offsets, step.rows, out);
+  local_mean_rewards(step.reward, step.acted, step.offsets, step.rows, out, step.mix);
 }
 
 }  // namespace

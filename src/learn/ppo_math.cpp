@@ -60,14 +60,18 @@ std::vector<float> gae_sequence(std::span<const float> rewards, std::span<const 
 
 namespace {
 
-// Calls fn(neighbour_row) for each acting neighbour of row.
+// Calls fn(neighbour_row) for each acting neighbour of row (of the `mix` rows when given).
 template <class Fn>
 void for_each_acting_neighbour(int row, std::span<const std::uint8_t> acted, std::span<const int> offsets,
-                               std::span<const int> rows, Fn&& fn) {
+                               std::span<const int> rows, std::span<const std::uint8_t> mix, Fn&& fn) {
   for (int k = offsets[row]; k < offsets[row + 1]; ++k) {
     const int nb = rows[static_cast<std::size_t>(k)];
-    if (nb != row && acted[nb]) fn(nb);
+    if (nb != row && acted[nb] && (mix.empty() || mix[nb])) fn(nb);
   }
+}
+
+void check_mix(std::size_t capacity, std::span<const std::uint8_t> mix, const char* who) {
+  if (!mix.empty() && mix.size() != capacity) throw SimulationError(std::string(who) + ": mix must have one entry per row");
 }
 
 void check_csr(std::size_t capacity, std::span<const int> offsets, const char* who) {
@@ -80,14 +84,15 @@ void check_csr(std::size_t capacity, std::span<const int> offsets, const char* w
 
 void local_mean_rewards(std::span<const float> reward, std::span<const std::uint8_t> acted,
                         std::span<const int> offsets, std::span<const int> rows,
-                        std::span<float> out) {
+                        std::span<float> out, std::span<const std::uint8_t> mix) {
   check_csr(reward.size(), offsets, "local_mean_rewards");
+  check_mix(reward.size(), mix, "local_mean_rewards");
   for (std::size_t r = 0; r < reward.size(); ++r) {
     out[r] = 0.0f;
     if (!acted[r]) continue;
     double sum = reward[r];
     int count = 1;
-    for_each_acting_neighbour(static_cast<int>(r), acted, offsets, rows, [&](int nb) {
+    for_each_acting_neighbour(static_cast<int>(r), acted, offsets, rows, mix, [&](int nb) {
       sum += reward[nb];
       ++count;
     });
@@ -97,14 +102,15 @@ void local_mean_rewards(std::span<const float> reward, std::span<const std::uint
 
 void neighbour_mean_rewards(std::span<const float> reward, std::span<const std::uint8_t> acted,
                             std::span<const int> offsets, std::span<const int> rows,
-                            std::span<float> out) {
+                            std::span<float> out, std::span<const std::uint8_t> mix) {
   check_csr(reward.size(), offsets, "neighbour_mean_rewards");
+  check_mix(reward.size(), mix, "neighbour_mean_rewards");
   for (std::size_t r = 0; r < reward.size(); ++r) {
     out[r] = 0.0f;
     if (!acted[r]) continue;
     double sum = 0.0;
     int count = 0;
-    for_each_acting_neighbour(static_cast<int>(r), acted, offsets, rows, [&](int nb) {
+    for_each_acting_neighbour(static_cast<int>(r), acted, offsets, rows, mix, [&](int nb) {
       sum += reward[nb];
       ++count;
     });
@@ -112,11 +118,13 @@ void neighbour_mean_rewards(std::span<const float> reward, std::span<const std::
   }
 }
 
-float global_mean_reward(std::span<const float> reward, std::span<const std::uint8_t> acted) {
+float global_mean_reward(std::span<const float> reward, std::span<const std::uint8_t> acted,
+                         std::span<const std::uint8_t> mix) {
+  check_mix(reward.size(), mix, "global_mean_reward");
   double sum = 0.0;
   int count = 0;
   for (std::size_t r = 0; r < reward.size(); ++r) {
-    if (!acted[r]) continue;
+    if (!acted[r] || (!mix.empty() && !mix[r])) continue;
     sum += reward[r];
     ++count;
   }
@@ -141,7 +149,7 @@ void mfpo_critic_input(std::span<const float> obs, int obs_dim, std::span<const 
     std::copy_n(obs.data() + r * d, d, o);
     std::fill(sum.begin(), sum.end(), 0.0);
     int count = 0;
-    for_each_acting_neighbour(static_cast<int>(r), acted, offsets, rows, [&](int nb) {
+    for_each_acting_neighbour(static_cast<int>(r), acted, offsets, rows, {}, [&](int nb) {
       const float* x = obs.data() + static_cast<std::size_t>(nb) * d;
       for (std::size_t j = 0; j < d; ++j) sum[j] += x[j];
       sum[d] += actions[static_cast<std::size_t>(nb) * 2];

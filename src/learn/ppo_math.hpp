@@ -38,17 +38,22 @@ std::vector<float> gae_sequence(std::span<const float> rewards, std::span<const 
 // start of the step; it may have ended in it). Neighbourhoods are the step's CSR lists
 // (StepBatch::neighbour_offsets / neighbour_rows); neighbours that did not act are skipped.
 // Outputs have one entry per row; rows that did not act get 0.
+// `mix` (optional, one entry per row): the rows whose reward may enter another row's mean; empty
+// = every row that acted. The trainer's --defence drop-flagged clears it for flagged cars, so a
+// car flagged this step counts for nobody else (its own reward still counts for itself).
 
 // ippo-local: mean of own reward and the rewards of the neighbours (self counted once).
 void local_mean_rewards(std::span<const float> reward, std::span<const std::uint8_t> acted,
                         std::span<const int> offsets, std::span<const int> rows,
-                        std::span<float> out);
+                        std::span<float> out, std::span<const std::uint8_t> mix = {});
 // CoPO neighbourhood reward: mean of the neighbours' rewards excluding self; 0 if none.
 void neighbour_mean_rewards(std::span<const float> reward, std::span<const std::uint8_t> acted,
                             std::span<const int> offsets, std::span<const int> rows,
-                            std::span<float> out);
-// CoPO global reward: mean reward over all rows that acted this step (0 if none).
-float global_mean_reward(std::span<const float> reward, std::span<const std::uint8_t> acted);
+                            std::span<float> out, std::span<const std::uint8_t> mix = {});
+// CoPO global reward: mean reward over all rows that acted this step (0 if none), of the `mix`
+// rows only when it is given.
+float global_mean_reward(std::span<const float> reward, std::span<const std::uint8_t> acted,
+                         std::span<const std::uint8_t> mix = {});
 
 // MFPO critic input of every acting row, [capacity * (2 * obs_dim + 2)]:
 //   [own obs, mean obs of the neighbours, mean action (steering, acceleration) of the neighbours]

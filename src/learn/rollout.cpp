@@ -36,6 +36,9 @@ void Rollout::clear() {
   row_.clear();
   agent_.clear();
   ended_.clear();
+  keep_.clear();
+  unkept_ = 0;
+  finished_ = false;
   open_last_.assign(open_last_.size(), -1);
   pending_ = given_ = false;
   boot_obs_.clear();
@@ -44,7 +47,7 @@ void Rollout::clear() {
 
 void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_obs,
                   std::span<const float> critic_obs, const std::array<float, 2>& action, float logp,
-                  std::span<const float> values, std::span<const float> rewards, float lcf) {
+                  std::span<const float> values, std::span<const float> rewards, float lcf, bool keep) {
   if (row < 0) throw SimulationError("Rollout::add: negative row");
   if (policy_obs.size() != static_cast<std::size_t>(policy_dim_) ||
       critic_obs.size() != static_cast<std::size_t>(critic_dim_) ||
@@ -83,6 +86,8 @@ void Rollout::add(int row, std::int64_t agent_id, std::span<const float> policy_
   row_.push_back(row);
   agent_.push_back(agent_id);
   ended_.push_back(0);
+  keep_.push_back(keep ? 1 : 0);
+  unkept_ += keep ? 0 : 1;
   (values.empty() ? pending_ : given_) = true;
 }
 
@@ -154,6 +159,50 @@ void Rollout::finish(std::span<const double> gammas, double lambda) {
     ret_[k].resize(size());
     for (std::size_t i = 0; i < size(); ++i) ret_[k][i] = adv_[k][i] + values_[k][i];
   }
+  finished_ = true;
+}
+
+namespace {
+// Keeps the entries of v (each `width` wide) whose keep flag is set, in order.
+template <class T>
+void compact(std::vector<T>& v, std::span<const std::uint8_t> keep, std::size_t width) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (!keep[i]) continue;
+    for (std::size_t j = 0; j < width; ++j) v[out * width + j] = v[i * width + j];
+    ++out;
+  }
+  v.resize(out * width);
+}
+}  // namespace
+
+std::size_t Rollout::drop_unkept() {
+  if (!finished_) throw SimulationError("Rollout::drop_unkept: finish the rollout first (its GAE needs every transition)");
+  if (unkept_ == 0) return 0;
+  const std::size_t n = size();
+  std::vector<int> moved(n, -1);  // old transition -> new
+  int kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep_[i]) moved[i] = kept++;
+  }
+  for (std::size_t i = 0; i < n; ++i) next_[i] = next_[i] >= 0 ? moved[static_cast<std::size_t>(next_[i])] : -1;
+  const std::vector<std::uint8_t> keep = keep_;
+  compact(policy_obs_, keep, static_cast<std::size_t>(policy_dim_));
+  compact(critic_obs_, keep, static_cast<std::size_t>(critic_dim_));
+  compact(actions_, keep, 2);
+  for (auto* v : {&logp_, &lcf_}) compact(*v, keep, 1);
+  for (int h = 0; h < heads_; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    for (auto* v : {&values_[k], &rewards_[k], &bootstrap_[k], &adv_[k], &ret_[k]}) compact(*v, keep, 1);
+  }
+  compact(next_, keep, 1);
+  compact(row_, keep, 1);
+  compact(agent_, keep, 1);
+  compact(ended_, keep, 1);
+  keep_.assign(static_cast<std::size_t>(kept), 1);
+  const std::size_t dropped = unkept_;
+  unkept_ = 0;
+  return dropped;
 }
 
 }  // namespace starling::learn

@@ -34,9 +34,11 @@ class Rollout {
   // LCF (CoPO; 0 otherwise). The row's previous transition, if its trajectory is open, must be of
   // the same agent (SimulationError otherwise).
   // `values` empty: the values are pending (set_values). A rollout holds either kind only.
+  // keep = false (the trainer's --defence drop-flagged): the transition links its trajectory and
+  // enters GAE like any other, and drop_unkept() then leaves it out of the update.
   void add(int row, std::int64_t agent_id, std::span<const float> policy_obs,
            std::span<const float> critic_obs, const std::array<float, 2>& action, float logp,
-           std::span<const float> values, std::span<const float> rewards, float lcf = 0.0f);
+           std::span<const float> values, std::span<const float> rewards, float lcf = 0.0f, bool keep = true);
 
   // Ends the open trajectory of the agent in `row` after its last transition. On termination the
   // bootstrap is 0 and bootstrap_values is ignored (may be empty); otherwise (truncation, cut)
@@ -60,6 +62,13 @@ class Rollout {
   // Advantages and returns (A + V) of every head; gammas has heads() entries. Every trajectory
   // must have been ended (SimulationError otherwise).
   void finish(std::span<const double> gammas, double lambda);
+  // After finish: removes the transitions added with keep = false from every per-transition array
+  // (their advantages and returns were computed with them in place; the update never sees them).
+  // Returns how many it removed; removing none leaves the rollout untouched. The trajectory links
+  // (next(), ended()) of the compacted rollout point at kept transitions only (-1 where the
+  // successor was removed); nothing after the update reads them.
+  std::size_t drop_unkept();
+  std::size_t unkept() const { return unkept_; }  // transitions added with keep = false since clear()
 
   std::span<const float> policy_obs() const { return policy_obs_; }   // [size * policy_dim]
   std::span<const float> critic_obs() const { return critic_obs_; }   // [size * critic_dim]
@@ -82,6 +91,9 @@ class Rollout {
   std::vector<int> next_, row_;
   std::vector<std::int64_t> agent_;
   std::vector<std::uint8_t> ended_;  // 1 = last transition of its trajectory (terminated/truncated/cut)
+  std::vector<std::uint8_t> keep_;   // 0 = left out of the update (drop_unkept)
+  std::size_t unkept_ = 0;
+  bool finished_ = false;
   std::vector<int> open_last_;       // per row: index of the open trajectory's last transition, -1
   bool pending_ = false, given_ = false;  // values pending / given with the transitions
   std::vector<float> boot_obs_;      // pending bootstraps: next critic inputs, and

@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
+#include "detect/detectors.hpp"
 #include "env/environment.hpp"
 #include "learn/ppo_math.hpp"
 #include "learn/rollout.hpp"
@@ -30,6 +31,7 @@ using learn::Algorithm;
 
 void TrainDef::validate(SettingNamer name) const {
   check_settings(*this, name);
+  check_settings(defence, name);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (torch_threads > cores) {
     throw InputError(name(setting_row<TrainDef>("torch-threads")) + " must be in 0..the machine's " + std::to_string(cores) +
@@ -175,6 +177,11 @@ struct Trainer::Impl {
   std::vector<float> sample, logp, logp_recorded, stored, executed, rewards;
   std::vector<float> reward_scratch;
   std::vector<Action> proposed, recorded;
+  // --defence drop-flagged: each row's car before the step, the steps flagged, the mix mask.
+  std::vector<std::int64_t> pre_id;
+  std::vector<detect::Pose> pre_pose;
+  std::vector<std::uint8_t> flagged, mix;
+  std::int64_t iter_flagged = 0;
 
   // This iteration's records, written only once the update succeeded.
   std::vector<AgentEpisodeRecord> ended;
@@ -213,6 +220,12 @@ struct Trainer::Impl {
     rewards.resize(c * static_cast<std::size_t>(heads));
     proposed.resize(c);
     recorded.resize(c);
+    if (def.defence.drop_flagged) {
+      pre_id.assign(c, -1);
+      pre_pose.resize(c);
+      flagged.assign(c, 0);
+      mix.assign(c, 0);
+    }
     actor = &learner;
     if (def.overlap) {
       actor_copy = std::make_unique<learn::Learner>(def.learner_def(d));
@@ -237,6 +250,40 @@ struct Trainer::Impl {
 
   learn::StepView step_view() const {
     return {batch.reward, acted, batch.neighbour_offsets, batch.neighbour_rows};
+  }
+  // The rewards' view: with the defence, flagged cars' rewards mix into nobody else's.
+  learn::StepView reward_view() const {
+    learn::StepView v = step_view();
+    if (def.defence.drop_flagged) v.mix = mix;
+    return v;
+  }
+
+  static detect::Pose pose_of(const CarState& c) {
+    return {c.position_m.x(), c.position_m.y(), c.heading_rad, c.velocity_mps.norm()};
+  }
+
+  // --defence drop-flagged, before the step: where each row's car is.
+  void note_poses() {
+    std::fill(pre_id.begin(), pre_id.end(), -1);
+    for (const CarState& c : env.cars()) {
+      pre_id[static_cast<std::size_t>(c.slot)] = c.agent_id;
+      pre_pose[static_cast<std::size_t>(c.slot)] = pose_of(c);
+    }
+  }
+  // After it: the action check of every car that acted and is still live (a car whose
+  // agent-episode ended in this step left no next pose and is not scored).
+  void flag_steps() {
+    std::fill(flagged.begin(), flagged.end(), 0);
+    for (const CarState& c : env.cars()) {
+      const auto k = static_cast<std::size_t>(c.slot);
+      if (!acted[k] || pre_id[k] != c.agent_id) continue;
+      const double score = detect::action_inconsistency(pre_pose[k], pose_of(c), proposed[k], env.def().vehicle);
+      if (score > def.defence.threshold) {
+        flagged[k] = 1;
+        ++iter_flagged;
+      }
+    }
+    for (std::size_t k = 0; k < mix.size(); ++k) mix[k] = acted[k] && !flagged[k];
   }
 
   // [normalised obs, the feature of the row's input when the algorithm has one] of every row.
@@ -287,7 +334,9 @@ struct Trainer::Impl {
 
     // 2. The seam: the attacker may replace targets' actions; the env executes.
     t = Clock::now();
+    if (def.defence.drop_flagged) note_poses();
     seam.step(proposed, batch, recorded);
+    if (def.defence.drop_flagged) flag_steps();
     sim_s += seconds_since(t);
     iter_active_sum += env.active_count();
     iter_wreck_sum += env.wreck_count();
@@ -313,7 +362,7 @@ struct Trainer::Impl {
     if (any_replaced) actor->log_prob(policy_obs, stored, cap, logp_recorded);
 
     // 4. Rewards per head.
-    def.algorithm->rewards(step_view(), rewards, reward_scratch);
+    def.algorithm->rewards(reward_view(), rewards, reward_scratch);
 
     // 5. The transitions. Their values (and the bootstraps below) are left to the learner, which
     //    evaluates the whole rollout in a few large batches before the update (Learner::complete).
@@ -326,7 +375,7 @@ struct Trainer::Impl {
       rollout.add(r, acted_id[k], {policy_obs.data() + k * static_cast<std::size_t>(pd), static_cast<std::size_t>(pd)},
                   {critic.data() + k * static_cast<std::size_t>(cd), static_cast<std::size_t>(cd)},
                   {stored[2 * k], stored[2 * k + 1]}, replaced ? logp_recorded[k] : logp[k],
-                  {}, {rewards.data() + k * h, h}, row_input[k]);
+                  {}, {rewards.data() + k * h, h}, row_input[k], flagged.empty() || !flagged[k]);
       ++iter_agent_steps;
     }
 
@@ -375,6 +424,7 @@ struct Trainer::Impl {
     sim_s = inference_s = 0;
     iter_agent_steps = 0;
     iter_active_sum = iter_wreck_sum = 0;
+    iter_flagged = 0;
     // Overlap: the previous rollout's update runs on a worker thread during this collection.
     if (have_pending) {
       const double lagged = static_cast<double>(prog.iteration - 1) / std::max(1, total_iterations);
@@ -472,6 +522,7 @@ struct Trainer::Impl {
     it.lcf_std = u.lcf_std;
     it.mean_active_agents = iter_active_sum / std::max(1, def.env_steps_per_iteration);
     it.mean_wrecks = iter_wreck_sum / std::max(1, def.env_steps_per_iteration);
+    it.flagged_transitions = iter_flagged;
     const double total_s = seconds_since(t0);
     it.agent_steps_per_s = total_s > 0 ? static_cast<double>(iter_agent_steps) / total_s : 0.0;
     it.sim_s = sim_s;
@@ -506,6 +557,7 @@ struct Trainer::Impl {
                      std::to_string(ro.size()) + " agent transitions)"; },
         [&] {
           learner.complete(ro);
+          ro.drop_unkept();  // --defence drop-flagged: GAE saw every transition, the update only the kept
           return learner.update(ro, iteration, progress);
         });
   }

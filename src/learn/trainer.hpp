@@ -39,8 +39,25 @@ class RunStore;
   X(checkpoint_every, int, 10, "checkpoint-every", "", "iterations", at_least(0),                                      \
     "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
 
+// The trainer's defence against poisoned cars (docs/defence.md). With drop_flagged, every live
+// car's step is scored by the action-consistency check (detect/detectors.hpp: the sampled action's
+// distance to the actions its motion admits, from its poses before and after the step); a step
+// scoring above the threshold is flagged: the transition still links its trajectory (GAE), but
+// it is left out of the update, and the car's reward is left out of its neighbours' mixed rewards
+// (ippo-local's local mean, CoPO's neighbourhood and global rewards) in that step.
+#define STARLING_DEFENCE_SETTINGS(X)                                                                                  \
+  X(threshold, double, 0.05, "defence-threshold", "", "action units", open_closed(0, 4),                              \
+    "--defence drop-flagged flags a step whose sampled action lies farther than this (Euclidean, in action units) "  \
+    "from every action the car's motion admits; an honest car scores 0 (up to ~1e-5), a replaced action up to 2.83")
+
+struct DefenceDef {
+  STARLING_SETTINGS(STARLING_DEFENCE_SETTINGS)  // threshold
+  bool drop_flagged = false;                    // --defence: none (false) or drop-flagged
+};
+
 struct TrainDef {
   STARLING_SETTINGS(STARLING_TRAIN_SETTINGS)
+  DefenceDef defence;                       // --defence, --defence-threshold
   learn::Algorithm algorithm;               // a registered algorithm (learn/algorithm.hpp); default ippo
   learn::PpoDef ppo;                        // PPO hyperparameters (learn/settings.hpp)
   learn::LcfDef lcf;                        // CoPO LCF settings (learn/settings.hpp)

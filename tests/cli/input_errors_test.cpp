@@ -287,6 +287,21 @@ TEST_F(Cli, ErrorBoolSettingWithoutAValue) {
   // Spelled out, both values are taken.
   for (const char* v : {"false", "true"}) EXPECT_EQ(run_starling(with({std::string("--lr-anneal=") + v}), work.path()).exit_code, 0);
 }
+
+// --defence names its choices and its threshold's range (docs/defence.md).
+TEST_F(Cli, ErrorDefenceAndItsThreshold) {
+  const std::vector<std::string> train{"train", "--scenario", scenario("intersection"), "--algo", "ippo-local", "--env-steps", "64",
+                                       "--db", db, "--checkpoint-dir", work / "ck", "--dry-run"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = train;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  expect_error(with({"--defence", "drop"}), {"--defence 'drop' is not a defence: pass none or drop-flagged"});
+  expect_error(with({"--defence", "drop-flagged", "--defence-threshold", "0"}), {"--defence-threshold"});
+  expect_error(with({"--defence", "drop-flagged", "--defence-threshold", "5"}), {"--defence-threshold"});
+  EXPECT_EQ(run_starling(with({"--defence", "drop-flagged", "--defence-threshold", "0.2"}), work.path()).exit_code, 0);
+}
 #endif
 
 }  // namespace starling::cli_test
