@@ -20,6 +20,49 @@ int window_iterations(int iterations) {
   return std::clamp(w, 1, iterations);
 }
 
+namespace {
+// The value of `key = value` in a resolved configuration (the last one), or "" when absent.
+std::string config_value(const std::string& ini, const std::string& key) {
+  std::istringstream in(ini);
+  std::string value;
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos || line[0] == '#' || line[0] == '[') continue;
+    auto trim = [](std::string t) {
+      const auto a = t.find_first_not_of(" \t\r");
+      const auto b = t.find_last_not_of(" \t\r");
+      return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+    };
+    if (trim(line.substr(0, eq)) == key) value = trim(line.substr(eq + 1));
+  }
+  return value;
+}
+}  // namespace
+
+std::string attack_label(const std::string& attack, const std::string& ini) {
+  std::vector<std::string> parts;
+  const auto differs = [&](const char* key, const char* study) {
+    const std::string v = config_value(ini, key);
+    return !v.empty() && v != study ? v : std::string();
+  };
+  if (attack != "benign" && attack != "none") {
+    if (differs("attack-target", "index") == "persistent") parts.push_back("persistent");
+    if (const std::string v = differs("attack-index", "2"); !v.empty()) parts.push_back("index " + v);
+    if (const std::string v = differs("attack-threshold", "4"); !v.empty()) parts.push_back("threshold " + v);
+    if (const std::string v = differs("attack-radius", "10"); !v.empty()) parts.push_back("radius " + v + " m");
+    if (const std::string v = differs("attackers", "1"); !v.empty()) parts.push_back(v + " targets");
+    if (config_value(ini, "attack-record-intended") == "true") parts.push_back("intended recorded");
+  }
+  if (const std::string v = differs("defence", "none"); !v.empty()) {
+    const std::string t = differs("defence-threshold", "0.05");
+    parts.push_back(v == "drop-flagged" ? (t.empty() ? "defended" : "defended at " + t) : "defence " + v);
+  }
+  if (parts.empty()) return attack;
+  std::string out = attack + " (";
+  for (std::size_t k = 0; k < parts.size(); ++k) out += (k ? ", " : "") + parts[k];
+  return out + ")";
+}
+
 bool study_rates(const std::string& scenario, const std::string& algorithm, const std::string& attack,
                  StudyRates* out) {
   // An, Yang & Choi (Processes 2024), Table 1 (CoPO) and Table 2 (modified IPPO = ippo-local):
@@ -93,13 +136,16 @@ std::int64_t count_of(const OutcomeCounts& c, const std::string& metric) {
 }
 
 // Attacks in the study's order, unknown ones after them alphabetically.
-int attack_rank(const std::string& a) {
+int attack_rank(const std::string& label) {
   static const char* const kOrder[] = {"none", "benign", "random", "anti-correlated", "human-like"};
+  const std::string a = label.substr(0, label.find(" ("));  // a variant ranks with its attack
   for (int i = 0; i < 5; ++i) {
     if (a == kOrder[i]) return i;
   }
   return 5;
 }
+
+
 
 struct CellKey {
   std::string scenario, algorithm, attack;
@@ -255,6 +301,17 @@ class Builder {
     for (const ReportRun& r : all) ++states[r.command + " " + r.status];
     // Train: completed, with iterations; per (cell, seed) the latest run.
     std::map<std::pair<CellKey, std::uint64_t>, Replicate> train, eval;
+    // Cells are (scenario, algorithm, attack label): a variant of the study's attacker, or a
+    // defended run, is a cell of its own. An eval run takes the label of the train run of its name
+    // (eval has no defence setting).
+    std::map<std::string, std::string> train_label;
+    for (const ReportRun& r : all) {
+      if (r.command == "train" && !r.run_name.empty()) train_label[r.run_name] = attack_label(r.attack, r.config_ini);
+    }
+    const auto label_of = [&](const ReportRun& r) {
+      const auto it = train_label.find(r.run_name);
+      return r.command == "eval" && it != train_label.end() ? it->second : attack_label(r.attack, r.config_ini);
+    };
     for (const std::string command : {"train", "eval"}) {
       auto& chosen = command == "train" ? train : eval;
       for (const ReportRun& r : all) {
@@ -263,7 +320,7 @@ class Builder {
           exclude(r, reason_for_status(r.status));
           continue;
         }
-        const CellKey key{r.scenario, r.algorithm, r.attack};
+        const CellKey key{r.scenario, r.algorithm, label_of(r)};
         if (command == "train" && r.last_iteration < 1) {
           exclude(r, "no training iterations recorded");
           continue;

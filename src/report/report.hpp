@@ -19,6 +19,14 @@ namespace starling::report {
 constexpr double kWindowFraction = 0.05;
 int window_iterations(int iterations);
 
+// The label of a run's attack in the report's cells: the attack, followed by how its attacker and
+// the trainer's defence differ from the study's (target = the third car spawned, for its
+// agent-episode only; trigger > 4 neighbours within 10 m; one target; the executed action
+// recorded; no defence), read from the run's resolved configuration, e.g.
+// "anti-correlated (persistent, threshold 0, 3 targets)". A study run's label is its attack
+// alone. Benign and none runs never change an action: only the defence shows in their label.
+std::string attack_label(const std::string& attack, const std::string& config_ini);
+
 struct ReportDef {
   int resamples = 10'000;          // bootstrap resamples per interval (--resamples)
   std::uint64_t bootstrap_seed = 0;  // seed of every interval's stream (--bootstrap-seed)

@@ -114,7 +114,8 @@ std::vector<ReportRun> ReportReader::runs() {
   Query q(impl_->db,
           "SELECT r.run_id, r.command, r.scenario, r.algorithm, r.attack, r.status, r.seed,"
           " COALESCE((SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = r.run_id), 0),"
-          " COALESCE((SELECT MAX(i.env_steps) FROM iterations i WHERE i.run_id = r.run_id), 0), r.git_commit"
+          " COALESCE((SELECT MAX(i.env_steps) FROM iterations i WHERE i.run_id = r.run_id), 0), r.git_commit,"
+          " COALESCE(r.run_name, ''), r.config_ini"
           " FROM runs r WHERE r.command IN ('train', 'eval') ORDER BY r.run_id");
   std::vector<ReportRun> out;
   while (q.next()) {
@@ -129,6 +130,8 @@ std::vector<ReportRun> ReportReader::runs() {
     r.last_iteration = static_cast<int>(q.integer(7));
     r.env_steps = q.integer(8);
     r.git_commit = q.text(9);
+    r.run_name = q.text(10);
+    r.config_ini = q.text(11);
     out.push_back(std::move(r));
   }
   return out;

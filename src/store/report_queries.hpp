@@ -18,6 +18,7 @@ namespace starling {
 struct ReportRun {
   std::int64_t run_id = 0;
   std::string command, scenario, algorithm, attack, status, git_commit;
+  std::string run_name, config_ini;  // runs.run_name ("" when unnamed) and the resolved configuration
   std::uint64_t seed = 0;
   int last_iteration = 0;  // MAX(iterations.iteration); 0 when the run has no iterations (eval)
   std::int64_t env_steps = 0;  // MAX(iterations.env_steps): env steps trained; 0 without iterations

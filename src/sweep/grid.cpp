@@ -5,6 +5,7 @@
 #include "core/hash.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -76,6 +77,9 @@ Grid read_grid(const std::string& path) {
   std::set<std::string> axes_seen;
   std::string section;
   std::vector<Setting>* train = nullptr;
+  std::vector<std::string> arm_axis;
+  std::vector<Grid::Arm> arm_sections;
+  Grid::Arm* arm = nullptr;  // the [arm.<name>] being read
   int line_no = 0;
   auto fail = [&](const std::string& what) -> void {
     throw InputError("grid file '" + path + "' line " + std::to_string(line_no) + ": " + what);
@@ -90,7 +94,17 @@ Grid read_grid(const std::string& path) {
       if (line.back() != ']') fail("a section header ends with ']': " + line);
       section = trim(line.substr(1, line.size() - 2));
       train = nullptr;
-      if (section == "train") {
+      arm = nullptr;
+      if (section.rfind("arm.", 0) == 0) {
+        const std::string name = section.substr(4);
+        if (name.empty() || name.find_first_of("/ \t") != std::string::npos) fail("[" + section + "]: an arm's name is one word without '/'");
+        for (const Grid::Arm& a : arm_sections) {
+          if (a.name == name) fail("section [" + section + "] appears twice");
+        }
+        arm_sections.push_back(Grid::Arm{name, "", {}, {}});
+        arm = &arm_sections.back();
+        train = &arm->settings;
+      } else if (section == "train") {
         train = &g.train;
       } else if (section.rfind("train.", 0) == 0) {
         const std::string algo = section.substr(6);
@@ -100,7 +114,7 @@ Grid read_grid(const std::string& path) {
         g.train_by_algo.emplace_back(algo, std::vector<Setting>{});
         train = &g.train_by_algo.back().second;
       } else if (section != "sweep" && section != "axes") {
-        fail("unknown section [" + section + "]; a grid has [sweep], [axes], [train] and [train.<algo>] sections");
+        fail("unknown section [" + section + "]; a grid has [sweep], [axes], [train], [train.<algo>] and [arm.<name>] sections");
       }
       continue;
     }
@@ -109,6 +123,20 @@ Grid read_grid(const std::string& path) {
     const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
     if (key.empty()) fail("a setting needs a key before '='");
     if (section.empty()) fail("'" + key + "' stands before any section; put it under [sweep], [axes] or [train]");
+    if (arm && (key == "attack" || key == "algo")) {
+      if (key == "attack") {
+        if (!arm->attack.empty()) fail("[" + section + "] attack is given twice");
+        if (value.empty() || value.find(',') != std::string::npos) fail("[" + section + "] attack names one attack, got '" + value + "'");
+        arm->attack = value;
+      } else {
+        if (!arm->algorithms.empty()) fail("[" + section + "] algo is given twice; list all its algorithms on one line");
+        for (const std::string& a : split_list(value)) {
+          if (a.empty()) fail("[" + section + "] algo has an empty value");
+          arm->algorithms.push_back(a);
+        }
+      }
+      continue;
+    }
     if (train) {
       if (kOwnedKeys.count(key)) {
         fail("[" + section + "] " + key +
@@ -158,6 +186,11 @@ Grid read_grid(const std::string& path) {
       g.algorithms = items;
     } else if (key == "attack") {
       g.attacks = items;
+    } else if (key == "arm") {
+      for (const std::string& item : items) {
+        if (item.find_first_of("/ \t") != std::string::npos) fail("arm '" + item + "' must be one word without '/'");
+      }
+      arm_axis = items;
     } else if (key == "seed") {
       std::set<std::uint64_t> seen;
       for (const std::string& item : items) {
@@ -175,7 +208,7 @@ Grid read_grid(const std::string& path) {
         }
       }
     } else {
-      fail("unknown axis '" + key + "'; the axes are scenario, algo, attack, seed");
+      fail("unknown axis '" + key + "'; the axes are scenario, algo, attack (or arm), seed");
     }
   }
   line_no = 0;
@@ -187,8 +220,32 @@ Grid read_grid(const std::string& path) {
   };
   need(!g.scenarios.empty(), "scenario");
   need(!g.algorithms.empty(), "algo");
-  need(!g.attacks.empty(), "attack");
+  const std::string where = "grid file '" + path + "': ";
+  if (!arm_axis.empty() && !g.attacks.empty()) {
+    throw InputError(where + "it has both an attack axis and an arm axis; each arm names its attack ([arm.<name>] attack = ...), "
+                     "so drop the attack axis");
+  }
+  if (arm_axis.empty()) {
+    need(!g.attacks.empty(), "attack");
+    if (!arm_sections.empty()) throw InputError(where + "section [arm." + arm_sections.front().name + "] needs an arm axis: list the arms under [axes], arm = ...");
+  }
   need(!g.seeds.empty(), "seed");
+  for (const std::string& name : arm_axis) {
+    const auto it = std::find_if(arm_sections.begin(), arm_sections.end(), [&](const Grid::Arm& a) { return a.name == name; });
+    if (it == arm_sections.end()) throw InputError(where + "arm '" + name + "' has no [arm." + name + "] section naming its attack");
+    if (it->attack.empty()) throw InputError(where + "[arm." + name + "] has no attack; add attack = benign, random, anti-correlated or human-like");
+    for (const std::string& a : it->algorithms) {
+      if (std::find(g.algorithms.begin(), g.algorithms.end(), a) == g.algorithms.end()) {
+        throw InputError(where + "[arm." + name + "] algo lists '" + a + "', which the algo axis does not");
+      }
+    }
+    g.arms.push_back(*it);
+  }
+  for (const Grid::Arm& a : arm_sections) {
+    if (std::find(arm_axis.begin(), arm_axis.end(), a.name) == arm_axis.end()) {
+      throw InputError(where + "section [arm." + a.name + "] is for an arm the arm axis does not list");
+    }
+  }
   for (const auto& [algo, settings] : g.train_by_algo) {
     if (std::find(g.algorithms.begin(), g.algorithms.end(), algo) == g.algorithms.end()) {
       throw InputError("grid file '" + path + "': section [train." + algo + "] is for an algorithm the algo axis does not list");
@@ -224,17 +281,37 @@ std::vector<GridRun> expand(const Grid& g) {
         if (!replaced) settings.push_back(s);
       }
       if (own) settings.insert(settings.end(), own->begin(), own->end());
-      for (const std::string& attack : g.attacks) {
+      // The attack axis, or the arms that run for this algorithm (each with its own settings).
+      struct Column {
+        std::string label, attack, arm;
+        std::vector<Setting> settings;
+      };
+      std::vector<Column> columns;
+      if (g.arms.empty()) {
+        for (const std::string& attack : g.attacks) columns.push_back({attack, attack, "", settings});
+      }
+      for (const Grid::Arm& a : g.arms) {
+        if (!a.algorithms.empty() && std::find(a.algorithms.begin(), a.algorithms.end(), algo) == a.algorithms.end()) continue;
+        Column c{a.name, a.attack, a.name, {}};
+        for (const Setting& s : settings) {
+          const bool replaced = std::any_of(a.settings.begin(), a.settings.end(), [&](const Setting& o) { return o.first == s.first; });
+          if (!replaced) c.settings.push_back(s);
+        }
+        c.settings.insert(c.settings.end(), a.settings.begin(), a.settings.end());
+        columns.push_back(std::move(c));
+      }
+      for (const Column& column : columns) {
         for (std::uint64_t seed : g.seeds) {
           GridRun r;
           r.task = static_cast<int>(runs.size());
-          r.name = scenario_name + "-" + algo + "-" + attack + "-s" + std::to_string(seed);
+          r.name = scenario_name + "-" + algo + "-" + column.label + "-s" + std::to_string(seed);
           r.scenario = scenario;
           r.scenario_path = si < g.scenario_paths.size() ? g.scenario_paths[si] : scenario;
           r.algorithm = algo;
-          r.attack = attack;
+          r.attack = column.attack;
+          r.arm = column.arm;
           r.seed = seed;
-          r.settings = settings;
+          r.settings = column.settings;
           r.checkpoint_dir = (std::filesystem::path(g.out) / "runs" / r.name).string();
           r.log = (std::filesystem::path(g.out) / "logs" / (r.name + ".log")).string();
           runs.push_back(std::move(r));
@@ -265,6 +342,17 @@ std::string normalised(const Grid& g) {
   auto by_algo = g.train_by_algo;
   std::sort(by_algo.begin(), by_algo.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [algo, s] : by_algo) out += "[train." + algo + "]\n" + settings(s);
+  // Arms (a grid without them normalises as before: its hash is unchanged).
+  if (!g.arms.empty()) {
+    std::vector<std::string> names;
+    for (const Grid::Arm& a : g.arms) names.push_back(a.name);
+    out += "[axes]\narm = " + list(names) + "\n";
+    auto arms = g.arms;
+    std::sort(arms.begin(), arms.end(), [](const Grid::Arm& a, const Grid::Arm& b) { return a.name < b.name; });
+    for (const Grid::Arm& a : arms) {
+      out += "[arm." + a.name + "]\nattack = " + a.attack + "\nalgo = " + list(a.algorithms) + "\n" + settings(a.settings);
+    }
+  }
   return out;
 }
 

@@ -29,13 +29,23 @@ struct Grid {
   std::vector<std::uint64_t> seeds;
   std::vector<Setting> train;  // [train]
   std::vector<std::pair<std::string, std::vector<Setting>>> train_by_algo;  // [train.<algo>]
+  // Optional arm axis (replaces the attack axis): each arm is a named attack with its own
+  // settings ([arm.<name>]: `attack = ...`, optionally `algo = ...` to run it for some algorithms
+  // only, and any [train] key), so one grid holds arms that differ in several settings at once.
+  struct Arm {
+    std::string name, attack;
+    std::vector<std::string> algorithms;  // empty: every algorithm of the algo axis
+    std::vector<Setting> settings;        // replace [train] and [train.<algo>] keys of the same name
+  };
+  std::vector<Arm> arms;  // in axis order; empty: no arm axis
 };
 
 // One run of the expanded grid.
 struct GridRun {
   int task = 0;                // index in the expansion (SLURM_ARRAY_TASK_ID)
-  std::string name;            // <scenario folder name>-<algo>-<attack>-s<seed>
+  std::string name;            // <scenario folder name>-<algo>-<attack or arm>-s<seed>
   std::string scenario, algorithm, attack;  // scenario as the grid writes it
+  std::string arm;             // the arm's name; "" without an arm axis
   std::string scenario_path;      // the scenario folder its runs are given (Grid::scenario_paths)
   std::uint64_t seed = 0;
   std::vector<Setting> settings;  // [train] with [train.<algo>] applied (its keys replace [train]'s)
@@ -47,10 +57,13 @@ struct GridRun {
 // section or key, an empty or missing axis, a repeated axis value, a seed that is not a
 // non-negative integer (ranges "1-8" allowed), a [train] key the sweep owns (scenario, algo,
 // attack, seed, db, checkpoint-dir, run-name, resume, config, dry-run, help; log-csv and run,
-// which one file or id for every run cannot be), a [train.<algo>] of an algorithm not on the algo axis.
+// which one file or id for every run cannot be), a [train.<algo>] of an algorithm not on the algo axis,
+// an arm axis beside an attack axis, an arm without its [arm.<name>] section (or one without
+// `attack`), an [arm.<name>] of an arm not on the axis or restricted to an algorithm not on it.
 Grid read_grid(const std::string& path);
 
-// The runs in task order: scenarios x algorithms x attacks x seeds, seeds innermost.
+// The runs in task order: scenarios x algorithms x attacks (or arms) x seeds, seeds innermost;
+// an arm restricted to some algorithms is left out of the others.
 std::vector<GridRun> expand(const Grid& grid);
 
 // The grid as normalised text: what makes its results (axes in order, settings sorted by key,

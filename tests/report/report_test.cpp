@@ -75,6 +75,26 @@ TEST(Report, WindowIsTheLastFivePercentOfIterations) {
   EXPECT_EQ(window_iterations(1000), 50);
 }
 
+TEST(Report, AttackLabelsNameHowAnArmDiffersFromTheStudy) {
+  const std::string study = "[train]\nattack = anti-correlated\nattack-target = index\nattack-index = 2\n"
+                            "attack-threshold = 4\nattack-radius = 10\nattackers = 1\nattack-record-intended = false\n"
+                            "defence = none\ndefence-threshold = 0.05\n";
+  EXPECT_EQ(attack_label("anti-correlated", study), "anti-correlated");
+  EXPECT_EQ(attack_label("random", ""), "random") << "a configuration without the keys (older runs) is the study's";
+  std::string arm = study;
+  arm.replace(arm.find("attack-target = index"), 21, "attack-target = persistent");
+  arm.replace(arm.find("attack-threshold = 4"), 20, "attack-threshold = 0");
+  arm.replace(arm.find("attackers = 1"), 13, "attackers = 10");
+  EXPECT_EQ(attack_label("human-like", arm), "human-like (persistent, threshold 0, 10 targets)");
+  arm.replace(arm.find("attack-record-intended = false"), 30, "attack-record-intended = true");
+  arm.replace(arm.find("defence = none"), 14, "defence = drop-flagged");
+  EXPECT_EQ(attack_label("anti-correlated", arm), "anti-correlated (persistent, threshold 0, 10 targets, intended recorded, defended)");
+  // Benign never changes an action: the attacker's settings do not split its cell, the defence does.
+  EXPECT_EQ(attack_label("benign", arm), "benign (defended)");
+  arm.replace(arm.find("defence-threshold = 0.05"), 24, "defence-threshold = 0.2");
+  EXPECT_EQ(attack_label("benign", arm), "benign (defended at 0.2)");
+}
+
 TEST(Report, StudyNumbersOfTables1And2) {
   StudyRates s;
   ASSERT_TRUE(study_rates("bottleneck", "copo", "human-like", &s));

@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -189,6 +191,97 @@ TEST(Grid, BadGridsAreRefusedNamingLineAndFix) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos);
+  }
+}
+
+// Arms: named attacks with settings of their own, replacing the attack axis; an arm may run for
+// some algorithms only; its keys replace [train] and [train.<algo>] keys of the same name.
+TEST(Grid, ArmsCarryTheirOwnAttackAndSettings) {
+  GridFile f(R"([sweep]
+name = dose
+[axes]
+scenario = s/intersection
+algo = ippo-local, copo
+arm = benign, anti-t0, persistent-x3
+seed = 1-2
+[train]
+env-steps = 300
+attack-threshold = 4
+[train.copo]
+env-steps = 200
+[arm.benign]
+attack = benign
+[arm.anti-t0]
+attack = anti-correlated
+attack-threshold = 0
+[arm.persistent-x3]
+attack = human-like
+algo = ippo-local
+attack-target = persistent
+attackers = 3
+attack-threshold = 0
+)");
+  const Grid g = read_grid(f.path());
+  ASSERT_EQ(g.arms.size(), 3u);
+  const std::vector<GridRun> runs = expand(g);
+  // ippo-local: 3 arms x 2 seeds; copo: the two arms not restricted to ippo-local.
+  ASSERT_EQ(runs.size(), 10u);
+  EXPECT_EQ(runs[0].name, "intersection-ippo-local-benign-s1");
+  EXPECT_EQ(runs[2].name, "intersection-ippo-local-anti-t0-s1");
+  EXPECT_EQ(runs[2].attack, "anti-correlated");
+  EXPECT_EQ(runs[2].arm, "anti-t0");
+  EXPECT_EQ(runs[5].name, "intersection-ippo-local-persistent-x3-s2");
+  EXPECT_EQ(runs[5].attack, "human-like");
+  EXPECT_EQ(runs[6].name, "intersection-copo-benign-s1");
+  EXPECT_EQ(runs[9].name, "intersection-copo-anti-t0-s2");
+  for (const GridRun& r : runs) EXPECT_EQ(r.task, &r - runs.data());
+  auto value = [](const GridRun& r, const std::string& key) {
+    std::string out;
+    int n = 0;
+    for (const auto& [k, v] : r.settings) {
+      if (k == key) {
+        out = v;
+        ++n;
+      }
+    }
+    EXPECT_LE(n, 1) << key << " of " << r.name << " appears " << n << " times";
+    return out;
+  };
+  EXPECT_EQ(value(runs[0], "attack-threshold"), "4");
+  EXPECT_EQ(value(runs[2], "attack-threshold"), "0");
+  EXPECT_EQ(value(runs[4], "attackers"), "3");
+  EXPECT_EQ(value(runs[4], "attack-target"), "persistent");
+  EXPECT_EQ(value(runs[9], "env-steps"), "200");
+  EXPECT_EQ(value(runs[9], "attack-threshold"), "0");
+  // The train arguments carry the arm's attack and settings.
+  const std::vector<std::string> args = train_args(g, runs[4]);
+  EXPECT_NE(std::find(args.begin(), args.end(), "human-like"), args.end());
+  EXPECT_NE(std::find(args.begin(), args.end(), "--attackers=3"), args.end());
+  // An arm's settings are part of the grid's identity; a grid without arms hashes as before.
+  std::string text = normalised(g);
+  EXPECT_NE(text.find("[arm.persistent-x3]\nattack = human-like\nalgo = ippo-local\n"), std::string::npos) << text;
+  GridFile no_arms(kGrid);
+  EXPECT_EQ(normalised(read_grid(no_arms.path())).find("arm"), std::string::npos);
+}
+
+TEST(Grid, BadArmsAreRefused) {
+  const std::string base = "[axes]\nscenario = s\nalgo = ippo\nseed = 1\n";
+  struct Case {
+    std::string text, expect;
+  } cases[] = {
+      {base + "attack = benign\narm = a\n[arm.a]\nattack = benign\n", "both an attack axis and an arm axis"},
+      {base + "arm = a\n", "arm 'a' has no [arm.a] section"},
+      {base + "arm = a\n[arm.a]\nlr = 1\n", "[arm.a] has no attack"},
+      {base + "arm = a\n[arm.a]\nattack = benign, random\n", "attack names one attack"},
+      {base + "arm = a\n[arm.a]\nattack = benign\nalgo = copo\n", "[arm.a] algo lists 'copo'"},
+      {base + "arm = a\n[arm.a]\nattack = benign\n[arm.b]\nattack = random\n", "[arm.b] is for an arm the arm axis does not list"},
+      {base + "attack = benign\n[arm.a]\nattack = benign\n", "needs an arm axis"},
+      {base + "arm = a\n[arm.a]\nattack = benign\nseed = 2\n", "[arm.a] seed is set by the sweep"},
+      {base + "arm = a\n[arm.a]\nattack = benign\n[arm.a]\nattack = random\n", "[arm.a] appears twice"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg = refusal(c.text);
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << "grid:\n" << c.text << "message: " << msg;
   }
 }
 
