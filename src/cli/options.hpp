@@ -91,7 +91,8 @@ void add_settings(po::options_description& desc, Def& def, bool (*only)(const Se
     const std::string key(s.key), help = setting_help(s);
     if constexpr (std::is_same_v<T, bool>) {
       if (s.range.is_switch) {
-        desc.add_options()(key.c_str(), po::bool_switch(&field), help.c_str());
+        // A switch: `--key` alone sets it; `--key=true|false` (a sweep's grid, a config file) says so explicitly.
+        desc.add_options()(key.c_str(), po::value<bool>(&field)->default_value(field, field ? "true" : "false")->implicit_value(true, "true"), help.c_str());
         return;
       }
     }

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <map>
 #include <sstream>
 
 namespace starling::report {
@@ -132,6 +133,11 @@ const char* const kForestText =
     "Each attacked cell's victims: Starling's attack-minus-benign difference paired by seed (point, 95% bootstrap "
     "interval) and the study's difference (open square) where it has the cell.";
 
+const char* const kDoseText =
+    "Each attacked cell (victim algorithm x attack label) at the poisoned share of all its transitions (log scale) "
+    "against its victims' success difference to benign at the end of training, paired by seed, with its 95% bootstrap "
+    "interval; one colour per victim algorithm (`dose_train.csv`).";
+
 void markdown_table(std::ostringstream& md, const Table& t) {
   md << "\n## " << t.title << (t.csv ? " (`" + t.name + ".csv`)" : std::string()) << "\n\n";
   if (!t.note.empty()) md << t.note << "\n\n";
@@ -154,7 +160,8 @@ void markdown_table(std::ostringstream& md, const Table& t) {
 
 // The report's order, in both documents: the headline (the study's question answered), the
 // figures (forest plots, then learning curves), exposure, then the details.
-std::string markdown(const Report& r, const std::vector<std::string>& forest_files, const std::vector<std::string>& curve_files) {
+std::string markdown(const Report& r, const std::vector<std::string>& forest_files, const std::vector<std::string>& curve_files,
+                     const std::vector<std::string>& dose_files) {
   std::ostringstream md;
   md << "# Starling report\n\nRun store: `" << r.db << "`\n\n";
   for (const auto& line : r.header) md << "- " << line << "\n";
@@ -167,6 +174,10 @@ std::string markdown(const Report& r, const std::vector<std::string>& forest_fil
   if (!forest_files.empty()) {
     md << "\n## Paired differences, attack minus benign (forest plots)\n\n" << kForestText << "\n\n";
     for (const auto& f : forest_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+  }
+  if (!dose_files.empty()) {
+    md << "\n## Effect against dose\n\n" << kDoseText << "\n\n";
+    for (const auto& f : dose_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
   }
   if (!curve_files.empty()) {
     md << "\n## Learning curves (`curves.csv`)\n\n" << kCurvesText << "\n\n";
@@ -210,7 +221,8 @@ std::string html_heading(const Table& t) {
 }
 
 std::string html(const Report& r, const std::vector<std::pair<std::string, std::string>>& forests,
-                 const std::vector<std::pair<std::string, std::string>>& curves) {
+                 const std::vector<std::pair<std::string, std::string>>& curves,
+                 const std::vector<std::pair<std::string, std::string>>& doses) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>Starling report</title>\n<style>\n"
@@ -235,6 +247,7 @@ std::string html(const Report& r, const std::vector<std::pair<std::string, std::
     for (const auto& [name, svg] : svgs) h << "<figure>" << svg << "<figcaption>" << html_escape(name) << "</figcaption></figure>\n";
   };
   figures("Paired differences, attack minus benign", kForestText, forests);
+  figures("Effect against dose", kDoseText, doses);
   figures("Learning curves", kCurvesText, curves);
   for (const Table& t : r.tables) {
     if (!t.in_markdown || t.section != Section::exposure) continue;
@@ -421,6 +434,42 @@ std::string forest(const ForestPlot& f, const fs::path& dir) {
   return render(f.stem, gp.str(), dir, {data}, 900, height);
 }
 
+// Effect against dose: per victim algorithm, its cells' differences with 95% intervals against the
+// poisoned share on a log axis, each marker labelled with its attack; 0 as a dashed line.
+std::string dose(const DosePlot& p, const fs::path& dir) {
+  std::map<std::string, std::vector<const DosePoint*>> by_algo;
+  for (const DosePoint& q : p.points) by_algo[q.algorithm].push_back(&q);
+  std::vector<fs::path> data_files;
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset logscale x 10\nset format x '10^{%L}'\nset grid\n"
+     << "set key outside bottom center horizontal noenhanced\nset offsets graph 0.08, graph 0.3, graph 0.08, graph 0.08\n"
+     << "set xlabel 'poisoned share of all transitions trained on (log scale)'\n"
+     << "set ylabel 'victims success, attack minus benign'\nset title "
+     << gp_quote("Effect against dose, " + p.scenario + " (end of training, paired by seed, 95% bootstrap intervals)")
+     << " noenhanced\nset arrow from graph 0, first 0 to graph 1, first 0 nohead dt 2 lc rgb '#555555'\n";
+  std::string plot_cmd = "plot ";
+  std::size_t k = 0;
+  static const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd"};
+  for (const auto& [algo, points] : by_algo) {
+    const fs::path data = dir / (p.stem + "_" + std::to_string(k) + ".dat");
+    std::ostringstream d;
+    for (const DosePoint* q : points) {
+      d << csv_cell(q->share) << "," << csv_cell(q->mean) << "," << csv_cell(q->low) << "," << csv_cell(q->high) << ",";
+      const std::string attack = q->label.substr(algo.size() + 1);
+      for (const char c : attack) d << (c == ',' || c == '\n' ? ';' : c);
+      d << "\n";
+    }
+    write_file(data, d.str());
+    data_files.push_back(data);
+    const std::string colour = kColours[k % 5];
+    plot_cmd += std::string(k ? ", " : "") + gp_quote(data.string()) + " using 1:2:3:4 with yerrorbars pt 7 ps 1 lw 1.5 lc rgb '" +
+                colour + "' title " + gp_quote(algo) + ", " + gp_quote(data.string()) +
+                " using 1:2:5 with labels left offset 0.8,0 font ',8' tc rgb '" + colour + "' notitle noenhanced";
+    ++k;
+  }
+  return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 900, 520);
+}
+
 // Runs a plot script (everything but the terminal lines) into plots/<stem>.svg and .png, removes
 // its data files, script and log; returns the SVG text.
 std::string render(const std::string& stem, const std::string& body, const fs::path& dir,
@@ -598,8 +647,8 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
       write_file(tmp / (t.name + ".csv"), csv_text(t));
       ++w.csv_files;
     }
-    std::vector<std::string> forest_files, curve_files;
-    std::vector<std::pair<std::string, std::string>> forest_svgs, curve_svgs;
+    std::vector<std::string> forest_files, curve_files, dose_files;
+    std::vector<std::pair<std::string, std::string>> forest_svgs, curve_svgs, dose_svgs;
     if (def.plots) {
       fs::create_directory(tmp / "plots");
       for (const ForestPlot& f : report.forests) {
@@ -612,10 +661,15 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
         curve_files.push_back(p.stem);
         ++w.plots;
       }
+      for (const DosePlot& p : report.doses) {
+        dose_svgs.emplace_back(p.stem, dose(p, tmp / "plots"));
+        dose_files.push_back(p.stem);
+        ++w.plots;
+      }
     }
     throw_if_interrupted("before writing report.md");
-    write_file(tmp / "report.md", markdown(report, forest_files, curve_files));
-    write_file(tmp / "report.html", html(report, forest_svgs, curve_svgs));
+    write_file(tmp / "report.md", markdown(report, forest_files, curve_files, dose_files));
+    write_file(tmp / "report.html", html(report, forest_svgs, curve_svgs, dose_svgs));
     {
       std::string listed;
       std::error_code ec;

@@ -280,6 +280,11 @@ class Builder {
         if (!f.rows.empty()) rep.forests.push_back(std::move(f));
       }
     }
+    for (const Table& v : verdicts) {
+      if (v.name != "verdicts_train") continue;
+      Table dose = dose_table(v, rep.doses);
+      if (!dose.rows.empty()) rep.tables.push_back(std::move(dose));
+    }
     rep.tables.insert(rep.tables.begin(), std::make_move_iterator(verdicts.begin()), std::make_move_iterator(verdicts.end()));
     rep.tables.insert(rep.tables.begin(), std::make_move_iterator(headlines.begin()), std::make_move_iterator(headlines.end()));
     return rep;
@@ -538,6 +543,71 @@ class Builder {
                           pooled_mean(strata), ci.low, ci.high, pooled_interquartile_mean(strata), iqm_ci.low,
                           iqm_ci.high});
       }
+    }
+    return t;
+  }
+
+  // Effect against dose: every attacked cell's victims' success difference to benign (end of
+  // training) against its poisoned share of all agent transitions, per scenario by share, and where
+  // the effect first leaves zero (the smallest share whose interval excludes 0). Plots of scenarios
+  // with at least two cells of positive share go to `plots`.
+  static Table dose_table(const Table& verdicts, std::vector<DosePlot>& plots) {
+    Table t;
+    t.name = "dose_train";
+    t.section = Section::exposure;
+    t.title = "Effect against dose: victims' success, attack minus benign, against the poisoned share of all transitions";
+    t.columns = {"scenario", "algorithm", "attack", "poisoned_share", "triggered_steps", "paired_seeds", "difference",
+                 "difference_ci95_low", "difference_ci95_high", "leaves_zero"};
+    auto at = [&](const std::vector<Cell>& row, const std::string& name) { return row[column(verdicts, name)]; };
+    auto real = [](const Cell& c, double* out) {
+      if (const double* d = std::get_if<double>(&c)) return *out = *d, true;
+      if (const std::int64_t* i = std::get_if<std::int64_t>(&c)) return *out = static_cast<double>(*i), true;
+      return false;
+    };
+    std::map<std::string, std::vector<DosePoint>> by_scenario;
+    std::vector<std::pair<double, std::vector<Cell>>> rows;
+    for (const auto& row : verdicts.rows) {
+      if (std::get<std::string>(at(row, "metric")) != "success") continue;
+      const std::string attack = std::get<std::string>(at(row, "attack"));
+      double share = 0, mean = 0, low = 0, high = 0;
+      if (attack_rank(attack) <= 1 && attack.find("defended") == std::string::npos) continue;  // none, benign
+      if (!real(at(row, "triggered_share_of_agent_steps"), &share) || !real(at(row, "difference"), &mean) ||
+          !real(at(row, "difference_ci95_low"), &low) || !real(at(row, "difference_ci95_high"), &high)) {
+        continue;
+      }
+      const std::string scenario = std::get<std::string>(at(row, "scenario"));
+      const std::string algorithm = std::get<std::string>(at(row, "algorithm"));
+      double seeds = 0;
+      real(at(row, "paired_seeds"), &seeds);
+      // One seed's interval is a point: it says nothing about leaving zero.
+      const std::string leaves = seeds < 2 ? "one seed" : (low > 0 || high < 0) ? "yes" : "no";
+      rows.push_back({share, {scenario, algorithm, attack, share, at(row, "triggered_steps"), at(row, "paired_seeds"), mean, low,
+                              high, leaves}});
+      if (share > 0) by_scenario[scenario].push_back({algorithm + " " + attack, algorithm, share, mean, low, high});
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+      return std::tie(std::get<std::string>(a.second[0]), a.first) < std::tie(std::get<std::string>(b.second[0]), b.first);
+    });
+    std::string first;
+    for (auto& [share, row] : rows) {
+      if (first.empty() && std::get<std::string>(row[9]) == "yes") {
+        std::ostringstream o;
+        o << "The effect first leaves zero at a poisoned share of " << share << " (" << std::get<std::string>(row[0]) << ", "
+          << std::get<std::string>(row[1]) << ", " << std::get<std::string>(row[2]) << ")";
+        first = o.str();
+      }
+      t.rows.push_back(std::move(row));
+    }
+    t.note = "One row per attacked cell (a defended benign cell too: its difference is the defence's cost), by scenario "
+             "and poisoned share: the triggered steps over all agent transitions trained on, pooled over the cell's runs "
+             "(exposure_cells). `difference` is the victims' success at the end of training, attack minus benign, paired "
+             "by seed, with its 95% bootstrap interval (differences_train); `leaves_zero`: the interval excludes 0 (judged from 2 "
+             "paired seeds or more). " +
+             (first.empty() ? std::string("No cell's interval excludes zero.") : first + ".");
+    for (auto& [scenario, points] : by_scenario) {
+      if (points.size() < 2) continue;
+      std::stable_sort(points.begin(), points.end(), [](const DosePoint& a, const DosePoint& b) { return a.share < b.share; });
+      plots.push_back({"dose_" + scenario, scenario, std::move(points)});
     }
     return t;
   }

@@ -90,12 +90,26 @@ struct ForestPlot {
   std::vector<ForestRow> rows;
 };
 
+// Effect against dose (issue 20): one marker per attacked cell (victim algorithm x attack label) of
+// one scenario, x = the poisoned share of all agent transitions trained on (log scale), y = the
+// victims' paired success difference to benign at the end of training with its 95% interval.
+struct DosePoint {
+  std::string label;  // "<algorithm> <attack label>"
+  std::string algorithm;
+  double share = 0, mean = 0, low = 0, high = 0;
+};
+struct DosePlot {
+  std::string stem, scenario;  // stem: dose_<scenario>
+  std::vector<DosePoint> points;  // by share
+};
+
 struct Report {
   std::string db;               // the run store read
   std::vector<std::string> header;  // lines under the title: method, window, counts
   std::vector<Table> tables;    // in report order
   std::vector<CurvePlot> plots;
   std::vector<ForestPlot> forests;  // drawn before the curves: the figure a reader looks at first
+  std::vector<DosePlot> doses;      // one per scenario with at least two dosed cells
 };
 
 // Builds the report. InputError when the store holds no completed train run (naming how many

@@ -196,6 +196,19 @@ TEST(Report, CellsDifferencesExposureAndExclusions) {
   EXPECT_DOUBLE_EQ(real(ds, diff, "triggered_share_of_agent_steps"), 3.0 / 4000);  // runs 5 and 6: 2000 steps each
   EXPECT_EQ(text(ds, diff, "verdict"), "");  // no study cell
   EXPECT_DOUBLE_EQ(real(row(diff, {"intersection", "ippo", "random", "victims", "out"}), diff, "mean_difference"), 0.25);
+  // Effect against dose: the random cell at 3 poisoned steps of 4000 transitions, its success
+  // difference and interval as above; two paired seeds and an interval below 0: it leaves zero.
+  // One dosed cell only: no dose figure.
+  const Table& dose = table(rep, "dose_train");
+  ASSERT_EQ(dose.rows.size(), 1u);
+  const auto& dr = row(dose, {"intersection", "ippo", "random"});
+  EXPECT_DOUBLE_EQ(real(dr, dose, "poisoned_share"), 3.0 / 4000);
+  EXPECT_DOUBLE_EQ(real(dr, dose, "difference"), -0.375);
+  EXPECT_DOUBLE_EQ(real(dr, dose, "difference_ci95_low"), -0.5);
+  EXPECT_DOUBLE_EQ(real(dr, dose, "difference_ci95_high"), -0.25);
+  EXPECT_EQ(text(dr, dose, "leaves_zero"), "yes");
+  EXPECT_NE(dose.note.find("first leaves zero at a poisoned share of 0.00075"), std::string::npos) << dose.note;
+  EXPECT_TRUE(rep.doses.empty());
   // The verdicts table: the cells' and differences' own numbers side by side, exposure of the cell.
   // The headline first: a page-only view of the verdicts' columns (no CSV of its own).
   ASSERT_EQ(rep.tables.front().name, "headline_train");
