@@ -12,7 +12,9 @@
 #   CONFIG.ini   the grid, e.g. configs/study_intersection.ini (read from the tag, not the working tree)
 #   DEADLINE     minutes from now; no run starts that cannot finish before then (starling sweep --deadline)
 #   TASKS        optional task list (0-11, 0,3,6,9) to restrict this part; done tasks are still skipped
-# Environment: STUDY_WORKTREE (default: ../starling-study-<tag> beside this checkout), STUDY_PART_DIR
+# Environment: STUDY_RESULTS (default results/study: where TAG, the parts and the checkpoints are; the
+#   dose/defence grid of issue 20 uses results/dose, with its own TAG), STUDY_WORKTREE (default:
+#   ../starling-study-<tag> beside this checkout), STUDY_PART_DIR
 #   (default: the worktree's results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
 #   scenario and algorithm has completed in the part; default 300, about a 1M fp32 ippo-local run on one
 #   of two busy cores; a completed run's own rate replaces it), STUDY_JOBS (default 2: the study's runs
@@ -43,18 +45,20 @@ if [ $# -eq 3 ]; then
     fi
   done
 fi
-[ -f results/study/TAG ] || die "results/study/TAG is missing: it names the study's tagged commit (git tag NAME; echo \"NAME \$(git rev-parse NAME)\" > results/study/TAG)"
+results=${STUDY_RESULTS:-results/study}
+[[ $results != /* && $results != *..* ]] || die "STUDY_RESULTS '$results' must be a folder inside the repository (e.g. results/dose)"
+[ -f "$results/TAG" ] || die "$results/TAG is missing: it names the study's tagged commit (git tag NAME; echo \"NAME \$(git rev-parse NAME)\" > $results/TAG)"
 # TAG holds the tag's name and its commit: a clone that did not fetch the tag gets it back.
-read -r tag tag_commit _ < results/study/TAG || true
-[ -n "${tag:-}" ] || die "results/study/TAG is empty; it holds 'NAME COMMIT' of the study's tag"
+read -r tag tag_commit _ < "$results/TAG" || true
+[ -n "${tag:-}" ] || die "$results/TAG is empty; it holds 'NAME COMMIT' of the study's tag"
 if ! git rev-parse -q --verify "refs/tags/$tag" > /dev/null; then
   [ -n "${tag_commit:-}" ] && git cat-file -e "$tag_commit^{commit}" 2>/dev/null ||
-    die "results/study/TAG names '$tag' (commit ${tag_commit:-none}), which this repository has neither as a tag nor as a commit (git fetch --tags)"
+    die "$results/TAG names '$tag' (commit ${tag_commit:-none}), which this repository has neither as a tag nor as a commit (git fetch --tags)"
   git tag "$tag" "$tag_commit"
-  echo "study_part: tag $tag was missing here; made it again at $tag_commit (results/study/TAG)"
+  echo "study_part: tag $tag was missing here; made it again at $tag_commit ($results/TAG)"
 fi
 [ -z "${tag_commit:-}" ] || [ "$(git rev-parse "$tag^{commit}")" = "$(git rev-parse "$tag_commit^{commit}")" ] ||
-  die "tag $tag is at $(git rev-parse --short "$tag^{commit}"), but results/study/TAG says $tag_commit; the study's runs come from one commit"
+  die "tag $tag is at $(git rev-parse --short "$tag^{commit}"), but $results/TAG says $tag_commit; the study's runs come from one commit"
 
 if [ -n "${STUDY_CPU_SHARES:-}" ]; then
   [[ $STUDY_CPU_SHARES =~ ^[0-9]+$ ]] && [ "$STUDY_CPU_SHARES" -ge 2 ] ||
@@ -84,7 +88,7 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 
 name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*\([^[:space:]#;]*\).*/\1/p' "$wt/$config" | head -n 1)
 [ -n "$name" ] || die "$config has no [sweep] name"
-committed=results/study/$name
+committed=$results/$name
 
 # Tasks completed (train and eval) in the committed parts.
 done_tasks=""
@@ -115,7 +119,7 @@ if [ -n "$tasks_arg" ]; then wanted=$(expand "$tasks_arg"); else wanted=$(seq -s
 for t in $wanted; do
   [ "$t" -lt "$total" ] || die "TASKS '$tasks_arg': task $t is beyond $config's $total tasks (0..$((total - 1)))"
 done
-mkdir -p "$committed" "results/study/checkpoints/$name"
+mkdir -p "$committed" "$results/checkpoints/$name"
 todo=""
 for t in $wanted; do
   [[ " $done_tasks " == *" $t "* ]] || todo+="${todo:+,}$t"
@@ -155,11 +159,11 @@ export_part() {
   local run ck
   for run in $(sqlite3 "file:$partabs/sweep.sqlite?mode=ro" "SELECT run_name FROM runs WHERE command = 'eval' AND status = 'completed' AND run_name LIKE '%-s1'"); do
     for ck in "$partabs/runs/$run"/latest-*.ckpt; do
-      [ -f "$ck" ] && cp "$ck" "results/study/checkpoints/$name/$run.ckpt"
+      [ -f "$ck" ] && cp "$ck" "$results/checkpoints/$name/$run.ckpt"
     done
   done
   exported=$completed
-  echo "study_part: [$(date -u +%H:%M)] $completed evaluated runs exported to $partfile; commit results/study/"
+  echo "study_part: [$(date -u +%H:%M)] $completed evaluated runs exported to $partfile; commit $results/"
 }
 status=0
 (cd "$wt" && exec "$bin" sweep "$config" --out "$sweep_out" --jobs "${STUDY_JOBS:-2}" --tasks "$todo" \

@@ -5,6 +5,7 @@
 # rebuilt from the parts every time (the parts are the record), so running it again after a new part
 # is committed gives the report of everything so far.
 # Usage: tools/study_report.sh [path/to/starling]   (default build/src/starling, this checkout's build)
+# Environment: STUDY_RESULTS (default results/study; results/dose for the dose/defence grid of issue 20).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 usage="usage: tools/study_report.sh [path/to/starling]"
@@ -13,9 +14,10 @@ case ${1:-} in -h|--help) echo "$usage"; exit 0 ;; esac
 bin=${1:-build/src/starling}
 [ -x "$bin" ] || { echo "study_report: $bin is not built; run tools/build.sh first" >&2; exit 2; }
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
+results=${STUDY_RESULTS:-results/study}
 shopt -s nullglob
 grids=()
-for dir in results/study/*/; do
+for dir in "$results"/*/; do
   parts=("$dir"part-*.sqlite)
   [ ${#parts[@]} -gt 0 ] || continue
   name=$(basename "$dir")
@@ -26,5 +28,5 @@ for dir in results/study/*/; do
   "$bin" merge "$merged" "${parts[@]}"
   "$bin" report --db "$merged" --out "$dir/report"
 done
-[ ${#grids[@]} -gt 0 ] || { echo "study_report: no committed parts under results/study/*/part-*.sqlite yet" >&2; exit 2; }
-echo "study_report: reports of ${grids[*]} under results/study/<grid>/report/ (merged stores: results/study/<grid>/merged.sqlite, not committed)"
+[ ${#grids[@]} -gt 0 ] || { echo "study_report: no committed parts under $results/*/part-*.sqlite yet" >&2; exit 2; }
+echo "study_report: reports of ${grids[*]} under $results/<grid>/report/ (merged stores: $results/<grid>/merged.sqlite, not committed)"
