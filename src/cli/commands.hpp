@@ -20,5 +20,6 @@ int report_command(const std::vector<std::string>& args);
 int export_command(const std::vector<std::string>& args);
 int merge_command(const std::vector<std::string>& args);
 int runs_command(const std::vector<std::string>& args);
+int detect_command(const std::vector<std::string>& args);
 
 }  // namespace starling::cli

@@ -20,6 +20,8 @@ constexpr const char* kUsage =
     "  sweep            run a grid of train runs (scenarios x algorithms x attacks x seeds) on every core,\n"
     "                   resumably, or emit it as a Slurm job array\n"
     "  replay           play a recorded episode in sumo-gui (on the display, or PNG frames / MP4 headless)\n"
+    "  detect           score a recorded run's cars with the defender's detectors (neighbour-consistency monitor,\n"
+    "                   action-consistency check), store the scores and print their ROC AUC against the attack\n"
     "  report           report a run store: rates per (scenario, algorithm, attack) over seeds with intervals,\n"
     "                   paired differences to benign, attack exposure, learning curves (Markdown, CSV, HTML)\n"
     "  export           write a compact store of a store's completed runs, small enough to commit\n"
@@ -52,7 +54,8 @@ int main(int argc, char** argv) {
   if (command == "export") return starling::cli::export_command(args);
   if (command == "merge") return starling::cli::merge_command(args);
   if (command == "runs") return starling::cli::runs_command(args);
-  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, report, export, merge, runs "
+  if (command == "detect") return starling::cli::detect_command(args);
+  std::cerr << "starling: error: unknown command '" << command << "'; commands are simulate, scenario, train, eval, sweep, replay, detect, report, export, merge, runs "
             << "(see `starling --help`)\n";
   return 2;
 }

@@ -351,6 +351,17 @@ std::optional<long long> config_integer(const std::string& ini, const std::strin
   }
 }
 
+std::optional<std::string> config_value(const std::string& ini, const std::string& key) {
+  const std::string text = "\n" + ini, k = "\n" + key + " = ";
+  const auto p = text.find(k);
+  if (p == std::string::npos) return std::nullopt;
+  const auto begin = p + k.size();
+  const auto end = text.find('\n', begin);
+  std::string v = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  if (!v.empty() && v.back() == '\r') v.pop_back();
+  return v;
+}
+
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();

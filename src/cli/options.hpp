@@ -103,6 +103,8 @@ void add_settings(po::options_description& desc, Def& def, bool (*only)(const Se
 // The integer value of `key = N` in a stored configuration (config_ini text); nullopt when the
 // key is absent or its value is not an integer.
 std::optional<long long> config_integer(const std::string& ini, const std::string& key);
+// The text of `key = value` in a stored configuration (its first occurrence); nullopt when absent.
+std::optional<std::string> config_value(const std::string& ini, const std::string& key);
 // A double as an error message shows it: the shortest text that rereads as it ("0.5", "inf", "nan").
 std::string number_text(double v);
 

@@ -72,7 +72,7 @@ int report_command(const std::vector<std::string>& args) {
     report::check_out_dir(out_dir);
     const report::Report rep = report::build_report(reader, db_path, def);
     std::cerr << "report: " << rep.header.front() << "\nreport: writing " << rep.tables.size() << " tables"
-              << (no_plots ? "" : " and " + std::to_string(rep.forests.size() + rep.plots.size()) + " plots") << "\n";
+              << (no_plots ? "" : " and " + std::to_string(rep.forests.size() + rep.plots.size() + rep.doses.size() + rep.rocs.size()) + " plots") << "\n";
     report::WriteDef wdef;
     wdef.plots = !no_plots;
     // From here a SIGTERM, SIGINT or SIGHUP stops the write between files and leaves nothing.

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace starling {
 
@@ -59,6 +60,38 @@ struct TrajectoryRecord {
   bool attacked = false;          // its action was replaced by the attacker this step
   int neighbour_count = 0;        // other live agents strictly within the attack radius (the env's
                                   // neighbour radius without an attacker), centre to centre
+};
+
+// `starling detect` (docs/defence.md): one trajectories row as the detectors read it, with the
+// action the car's policy proposed on the step when the attacker replaced it (attack_steps.clean_*,
+// joined on env_episode, step and target_agent = agent_id).
+struct SampledTrajectoryRecord {
+  TrajectoryRecord row;
+  bool has_clean = false;  // an attack_steps row exists for this car and step
+  Action clean;            // its clean action (meaningful when has_clean)
+};
+
+// One detector's scores of one run, as `starling detect` writes them (detector_runs,
+// detector_cars, detector_steps; docs/results-schema.md).
+struct DetectorCarRecord {
+  int env_episode = 0;
+  std::int64_t agent_id = -1;
+  double score = 0.0;       // the largest step score of the agent-episode (0 when none was scored)
+  int steps = 0;            // its steps scored (those with a next pose)
+  bool attacked = false;    // ground truth: any of its steps attacked
+  bool is_target = false;   // ground truth: an attack target in the env episode
+};
+struct DetectorStepRecord {
+  int env_episode = 0;
+  int step = 0;             // trajectories.step
+  std::int64_t agent_id = -1;
+  double score = 0.0;
+};
+struct DetectorScores {
+  std::string detector;     // "neighbour" or "action"
+  std::string settings;     // the detector's resolved parameters, `key = value` lines
+  std::vector<DetectorCarRecord> cars;
+  std::vector<DetectorStepRecord> steps;  // scored steps only
 };
 
 // One training iteration (filled by the learning layer).

@@ -11,6 +11,7 @@
 // the trainer's `--defence drop-flagged` calls action_inconsistency on every live car each step.
 #pragma once
 
+#include "core/setting.hpp"
 #include "core/types.hpp"
 #include "env/vehicle.hpp"
 
@@ -75,10 +76,22 @@ struct Implied {
 };
 Implied implied_motion(const Pose& from, const Pose& to, const VehicleDef& def);
 
+// The monitor's settings, one row each (core/setting.hpp: `starling detect`'s flags and their help).
+#define STARLING_MONITOR_SETTINGS(X)                                                                                  \
+  X(radius_m, double, 10.0, "radius", "", "m", above(0),                                                             \
+    "neighbours: the other cars strictly within this distance, centre to centre (the attacker's 10 m)")              \
+  X(accel_scale_mps2, double, 3.0, "accel-scale", "", "m/s^2", above(0),                                             \
+    "deviation = |a - neighbours' mean a| / accel-scale + |steering - neighbours' mean steering|: the acceleration "   \
+    "difference that weighs as much as a whole unit of steering (3 = the throttle's full scale)")                    \
+  X(drift, double, 0.5, "drift", "", "", at_least(0),                                                                \
+    "CUSUM allowance k: S = max(0, S + deviation - k); the deviation a car may show every step without its "         \
+    "statistic growing")
+
 struct MonitorDef {
-  double radius_m = 10.0;         // neighbours: other cars strictly within, centre to centre
-  double accel_scale_mps2 = 3.0;  // deviation = |da| / accel_scale + |dsteering| (the throttle's full scale)
-  double drift = 0.5;             // CUSUM allowance k: S = max(0, S + deviation - k)
+  // radius_m (neighbours: other cars strictly within, centre to centre), accel_scale_mps2
+  // (deviation = |da| / accel_scale + |dsteering|, the throttle's full scale), drift (CUSUM
+  // allowance k: S = max(0, S + deviation - k))
+  STARLING_SETTINGS(STARLING_MONITOR_SETTINGS)
   void validate() const;          // InputError naming the bad field
 };
 

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -138,6 +139,12 @@ const char* const kDoseText =
     "against its victims' success difference to benign at the end of training, paired by seed, with its 95% bootstrap "
     "interval; one colour per victim algorithm (`dose_train.csv`).";
 
+const char* const kRocText =
+    "Step level, per scenario and algorithm (or driver): one curve per attack and detector, every scored step of the "
+    "group's runs pooled; a step is flagged when its score is at or above the threshold, the true positive rate is the "
+    "share of the attacked steps flagged, the false positive rate the share of the other steps (roc_steps.csv; the "
+    "legend gives each curve's AUC). Solid: the neighbour-consistency monitor; dashed: the action-consistency check.";
+
 void markdown_table(std::ostringstream& md, const Table& t) {
   md << "\n## " << t.title << (t.csv ? " (`" + t.name + ".csv`)" : std::string()) << "\n\n";
   if (!t.note.empty()) md << t.note << "\n\n";
@@ -161,7 +168,7 @@ void markdown_table(std::ostringstream& md, const Table& t) {
 // The report's order, in both documents: the headline (the study's question answered), the
 // figures (forest plots, then learning curves), exposure, then the details.
 std::string markdown(const Report& r, const std::vector<std::string>& forest_files, const std::vector<std::string>& curve_files,
-                     const std::vector<std::string>& dose_files) {
+                     const std::vector<std::string>& dose_files, const std::vector<std::string>& roc_files) {
   std::ostringstream md;
   md << "# Starling report\n\nRun store: `" << r.db << "`\n\n";
   for (const auto& line : r.header) md << "- " << line << "\n";
@@ -185,6 +192,13 @@ std::string markdown(const Report& r, const std::vector<std::string>& forest_fil
   }
   for (const Table& t : r.tables) {
     if (t.in_markdown && t.section == Section::exposure) markdown_table(md, t);
+  }
+  for (const Table& t : r.tables) {
+    if (t.in_markdown && t.section == Section::detection) markdown_table(md, t);
+  }
+  if (!roc_files.empty()) {
+    md << "\n## Detection: ROC curves (`roc_steps.csv`)\n\n" << kRocText << "\n\n";
+    for (const auto& f : roc_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
   }
   md << "\n# Details\n";
   for (const Table& t : r.tables) {
@@ -222,7 +236,8 @@ std::string html_heading(const Table& t) {
 
 std::string html(const Report& r, const std::vector<std::pair<std::string, std::string>>& forests,
                  const std::vector<std::pair<std::string, std::string>>& curves,
-                 const std::vector<std::pair<std::string, std::string>>& doses) {
+                 const std::vector<std::pair<std::string, std::string>>& doses,
+                 const std::vector<std::pair<std::string, std::string>>& rocs) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>Starling report</title>\n<style>\n"
@@ -254,6 +269,12 @@ std::string html(const Report& r, const std::vector<std::pair<std::string, std::
     h << "<h2>" << html_heading(t) << "</h2>\n";
     html_table(h, t);
   }
+  for (const Table& t : r.tables) {
+    if (!t.in_markdown || t.section != Section::detection) continue;
+    h << "<h2>" << html_heading(t) << "</h2>\n";
+    html_table(h, t);
+  }
+  figures("Detection: ROC curves", kRocText, rocs);
   h << "<h2>Details</h2>\n<p>Per-run and per-cell tables, collapsed: click a title to open it.</p>\n";
   for (const Table& t : r.tables) {
     if (!t.in_markdown || t.section != Section::details) continue;
@@ -470,6 +491,36 @@ std::string dose(const DosePlot& p, const fs::path& dir) {
   return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 900, 520);
 }
 
+// A step-level ROC figure: one curve per attack (its colour) and detector (solid neighbour, dashed
+// action), the chance diagonal dotted, each curve's AUC in its legend entry.
+std::string roc(const RocPlot& p, const fs::path& dir) {
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset xlabel 'false positive rate (other steps flagged)'\n"
+     << "set ylabel 'true positive rate (attacked steps flagged)'\nset xrange [0:1]\nset yrange [0:1]\nset size ratio -1\n"
+     << "set grid\nset key outside right top vertical noenhanced font ',10'\nset title "
+     << gp_quote(p.scenario + ", " + p.algorithm + ": step-level ROC of the detectors") << " noenhanced\n"
+     << "set arrow from 0,0 to 1,1 nohead dt 3 lc rgb '#888888'\n";
+  std::string plot_cmd = "plot ";
+  std::vector<fs::path> data_files;
+  std::vector<std::string> attacks;
+  for (std::size_t i = 0; i < p.lines.size(); ++i) {
+    const RocLine& l = p.lines[i];
+    const fs::path data = dir / (p.stem + "_" + std::to_string(i) + ".dat");
+    data_files.push_back(data);
+    std::ostringstream d;
+    for (std::size_t k = 0; k < l.fpr.size(); ++k) d << csv_cell(l.fpr[k]) << "," << csv_cell(l.tpr[k]) << "\n";
+    write_file(data, d.str());
+    if (std::find(attacks.begin(), attacks.end(), l.attack) == attacks.end()) attacks.push_back(l.attack);
+    const auto index = static_cast<std::size_t>(std::find(attacks.begin(), attacks.end(), l.attack) - attacks.begin());
+    std::string title = l.attack + (l.arm.empty() ? "" : " (" + l.arm + ")") + ", " + l.detector +
+                        (l.settings > 1 ? " #" + std::to_string(l.settings) : "") + ", AUC " + display_cell(l.auc);
+    plot_cmd += gp_quote(data.string()) + " using 1:2 with lines lw 2 dt " + (l.detector == "action" ? "2" : "1") +
+                " lc rgb " + gp_quote(attack_colour(l.attack, index)) + " title " + gp_quote(title) +
+                (i + 1 < p.lines.size() ? ", " : "");
+  }
+  return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 900, 560);
+}
+
 // Runs a plot script (everything but the terminal lines) into plots/<stem>.svg and .png, removes
 // its data files, script and log; returns the SVG text.
 std::string render(const std::string& stem, const std::string& body, const fs::path& dir,
@@ -647,8 +698,8 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
       write_file(tmp / (t.name + ".csv"), csv_text(t));
       ++w.csv_files;
     }
-    std::vector<std::string> forest_files, curve_files, dose_files;
-    std::vector<std::pair<std::string, std::string>> forest_svgs, curve_svgs, dose_svgs;
+    std::vector<std::string> forest_files, curve_files, dose_files, roc_files;
+    std::vector<std::pair<std::string, std::string>> forest_svgs, curve_svgs, dose_svgs, roc_svgs;
     if (def.plots) {
       fs::create_directory(tmp / "plots");
       for (const ForestPlot& f : report.forests) {
@@ -666,10 +717,15 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
         dose_files.push_back(p.stem);
         ++w.plots;
       }
+      for (const RocPlot& p : report.rocs) {
+        roc_svgs.emplace_back(p.stem, roc(p, tmp / "plots"));
+        roc_files.push_back(p.stem);
+        ++w.plots;
+      }
     }
     throw_if_interrupted("before writing report.md");
-    write_file(tmp / "report.md", markdown(report, forest_files, curve_files, dose_files));
-    write_file(tmp / "report.html", html(report, forest_svgs, curve_svgs, dose_svgs));
+    write_file(tmp / "report.md", markdown(report, forest_files, curve_files, dose_files, roc_files));
+    write_file(tmp / "report.html", html(report, forest_svgs, curve_svgs, dose_svgs, roc_svgs));
     {
       std::string listed;
       std::error_code ec;

@@ -189,9 +189,18 @@ class Builder {
 
   Report build() {
     const std::string& db = db_;
+    load_detections();
     select_runs();
     Report rep;
     rep.db = db;
+    if (cells_.empty()) {  // detector scores only (select_runs refused a store with neither)
+      rep.header = {"No completed train run with victim agent-episodes: the report is the Detection section alone (" +
+                        std::to_string(excluded_.rows.size()) + " train or eval runs left out, table `excluded`).",
+                    detection_header()};
+      add_detection(rep);
+      rep.tables.push_back(std::move(excluded_));
+      return rep;
+    }
     int train_runs = 0, eval_runs = 0;
     for (const auto& [key, c] : cells_) {
       train_runs += static_cast<int>(c.train.size());
@@ -262,6 +271,10 @@ class Builder {
     rep.tables.push_back(exposure_runs_table());
     rep.tables.push_back(exposure_cells_table());
     rep.tables.back().section = Section::exposure;
+    if (!detections_.empty()) {
+      rep.header.push_back(detection_header());
+      add_detection(rep);
+    }
     rep.tables.push_back(std::move(excluded_));
     rep.plots = curves();
     rep.tables.push_back(curves_table(rep.plots));
@@ -361,12 +374,13 @@ class Builder {
     }
     std::sort(excluded_.rows.begin(), excluded_.rows.end(),
               [](const auto& a, const auto& b) { return std::get<std::int64_t>(a[0]) < std::get<std::int64_t>(b[0]); });
-    if (cells_.empty()) {
+    if (cells_.empty() && detections_.empty()) {
       std::string held;
       for (const auto& [state, n] : states) held += (held.empty() ? "" : ", ") + std::to_string(n) + " " + state;
       throw InputError("run store '" + db_ + "' holds no completed train run with victim agent-episodes to report (" +
                        (held.empty() ? std::string("no train or eval runs at all") : held) +
-                       "); run `starling train` (or a sweep) into it first");
+                       ") and no detector scores of a completed run; run `starling train` (or a sweep) into it first, "
+                       "or score a recorded run with `starling detect`");
     }
   }
 
@@ -871,9 +885,202 @@ class Builder {
     return t;
   }
 
+  // ---- Detection (`starling detect`'s scores) ------------------------------------------------
+
+  // The completed runs' scorings, with their settings numbered in order of first appearance.
+  void load_detections() {
+    for (DetectionRun& d : reader_.detection_runs()) {
+      if (d.status != "completed") {
+        ++detections_left_out_;
+        continue;
+      }
+      const auto key = std::make_pair(d.detector, d.settings);
+      if (!settings_ids_.count(key)) {
+        const int id = static_cast<int>(settings_ids_.size()) + 1;
+        settings_ids_[key] = id;
+        settings_order_.push_back(key);
+      }
+      detections_.push_back(std::move(d));
+    }
+  }
+
+  std::string detection_header() const {
+    std::set<std::int64_t> runs;
+    for (const DetectionRun& d : detections_) runs.insert(d.run_id);
+    return "Detection: " + std::to_string(runs.size()) + " completed runs scored by `starling detect` (" +
+           std::to_string(detections_.size()) + " run x detector scorings" +
+           (detections_left_out_ > 0 ? ", " + std::to_string(detections_left_out_) + " of runs not completed left out" : std::string()) +
+           "); attacked = the attacker replaced the step's action (a benign run has none); the threshold catches 90% of "
+           "a group's attacked steps.";
+  }
+
+  // The run name without its seed suffix "-s<digits>": the runs of one arm over seeds.
+  static std::string arm_of(const std::string& name) {
+    const auto dash = name.rfind("-s");
+    if (dash == std::string::npos || dash + 2 >= name.size()) return name;
+    if (name.find_first_not_of("0123456789", dash + 2) != std::string::npos) return name;
+    return name.substr(0, dash);
+  }
+
+  // What drove the cars: the victim algorithm, or a simulate run's scripted driver.
+  static std::string driver_of(const DetectionRun& d) {
+    if (!d.algorithm.empty()) return d.algorithm;
+    const std::string text = "\n" + d.config_ini, key = "\ndriver = ";
+    const auto p = text.find(key);
+    if (p == std::string::npos) return d.command;
+    const auto end = text.find('\n', p + key.size());
+    return "driver " + text.substr(p + key.size(), end == std::string::npos ? std::string::npos : end - p - key.size());
+  }
+
+  static bool replaces(const std::string& attack) { return attack != "none" && attack != "benign"; }
+
+  struct DetKey {
+    std::string scenario, algorithm, attack, arm, detector;
+    int settings = 0;
+    bool operator<(const DetKey& o) const {
+      return std::forward_as_tuple(scenario, algorithm, attack_rank(attack), attack, arm, detector, settings) <
+             std::forward_as_tuple(o.scenario, o.algorithm, attack_rank(o.attack), o.attack, o.arm, o.detector, o.settings);
+    }
+  };
+  struct DetGroup {
+    std::set<std::int64_t> runs;
+    std::vector<double> car_scores, step_scores, attacked_steps, other_steps;
+    std::vector<std::uint8_t> car_positive, step_positive;
+  };
+
+  void add_detection(Report& rep) {
+    Table runs;
+    runs.name = "detection_runs";
+    runs.title = "Detection per run";
+    runs.note = "Every completed run scored by `starling detect`, per detector: its cars and scored steps, how many the "
+                "attacker replaced, and the car- and step-level ROC AUC (empty when a class is empty).";
+    runs.columns = {"run_id", "command", "scenario", "algorithm", "attack", "arm", "seed", "detector", "settings", "scored_at",
+                    "cars", "attacked_cars", "car_auc", "steps", "attacked_steps", "step_auc"};
+    std::map<DetKey, DetGroup> groups;
+    for (const DetectionRun& d : detections_) {
+      const DetectionScores sc = reader_.detection_scores(d.run_id, d.detector);
+      const bool rep_attack = replaces(d.attack);
+      const int sid = settings_ids_.at({d.detector, d.settings});
+      DetGroup& g = groups[DetKey{d.scenario, driver_of(d), d.attack, arm_of(d.run_name), d.detector, sid}];
+      g.runs.insert(d.run_id);
+      std::vector<std::uint8_t> cars(sc.car_attacked.size()), steps(sc.step_attacked.size());
+      for (std::size_t i = 0; i < cars.size(); ++i) cars[i] = rep_attack && sc.car_attacked[i] ? 1 : 0;
+      for (std::size_t i = 0; i < steps.size(); ++i) steps[i] = rep_attack && sc.step_attacked[i] ? 1 : 0;
+      g.car_scores.insert(g.car_scores.end(), sc.car_scores.begin(), sc.car_scores.end());
+      g.car_positive.insert(g.car_positive.end(), cars.begin(), cars.end());
+      g.step_scores.insert(g.step_scores.end(), sc.step_scores.begin(), sc.step_scores.end());
+      g.step_positive.insert(g.step_positive.end(), steps.begin(), steps.end());
+      for (std::size_t i = 0; i < steps.size(); ++i) (steps[i] ? g.attacked_steps : g.other_steps).push_back(sc.step_scores[i]);
+      const auto count = [](const std::vector<std::uint8_t>& v) { return static_cast<std::int64_t>(std::count(v.begin(), v.end(), 1)); };
+      const double car_auc = roc_auc(sc.car_scores, cars), step_auc = roc_auc(sc.step_scores, steps);
+      runs.rows.push_back({d.run_id, d.command, d.scenario, driver_of(d), d.attack, arm_of(d.run_name),
+                           static_cast<std::int64_t>(d.seed), d.detector, static_cast<std::int64_t>(sid), d.scored_at,
+                           static_cast<std::int64_t>(cars.size()), count(cars), real_or_empty(!std::isnan(car_auc), car_auc),
+                           static_cast<std::int64_t>(steps.size()), count(steps), real_or_empty(!std::isnan(step_auc), step_auc)});
+    }
+    Table t;
+    t.name = "detection";
+    t.section = Section::detection;
+    t.title = "Detection: the detectors against the attack";
+    t.note = "Per group of scored runs (scenario, algorithm or driver, attack, arm = the run name without its -s<seed>) and "
+             "detector, every run's cars and scored steps pooled: the car-level ROC AUC (attacked cars against the others), "
+             "the step-level AUC (attacked steps against every other scored step), the threshold that catches 90% of the "
+             "attacked steps with the share of the group's other steps at or above it, and the false-flag rate at that "
+             "threshold on the benign runs (attack none or benign) of the same scenario, algorithm and detector settings. "
+             "The score distribution of the group's non-attacked steps (mean, 99th percentile, max) is what false flags are "
+             "measured against; a benign group has no attacked step and no AUC. `settings`: detector_settings.csv.";
+    t.columns = {"scenario", "algorithm", "attack", "arm", "detector", "settings", "runs", "cars", "attacked_cars", "car_auc",
+                 "steps", "attacked_steps", "step_auc", "threshold_90", "other_steps_flagged", "benign_runs", "benign_steps",
+                 "benign_false_flag_rate", "clean_score_mean", "clean_score_p99", "clean_score_max"};
+    std::map<std::pair<std::string, std::string>, RocPlot> plots;
+    Table roc;
+    roc.name = "roc_steps";
+    roc.title = "Step-level ROC curves";
+    roc.in_markdown = false;
+    roc.section = Section::detection;
+    roc.columns = {"scenario", "algorithm", "attack", "arm", "detector", "settings", "threshold", "tpr", "fpr"};
+    for (const auto& [key, g] : groups) {
+      const auto n = [](std::size_t v) { return static_cast<std::int64_t>(v); };
+      const auto count = [](const std::vector<std::uint8_t>& v) { return static_cast<std::int64_t>(std::count(v.begin(), v.end(), 1)); };
+      const double car_auc = roc_auc(g.car_scores, g.car_positive), step_auc = roc_auc(g.step_scores, g.step_positive);
+      const bool attacked = !g.attacked_steps.empty();
+      const double thr = attacked ? threshold_catching(g.attacked_steps, 0.9) : 0.0;
+      // The benign runs of the same scenario, algorithm and detector settings.
+      std::set<std::int64_t> benign_runs;
+      std::vector<double> benign_steps;
+      if (attacked) {
+        for (const auto& [k2, g2] : groups) {
+          if (k2.scenario != key.scenario || k2.algorithm != key.algorithm || k2.detector != key.detector ||
+              k2.settings != key.settings || replaces(k2.attack)) {
+            continue;
+          }
+          benign_runs.insert(g2.runs.begin(), g2.runs.end());
+          benign_steps.insert(benign_steps.end(), g2.step_scores.begin(), g2.step_scores.end());
+        }
+      }
+      const bool clean = !g.other_steps.empty();
+      t.rows.push_back({key.scenario, key.algorithm, key.attack, key.arm, key.detector, static_cast<std::int64_t>(key.settings),
+                        n(g.runs.size()), n(g.car_scores.size()), count(g.car_positive), real_or_empty(!std::isnan(car_auc), car_auc),
+                        n(g.step_scores.size()), n(g.attacked_steps.size()), real_or_empty(!std::isnan(step_auc), step_auc),
+                        real_or_empty(attacked, thr), real_or_empty(attacked && clean, clean ? share_at_or_above(g.other_steps, thr) : 0.0),
+                        n(benign_runs.size()), n(benign_steps.size()),
+                        real_or_empty(attacked && !benign_steps.empty(),
+                                      benign_steps.empty() ? 0.0 : share_at_or_above(benign_steps, thr)),
+                        real_or_empty(clean, clean ? mean(g.other_steps) : 0.0),
+                        real_or_empty(clean, clean ? percentile(g.other_steps, 0.99) : 0.0),
+                        real_or_empty(clean, clean ? *std::max_element(g.other_steps.begin(), g.other_steps.end()) : 0.0)});
+      if (!attacked || !clean) continue;
+      RocPlot& plot = plots[{key.scenario, key.algorithm}];
+      plot.scenario = key.scenario;
+      plot.algorithm = key.algorithm;
+      plot.stem = "roc_" + key.scenario + "_" + key.algorithm;
+      std::replace(plot.stem.begin(), plot.stem.end(), ' ', '_');
+      RocLine line;
+      line.attack = key.attack;
+      line.arm = key.arm;
+      line.detector = key.detector;
+      line.settings = key.settings;
+      line.auc = step_auc;
+      for (const RocPoint& p : thinned(roc_points(g.step_scores, g.step_positive), 0.002)) {
+        line.fpr.push_back(p.fpr);
+        line.tpr.push_back(p.tpr);
+        roc.rows.push_back({key.scenario, key.algorithm, key.attack, key.arm, key.detector, static_cast<std::int64_t>(key.settings),
+                            std::isinf(p.threshold) ? Cell(std::string("inf")) : Cell(p.threshold), p.tpr, p.fpr});
+      }
+      plot.lines.push_back(std::move(line));
+    }
+    Table settings;
+    settings.name = "detector_settings";
+    settings.title = "Detector settings";
+    settings.section = Section::detection;
+    settings.note = "Each detector's resolved parameters as `starling detect` recorded them (detector_runs.settings); "
+                    "groups of different settings are never pooled.";
+    settings.columns = {"settings", "detector", "parameters"};
+    for (const auto& key : settings_order_) {
+      // The lines on one row, "a = 1; b = 2".
+      std::string text;
+      std::istringstream lines(key.second);
+      for (std::string line; std::getline(lines, line);) {
+        if (line.empty()) continue;
+        if (!text.empty()) text += "; ";
+        text += line;
+      }
+      settings.rows.push_back({static_cast<std::int64_t>(settings_ids_.at(key)), key.first, text});
+    }
+    rep.tables.push_back(std::move(t));
+    rep.tables.push_back(std::move(settings));
+    rep.tables.push_back(std::move(roc));
+    rep.tables.push_back(std::move(runs));
+    for (auto& [k, p] : plots) rep.rocs.push_back(std::move(p));
+  }
+
   ReportReader& reader_;
   std::string db_;
   ReportDef def_;
+  std::vector<DetectionRun> detections_;
+  int detections_left_out_ = 0;
+  std::map<std::pair<std::string, std::string>, int> settings_ids_;
+  std::vector<std::pair<std::string, std::string>> settings_order_;
   std::map<CellKey, CellRuns> cells_;
   Table excluded_;
   bool has_eval_ = false;

@@ -41,7 +41,9 @@ using Cell = std::variant<std::monostate, std::string, std::int64_t, double>;
 // Where a table stands in report.md / report.html: the headline (the study's question answered)
 // first, the figures after it, then exposure, then the details (per-run and per-cell tables,
 // collapsed in the HTML page).
-enum class Section { headline, exposure, details };
+// Detection: the detectors' tables of `starling detect`'s scores, with their ROC figure after
+// exposure (docs/report.md, "Detection").
+enum class Section { headline, exposure, detection, details };
 
 struct Table {
   std::string name;   // file stem of its CSV (cells_train_victims -> cells_train_victims.csv)
@@ -103,6 +105,22 @@ struct DosePlot {
   std::vector<DosePoint> points;  // by share
 };
 
+// One step-level ROC curve: the pooled scored steps of one group of runs (attack, arm) for one
+// detector and its settings; points thinned for drawing (roc_steps.csv holds the same).
+struct RocLine {
+  std::string attack, arm, detector;
+  int settings = 0;   // detector_settings.csv id
+  double auc = 0;     // step-level AUC
+  std::vector<double> fpr, tpr;
+};
+
+// One ROC figure per (scenario, algorithm): a curve per attack x detector.
+struct RocPlot {
+  std::string scenario, algorithm;
+  std::string stem;  // roc_<scenario>_<algorithm>
+  std::vector<RocLine> lines;
+};
+
 struct Report {
   std::string db;               // the run store read
   std::vector<std::string> header;  // lines under the title: method, window, counts
@@ -110,10 +128,12 @@ struct Report {
   std::vector<CurvePlot> plots;
   std::vector<ForestPlot> forests;  // drawn before the curves: the figure a reader looks at first
   std::vector<DosePlot> doses;      // one per scenario with at least two dosed cells
+  std::vector<RocPlot> rocs;        // the Detection section's figures (none without detector scores)
 };
 
 // Builds the report. InputError when the store holds no completed train run (naming how many
-// runs it does hold and their states).
+// runs it does hold and their states) and no detector scores of a completed run; with detector
+// scores but no train run the report is the Detection section alone.
 Report build_report(ReportReader& reader, const std::string& db, const ReportDef& def);
 
 // The study's victims' success / crash / out at the end of training (An, Yang & Choi 2024,

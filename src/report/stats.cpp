@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -128,6 +130,77 @@ Paired paired_difference(const std::vector<std::pair<std::uint64_t, double>>& tr
   }
   p.difference = summarize(d, def);
   return p;
+}
+
+namespace {
+void require_same_size(const std::vector<double>& scores, const std::vector<std::uint8_t>& positive, const char* what) {
+  if (scores.size() != positive.size()) throw std::invalid_argument(std::string(what) + ": one label per score");
+}
+}  // namespace
+
+std::vector<RocPoint> roc_points(const std::vector<double>& scores, const std::vector<std::uint8_t>& positive) {
+  require_same_size(scores, positive, "roc_points");
+  std::vector<std::pair<double, bool>> v;
+  v.reserve(scores.size());
+  for (std::size_t i = 0; i < scores.size(); ++i) v.emplace_back(scores[i], positive[i] != 0);
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const auto p = static_cast<double>(std::count_if(v.begin(), v.end(), [](const auto& x) { return x.second; }));
+  const double n = static_cast<double>(v.size()) - p;
+  std::vector<RocPoint> out{{std::numeric_limits<double>::infinity(), 0.0, 0.0}};
+  double tp = 0, fp = 0;
+  for (std::size_t k = 0; k < v.size();) {
+    const double t = v[k].first;
+    for (; k < v.size() && v[k].first == t; ++k) (v[k].second ? tp : fp) += 1;
+    out.push_back({t, p > 0 ? tp / p : 0.0, n > 0 ? fp / n : 0.0});
+  }
+  return out;
+}
+
+std::vector<RocPoint> thinned(const std::vector<RocPoint>& roc, double resolution) {
+  std::vector<RocPoint> out;
+  for (std::size_t i = 0; i < roc.size(); ++i) {
+    const bool ends = i == 0 || i + 1 == roc.size();
+    if (ends || std::fabs(roc[i].tpr - out.back().tpr) >= resolution || std::fabs(roc[i].fpr - out.back().fpr) >= resolution) {
+      out.push_back(roc[i]);
+    }
+  }
+  return out;
+}
+
+double roc_auc(const std::vector<double>& scores, const std::vector<std::uint8_t>& positive) {
+  require_same_size(scores, positive, "roc_auc");
+  std::vector<std::pair<double, bool>> v;
+  v.reserve(scores.size());
+  for (std::size_t i = 0; i < scores.size(); ++i) v.emplace_back(scores[i], positive[i] != 0);
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Walking up the scores: each positive beats the negatives below its tie group, ties count half.
+  double u = 0, negatives_below = 0, p = 0;
+  for (std::size_t k = 0; k < v.size();) {
+    double pos = 0, neg = 0;
+    const double t = v[k].first;
+    for (; k < v.size() && v[k].first == t; ++k) (v[k].second ? pos : neg) += 1;
+    u += pos * negatives_below + 0.5 * pos * neg;
+    negatives_below += neg;
+    p += pos;
+  }
+  if (p == 0 || negatives_below == 0) return std::numeric_limits<double>::quiet_NaN();
+  return u / (p * negatives_below);
+}
+
+double threshold_catching(const std::vector<double>& positives, double share) {
+  if (!(share > 0 && share <= 1)) throw std::invalid_argument("threshold_catching: share outside (0, 1]");
+  if (positives.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> v = positives;
+  std::sort(v.begin(), v.end(), std::greater<>());
+  // The k-th largest flags at least k positives (ties flag more): the smallest k with k >= share x n.
+  auto k = static_cast<std::size_t>(std::ceil(share * static_cast<double>(v.size()) - 1e-9));
+  k = std::clamp<std::size_t>(k, 1, v.size());
+  return v[k - 1];
+}
+
+double share_at_or_above(const std::vector<double>& x, double t) {
+  if (x.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(std::count_if(x.begin(), x.end(), [&](double v) { return v >= t; })) / static_cast<double>(x.size());
 }
 
 }  // namespace starling::report

@@ -81,4 +81,26 @@ struct Paired {
 Paired paired_difference(const std::vector<std::pair<std::uint64_t, double>>& treated,
                          const std::vector<std::pair<std::uint64_t, double>>& control, const BootstrapDef& def);
 
+// Detection (`starling detect`'s scores in the report): a detector's scores against the ground
+// truth, flagging a step (car) when its score >= a threshold.
+// The ROC curve: one point per distinct score from the largest down (flag score >= it), after
+// the start (threshold +infinity, tpr 0, fpr 0); the last point is (1, 1). Rates are 0 for an
+// empty class. std::invalid_argument when the sizes differ.
+struct RocPoint {
+  double threshold = 0, tpr = 0, fpr = 0;
+};
+std::vector<RocPoint> roc_points(const std::vector<double>& scores, const std::vector<std::uint8_t>& positive);
+// At most about 1 / resolution points per axis of it (a point is kept when it moved at least
+// `resolution` in tpr or fpr from the last kept one; the first and last always kept): for plots.
+std::vector<RocPoint> thinned(const std::vector<RocPoint>& roc, double resolution);
+// The area under the ROC curve: the Mann-Whitney U over (positives x negatives), ties one half,
+// divided by their product (scipy.stats.mannwhitneyu(pos, neg).statistic / (n1 n2)); NaN when
+// either class is empty.
+double roc_auc(const std::vector<double>& scores, const std::vector<std::uint8_t>& positive);
+// The largest threshold flagging at least `share` (in (0, 1]) of the positives' scores; NaN
+// without positives.
+double threshold_catching(const std::vector<double>& positives, double share);
+// The share of x at or above t; NaN for an empty x.
+double share_at_or_above(const std::vector<double>& x, double t);
+
 }  // namespace starling::report

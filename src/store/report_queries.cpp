@@ -58,6 +58,7 @@ class Query {
 
 struct ReportReader::Impl {
   sqlite3* db = nullptr;
+  bool detectors = false;  // schema version 5: the detector tables exist
   ~Impl() { sqlite3_close_v2(db); }
 };
 
@@ -96,9 +97,9 @@ ReportReader::ReportReader(const std::string& path) : impl_(std::make_unique<Imp
     refuse(std::string("is not a Starling run store (") + sqlite3_errmsg(impl_->db) +
            "); pass the --db file written by starling train/eval");
   }
-  if (version != RunStore::kSchemaVersion) {
-    refuse("is not a Starling run store of schema version " + std::to_string(RunStore::kSchemaVersion) +
-           " (user_version is " + std::to_string(version) +
+  if (!RunStore::readable_version(version)) {
+    refuse("is not a Starling run store of schema version " + std::to_string(RunStore::kSchemaVersion) + " or " +
+           std::to_string(RunStore::kOldestReadableVersion) + " (user_version is " + std::to_string(version) +
            "); pass the --db file written by starling train/eval of this build");
   }
   for (const char* table : {"runs", "agent_episodes", "attack_steps", "iterations"}) {
@@ -106,6 +107,7 @@ ReportReader::ReportReader(const std::string& path) : impl_(std::make_unique<Imp
     q.bind(1, table);
     if (!q.next() || q.integer(0) != 1) refuse(std::string("is not a Starling run store (no table '") + table + "')");
   }
+  impl_->detectors = version >= 5;
 }
 
 ReportReader::~ReportReader() = default;
@@ -317,6 +319,61 @@ std::vector<TrajectoryRecord> ReportReader::trajectory(std::int64_t run_id, int 
     r.attacked = q.integer(10) != 0;
     r.neighbour_count = static_cast<int>(q.integer(11));
     out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<DetectionRun> ReportReader::detection_runs() {
+  std::vector<DetectionRun> out;
+  if (!impl_->detectors) return out;
+  Query q(impl_->db,
+          "SELECT r.run_id, r.command, r.scenario, r.algorithm, r.attack, r.status, COALESCE(r.run_name, ''), r.config_ini, r.seed,"
+          " d.detector, d.settings, d.scored_at FROM detector_runs d JOIN runs r ON r.run_id = d.run_id"
+          " ORDER BY r.run_id, d.detector");
+  while (q.next()) {
+    DetectionRun d;
+    d.run_id = q.integer(0);
+    d.command = q.text(1);
+    d.scenario = q.text(2);
+    d.algorithm = q.text(3);
+    d.attack = q.text(4);
+    d.status = q.text(5);
+    d.run_name = q.text(6);
+    d.config_ini = q.text(7);
+    d.seed = static_cast<std::uint64_t>(q.integer(8));
+    d.detector = q.text(9);
+    d.settings = q.text(10);
+    d.scored_at = q.text(11);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+DetectionScores ReportReader::detection_scores(std::int64_t run_id, const std::string& detector) {
+  DetectionScores out;
+  if (!impl_->detectors) return out;
+  {
+    Query q(impl_->db,
+            "SELECT score, attacked FROM detector_cars WHERE run_id = ? AND detector = ? ORDER BY env_episode, agent_id");
+    q.bind(1, run_id).bind(2, detector.c_str());
+    while (q.next()) {
+      out.car_scores.push_back(q.real(0));
+      out.car_attacked.push_back(q.integer(1) != 0 ? 1 : 0);
+    }
+  }
+  Query q(impl_->db,
+          "SELECT d.score, t.attacked, d.env_episode, d.step, d.agent_id FROM detector_steps d LEFT JOIN trajectories t"
+          " ON t.run_id = d.run_id AND t.env_episode = d.env_episode AND t.step = d.step AND t.agent_id = d.agent_id"
+          " WHERE d.run_id = ? AND d.detector = ? ORDER BY d.env_episode, d.step, d.agent_id");
+  q.bind(1, run_id).bind(2, detector.c_str());
+  while (q.next()) {
+    if (q.is_null(1)) {
+      throw SimulationError("store: run " + std::to_string(run_id) + "'s " + detector + " score of env episode " +
+                            std::to_string(q.integer(2)) + ", step " + std::to_string(q.integer(3)) + ", agent " +
+                            std::to_string(q.integer(4)) + " has no trajectories row (a damaged store); score the run again");
+    }
+    out.step_scores.push_back(q.real(0));
+    out.step_attacked.push_back(q.integer(1) != 0 ? 1 : 0);
   }
   return out;
 }

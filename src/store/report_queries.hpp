@@ -1,7 +1,8 @@
 // store: the read-only queries of `starling report` (src/report computes the statistics), of
 // `starling runs` (the listing of runs and episodes) and of `starling replay` (a run and its
-// trajectories). Opens a run store read-only, refuses a file
-// that is not one, and returns plain structs; it never writes.
+// trajectories). Opens a run store read-only (schema version 4 or 5: a version-4 store is one
+// without detector scores, and is not upgraded), refuses a file that is not one, and returns
+// plain structs; it never writes.
 #pragma once
 
 #include "store/run_store.hpp"
@@ -81,6 +82,23 @@ struct RunHead {
   std::uint64_t seed = 0;
 };
 
+// A run scored by `starling detect` with one detector (detector_runs joined with runs).
+struct DetectionRun {
+  std::int64_t run_id = 0;
+  std::string command, scenario, algorithm, attack, status, run_name, config_ini;
+  std::uint64_t seed = 0;
+  std::string detector, settings, scored_at;
+};
+
+// One detector's scores of one run with their ground truth: per car (detector_cars.attacked) and
+// per scored step (the attacked flag of its trajectories row).
+struct DetectionScores {
+  std::vector<double> car_scores;
+  std::vector<std::uint8_t> car_attacked;
+  std::vector<double> step_scores;
+  std::vector<std::uint8_t> step_attacked;
+};
+
 class ReportReader {
  public:
   // Opens path read-only. InputError when it does not exist or is not a Starling run store of
@@ -111,6 +129,12 @@ class ReportReader {
   std::optional<StoredRun> find_run(std::int64_t run_id);
   // One env episode's recorded trajectories, by step and agent.
   std::vector<TrajectoryRecord> trajectory(std::int64_t run_id, int env_episode);
+  // Every (run, detector) scored, by run_id then detector; empty in a version-4 store (which has
+  // no detector tables).
+  std::vector<DetectionRun> detection_runs();
+  // The scores of one run and detector, cars by (env_episode, agent_id), steps by (env_episode,
+  // step, agent_id). SimulationError when a scored step has no trajectories row (a damaged store).
+  DetectionScores detection_scores(std::int64_t run_id, const std::string& detector);
 
  private:
   struct Impl;

@@ -318,13 +318,76 @@ const Table<SweepTaskRow> kSweepRuns{
     },
     {"PRIMARY KEY (sweep_id, task)", "UNIQUE (sweep_id, run_name)"}};
 
+// `starling detect` (schema version 5): one detector's scoring of a run, its per-car and its
+// per-step scores. The cars' and steps' rows belong to their scoring (deleted with it).
+struct DetectorRunRow {
+  std::int64_t run_id;
+  const DetectorScores& s;
+  std::string scored_at;
+};
+struct DetectorCarRow {
+  std::int64_t run_id;
+  const std::string& detector;
+  const DetectorCarRecord& r;
+};
+struct DetectorStepRow {
+  std::int64_t run_id;
+  const std::string& detector;
+  const DetectorStepRecord& r;
+};
+
+const Table<DetectorRunRow> kDetectorRuns{
+    "detector_runs",
+    {
+        {"run_id", "INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE", [](const DetectorRunRow& x) { return integer(x.run_id); }},
+        {"detector", "TEXT    NOT NULL CHECK (detector IN ('neighbour', 'action'))", [](const DetectorRunRow& x) { return text(x.s.detector); }},
+        {"settings", "TEXT    NOT NULL", [](const DetectorRunRow& x) { return text(x.s.settings); }},
+        {"scored_at", "TEXT    NOT NULL", [](const DetectorRunRow& x) { return text(x.scored_at); }},
+    },
+    {"PRIMARY KEY (run_id, detector)"}};
+
+const Table<DetectorCarRow> kDetectorCars{
+    "detector_cars",
+    {
+        {"run_id", "INTEGER NOT NULL", [](const DetectorCarRow& x) { return integer(x.run_id); }},
+        {"detector", "TEXT    NOT NULL", [](const DetectorCarRow& x) { return text(x.detector); }},
+        {"env_episode", "INTEGER NOT NULL CHECK (env_episode >= 0)", [](const DetectorCarRow& x) { return integer(x.r.env_episode); }},
+        {"agent_id", "INTEGER NOT NULL", [](const DetectorCarRow& x) { return integer(x.r.agent_id); }},
+        {"score", "REAL    NOT NULL CHECK (score >= 0)", [](const DetectorCarRow& x) -> Value { return x.r.score; }},
+        {"steps", "INTEGER NOT NULL CHECK (steps >= 0)", [](const DetectorCarRow& x) { return integer(x.r.steps); }},
+        {"attacked", "INTEGER NOT NULL CHECK (attacked IN (0, 1))", [](const DetectorCarRow& x) { return integer(x.r.attacked ? 1 : 0); }},
+        {"is_target", "INTEGER NOT NULL CHECK (is_target IN (0, 1))", [](const DetectorCarRow& x) { return integer(x.r.is_target ? 1 : 0); }},
+    },
+    {"PRIMARY KEY (run_id, detector, env_episode, agent_id)",
+     "FOREIGN KEY (run_id, detector) REFERENCES detector_runs (run_id, detector) ON DELETE CASCADE",
+     "CHECK (attacked = 0 OR is_target = 1)"}};
+
+const Table<DetectorStepRow> kDetectorSteps{
+    "detector_steps",
+    {
+        {"run_id", "INTEGER NOT NULL", [](const DetectorStepRow& x) { return integer(x.run_id); }},
+        {"detector", "TEXT    NOT NULL", [](const DetectorStepRow& x) { return text(x.detector); }},
+        {"env_episode", "INTEGER NOT NULL CHECK (env_episode >= 0)", [](const DetectorStepRow& x) { return integer(x.r.env_episode); }},
+        {"step", "INTEGER NOT NULL CHECK (step >= 1)", [](const DetectorStepRow& x) { return integer(x.r.step); }},
+        {"agent_id", "INTEGER NOT NULL", [](const DetectorStepRow& x) { return integer(x.r.agent_id); }},
+        {"score", "REAL    NOT NULL CHECK (score >= 0)", [](const DetectorStepRow& x) -> Value { return x.r.score; }},
+    },
+    {"PRIMARY KEY (run_id, detector, env_episode, step, agent_id)",
+     "FOREIGN KEY (run_id, detector) REFERENCES detector_runs (run_id, detector) ON DELETE CASCADE"},
+    " WITHOUT ROWID"};
+
+// What version 5 adds to version 4: the upgrade of a version-4 file is exactly this.
+std::string detector_tables_sql() {
+  return kDetectorRuns.create_sql() + kDetectorCars.create_sql() + kDetectorSteps.create_sql();
+}
+
 // The whole schema, version RunStore::kSchemaVersion: the tables above, then indexes and views.
 // Executed once, inside a transaction, on a database that has no tables yet. Keep
 // docs/results-schema.md in step with every change here (tests/store checks that every column
 // is documented).
 std::string schema_sql() {
   return kRuns.create_sql() + kAgentEpisodes.create_sql() + kAttackSteps.create_sql() + kIterations.create_sql() +
-         kTrajectories.create_sql() + kSweeps.create_sql() + kSweepRuns.create_sql() + kSchemaTail;
+         kTrajectories.create_sql() + kSweeps.create_sql() + kSweepRuns.create_sql() + detector_tables_sql() + kSchemaTail;
 }
 
 
@@ -544,6 +607,16 @@ struct RunStore::Impl {
     }
     if (version == RunStore::kSchemaVersion) {
       exec("COMMIT");
+      return;
+    }
+    if (version == 4) {
+      // Version 4 is version 5 without the detector tables: add them, in this transaction.
+      const std::string upgrade = detector_tables_sql() + "PRAGMA user_version = " + std::to_string(RunStore::kSchemaVersion) + ";";
+      if (exec(upgrade.c_str()) != SQLITE_OK || exec("COMMIT") != SQLITE_OK) {
+        const std::string msg = sqlite3_errmsg(db);
+        exec("ROLLBACK");
+        input_error("cannot upgrade it from schema version 4 to " + std::to_string(RunStore::kSchemaVersion) + ": " + msg);
+      }
       return;
     }
     if (version != 0 || tables != 0) {
@@ -884,6 +957,115 @@ std::string column_text(sqlite3_stmt* st, int c) {
   return t ? std::string(reinterpret_cast<const char*>(t)) : std::string();
 }
 }  // namespace
+
+std::vector<SampledTrajectoryRecord> RunStore::run_trajectories(std::int64_t run_id) {
+  Impl& s = *impl_;
+  std::vector<SampledTrajectoryRecord> out;
+  select_rows(
+      s.db, s.path,
+      "SELECT t.env_episode, t.step, t.agent_id, t.x_m, t.y_m, t.heading_rad, t.speed_mps, t.steering, t.acceleration,"
+      " t.is_target, t.attacked, t.neighbour_count, a.clean_steering, a.clean_acceleration"
+      " FROM trajectories t LEFT JOIN attack_steps a ON a.run_id = t.run_id AND a.env_episode = t.env_episode"
+      " AND a.step = t.step AND a.target_agent = t.agent_id"
+      " WHERE t.run_id = ? ORDER BY t.env_episode, t.step, t.agent_id",
+      [&](sqlite3_stmt* st) { sqlite3_bind_int64(st, 1, run_id); },
+      [&](sqlite3_stmt* st) {
+        SampledTrajectoryRecord x;
+        TrajectoryRecord& r = x.row;
+        r.env_episode = sqlite3_column_int(st, 0);
+        r.step = sqlite3_column_int(st, 1);
+        r.agent_id = sqlite3_column_int64(st, 2);
+        r.x_m = sqlite3_column_double(st, 3);
+        r.y_m = sqlite3_column_double(st, 4);
+        r.heading_rad = sqlite3_column_double(st, 5);
+        r.speed_mps = sqlite3_column_double(st, 6);
+        r.action = Action{sqlite3_column_double(st, 7), sqlite3_column_double(st, 8)};
+        r.is_target = sqlite3_column_int(st, 9) != 0;
+        r.attacked = sqlite3_column_int(st, 10) != 0;
+        r.neighbour_count = sqlite3_column_int(st, 11);
+        x.has_clean = sqlite3_column_type(st, 12) != SQLITE_NULL;
+        if (x.has_clean) x.clean = Action{sqlite3_column_double(st, 12), sqlite3_column_double(st, 13)};
+        out.push_back(x);
+      });
+  return out;
+}
+
+std::vector<std::int64_t> RunStore::runs_named(const std::string& name) {
+  Impl& s = *impl_;
+  std::vector<std::int64_t> out;
+  select_rows(
+      s.db, s.path, "SELECT run_id FROM runs WHERE run_name = ? ORDER BY run_id",
+      [&](sqlite3_stmt* st) { sqlite3_bind_text(st, 1, name.c_str(), -1, SQLITE_TRANSIENT); },
+      [&](sqlite3_stmt* st) { out.push_back(sqlite3_column_int64(st, 0)); });
+  return out;
+}
+
+RunStore::DetectorReplaced RunStore::write_detector_scores(std::int64_t run_id, const DetectorScores& scores) {
+  Impl& s = *impl_;
+  if (scores.detector != "neighbour" && scores.detector != "action") {
+    throw InputError("unknown detector '" + scores.detector + "': the store records 'neighbour' or 'action'");
+  }
+  if (!find_run(run_id)) throw InputError("results database '" + s.path + "' holds no run " + std::to_string(run_id));
+  const std::string where = "run " + std::to_string(run_id) + ", detector " + scores.detector;
+  const auto require_score = [&](double v, const std::string& row) {
+    if (!std::isfinite(v) || v < 0) {
+      throw SimulationError("store: refusing to record the " + scores.detector + " score " + std::to_string(v) + " (" + where +
+                            ", " + row + "): a score is a finite number >= 0");
+    }
+  };
+  for (const DetectorCarRecord& c : scores.cars) {
+    require_score(c.score, "env_episode " + std::to_string(c.env_episode) + ", agent_id " + std::to_string(c.agent_id));
+  }
+  for (const DetectorStepRecord& t : scores.steps) {
+    require_score(t.score, "env_episode " + std::to_string(t.env_episode) + ", step " + std::to_string(t.step) + ", agent_id " +
+                               std::to_string(t.agent_id));
+  }
+  s.flush();
+  const std::string scored_at = now_utc_iso8601();
+  DetectorReplaced replaced;
+  s.transaction([&] {
+    replaced = DetectorReplaced{};
+    const auto bind_key = [&](sqlite3_stmt* st) {
+      sqlite3_bind_int64(st, 1, run_id);
+      sqlite3_bind_text(st, 2, scores.detector.c_str(), -1, SQLITE_TRANSIENT);
+    };
+    select_rows(s.db, s.path,
+                "SELECT d.scored_at, (SELECT COUNT(*) FROM detector_cars c WHERE c.run_id = d.run_id AND c.detector = d.detector),"
+                " (SELECT COUNT(*) FROM detector_steps t WHERE t.run_id = d.run_id AND t.detector = d.detector)"
+                " FROM detector_runs d WHERE d.run_id = ? AND d.detector = ?",
+                bind_key, [&](sqlite3_stmt* st) {
+                  replaced.replaced = true;
+                  replaced.scored_at = column_text(st, 0);
+                  replaced.cars = sqlite3_column_int64(st, 1);
+                  replaced.steps = sqlite3_column_int64(st, 2);
+                });
+    // The cars' and steps' rows go with their scoring (ON DELETE CASCADE).
+    {
+      Statement del(s.db, "DELETE FROM detector_runs WHERE run_id = ? AND detector = ?");
+      del.bind(1, run_id).bind(2, scores.detector);
+      if (del.run() != SQLITE_DONE) s.fail("cannot delete the earlier " + scores.detector + " scores of run " + std::to_string(run_id));
+    }
+    Statement insert_run(s.db, kDetectorRuns.insert_sql().c_str());
+    if (insert_run.bind_row(kDetectorRuns, DetectorRunRow{run_id, scores, scored_at}).run() != SQLITE_DONE) {
+      s.fail("cannot insert the detector_runs row (" + where + ")");
+    }
+    Statement insert_car(s.db, kDetectorCars.insert_sql().c_str());
+    for (const DetectorCarRecord& c : scores.cars) {
+      if (insert_car.bind_row(kDetectorCars, DetectorCarRow{run_id, scores.detector, c}).run() != SQLITE_DONE) {
+        s.fail("cannot insert detector_cars row (" + where + ", env_episode " + std::to_string(c.env_episode) + ", agent_id " +
+               std::to_string(c.agent_id) + ")");
+      }
+    }
+    Statement insert_step(s.db, kDetectorSteps.insert_sql().c_str());
+    for (const DetectorStepRecord& t : scores.steps) {
+      if (insert_step.bind_row(kDetectorSteps, DetectorStepRow{run_id, scores.detector, t}).run() != SQLITE_DONE) {
+        s.fail("cannot insert detector_steps row (" + where + ", env_episode " + std::to_string(t.env_episode) + ", step " +
+               std::to_string(t.step) + ", agent_id " + std::to_string(t.agent_id) + ")");
+      }
+    }
+  });
+  return replaced;
+}
 
 void RunStore::register_sweep(const SweepDef& sweep) {
   Impl& s = *impl_;

@@ -1,6 +1,6 @@
 // store: the run store, the only code that includes SQLite. It owns the results database:
-// runs, agent-episodes, attack steps, training iterations and, on request, trajectories
-// (docs/results-schema.md).
+// runs, agent-episodes, attack steps, training iterations, on request trajectories, and the
+// detectors' scores of `starling detect` (docs/results-schema.md).
 // WAL journal, prepared statements, rows buffered in memory and written by flush() in one
 // transaction, so a killed run leaves a valid database holding everything flushed so far.
 //
@@ -92,9 +92,13 @@ ExportStats export_compact(const std::string& src, const std::string& dst, int (
 struct MergeStats {
   int added = 0, already = 0;  // runs copied; runs out already held (merging again changes nothing)
   int updated = 0;             // runs out held in an earlier state (not completed, fewer rows), replaced
+  int detector_scores = 0;     // of runs out already held: a detector's scores out lacked or held
+                               // from an earlier scoring (detector_runs.scored_at), copied or replaced
 };
 // Adds every run of each input to out (created when missing) with new run ids and its origin
-// (run_origins: the input's file name and run id, or the origin the input already recorded).
+// (run_origins: the input's file name and run id, or the origin the input already recorded),
+// its detector scores included. Inputs may be of schema version 4 (no detector tables) or 5; out
+// is written at version 5 (an existing version-4 out is upgraded, as RunStore does).
 // Refuses (InputError, out unchanged) an input of another schema, of another sweep or grid hash
 // than out's, or one whose run has the name and command of a different completed run in out.
 // A run out already holds (same command, name, start and configuration) is skipped, unless out's
@@ -107,13 +111,20 @@ class RunStore {
   // Stored in PRAGMA user_version; a database of any other version is refused.
   // 3: runs.run_name, the sweeps, sweep_runs and trajectories tables
   // 4: run_origins and compacted_runs (starling merge / export), iterations.kl_coeff, runs.net_hash
-  static constexpr int kSchemaVersion = 4;
+  // 5: detector_runs, detector_cars and detector_steps (`starling detect`)
+  static constexpr int kSchemaVersion = 5;
+  // The oldest version this build reads (ReportReader, merge, export) and upgrades when it opens
+  // one to write: version 4 is version 5 without the detector tables, so opening a version-4 file
+  // here creates them and sets user_version 5, in one transaction (docs/results-schema.md).
+  static constexpr int kOldestReadableVersion = 4;
+  static bool readable_version(int v) { return v >= kOldestReadableVersion && v <= kSchemaVersion; }
   // How long a write transaction that finds the database busy is retried (rolled back, then
   // begun again with backoff from 20 ms to 1 s) before it fails; docs/results-schema.md.
   static constexpr int kBusyRetryMs = 60'000;
 
-  // Opens (creating if needed) the database at path and its schema. Throws InputError when the
-  // path cannot be opened or holds a database of another schema.
+  // Opens (creating if needed) the database at path and its schema, upgrading a version-4 file
+  // to version 5 in place. Throws InputError when the path cannot be opened or holds a database
+  // of another schema.
   explicit RunStore(const std::string& path);
   // Flushes if it can (a failure is reported on stderr, never thrown). Does not end the run: a
   // run without end_run stays 'running', exactly as if the process had been killed.
@@ -140,6 +151,25 @@ class RunStore {
   std::vector<TrajectoryRecord> trajectory(std::int64_t run_id, int env_episode);
   // The stored row of run_id; nullopt when the database holds no such run. Reads only.
   std::optional<StoredRun> find_run(std::int64_t run_id);
+
+  // `starling detect`. Every trajectories row of run_id by (env_episode, step, agent_id), each
+  // with the clean action of the attack_steps row of the same env episode, step and target_agent
+  // = agent_id when there is one. Reads only what was flushed.
+  std::vector<SampledTrajectoryRecord> run_trajectories(std::int64_t run_id);
+  // The run ids whose run_name is `name`, ascending (empty when none). Reads only.
+  std::vector<std::int64_t> runs_named(const std::string& name);
+  // What write_detector_scores replaced: the earlier scoring of that run and detector, if any.
+  struct DetectorReplaced {
+    bool replaced = false;
+    std::string scored_at;        // the earlier detector_runs.scored_at
+    std::int64_t cars = 0, steps = 0;  // its detector_cars and detector_steps rows
+  };
+  // Writes one detector's scores of run_id in one transaction: its earlier rows of that detector
+  // (detector_runs, detector_cars, detector_steps) deleted, then detector_runs (scored_at now)
+  // and every car and step row inserted. Needs no open run. Throws InputError for an unknown
+  // detector or a run the database does not hold, SimulationError (nothing written) for a
+  // non-finite or negative score or any SQLite failure.
+  DetectorReplaced write_detector_scores(std::int64_t run_id, const DetectorScores& scores);
   // Buffered in memory for the run begun last; nothing is written until flush(). Throws
   // SimulationError (and buffers nothing) if no run is open or a double is NaN/inf, naming it.
   void add(const AgentEpisodeRecord& row);

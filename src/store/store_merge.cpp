@@ -134,11 +134,16 @@ void require_store(const std::string& path) {
     throw InputError("'" + path + "' is not a Starling run store (" + sqlite3_errmsg(db.get()) +
                      "): it is damaged or not an SQLite database; pass the store your runs wrote");
   }
-  if (version != RunStore::kSchemaVersion) {
-    throw InputError("run store '" + path + "' holds schema version " + std::to_string(version) +
-                     ", not this build's " + std::to_string(RunStore::kSchemaVersion) +
-                     "; merge or export it with the Starling build that wrote it");
+  if (version < RunStore::kOldestReadableVersion || version > RunStore::kSchemaVersion) {
+    throw InputError("run store '" + path + "' holds schema version " + std::to_string(version) + ", not one this build reads (" +
+                     std::to_string(RunStore::kOldestReadableVersion) + " to " + std::to_string(RunStore::kSchemaVersion) +
+                     "); merge or export it with the Starling build that wrote it");
   }
+}
+
+// Whether the attached schema `schema` has table `table` (a version-4 store has no detector tables).
+bool has_table(Db& db, const std::string& schema, const std::string& table) {
+  return db.integer("SELECT COUNT(*) FROM " + schema + ".sqlite_master WHERE type = 'table' AND name = ?", {table}) > 0;
 }
 
 // The folder an output goes into must exist and be writable (a read-only mount, no permission).
@@ -277,7 +282,10 @@ class OutputHold {
 // from a read-only checkout.
 void seal(Db& db) { db.exec("PRAGMA journal_mode=DELETE"); }
 
-const char* const kChildTables[] = {"agent_episodes", "attack_steps", "iterations", "trajectories", "compacted_runs"};
+// The tables of a run's rows, parents before children (detector_runs before its cars and steps).
+const char* const kChildTables[] = {"agent_episodes", "attack_steps",  "iterations",     "trajectories",
+                                    "compacted_runs", "detector_runs", "detector_cars", "detector_steps"};
+const char* const kDetectorTables[] = {"detector_runs", "detector_cars", "detector_steps"};
 
 }  // namespace
 
@@ -303,6 +311,11 @@ ExportStats export_compact(const std::string& src, const std::string& dst, int (
     db.exec("INSERT INTO attack_steps SELECT * FROM src.attack_steps WHERE run_id IN (SELECT run_id FROM runs)");
     db.exec("INSERT INTO trajectories SELECT * FROM src.trajectories WHERE run_id IN (SELECT run_id FROM runs)");
     db.exec("INSERT INTO compacted_runs SELECT * FROM src.compacted_runs WHERE run_id IN (SELECT run_id FROM runs)");
+    if (has_table(db, "src", "detector_runs")) {  // schema version 5
+      for (const char* table : kDetectorTables) {
+        db.exec(std::string("INSERT INTO ") + table + " SELECT * FROM src." + table + " WHERE run_id IN (SELECT run_id FROM runs)");
+      }
+    }
     // Train runs: the window and every target's agent-episodes; the rest whole.
     std::vector<std::tuple<std::int64_t, std::string, std::int64_t>> runs;  // id, command, last iteration
     db.rows("SELECT r.run_id, r.command, COALESCE((SELECT MAX(i.iteration) FROM iterations i WHERE i.run_id = r.run_id), 0)"
@@ -357,6 +370,10 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
   TempStore tmp(out);
   if (hold) {
     hold->copy_to(tmp.path());
+    // A version-4 out is upgraded in the copy, as any writer opening it would (the copy replaces out).
+    if (Db(tmp.path(), SQLITE_OPEN_READONLY, out).integer("PRAGMA user_version") != RunStore::kSchemaVersion) {
+      RunStore upgrade(tmp.path());
+    }
   } else {
     RunStore create(tmp.path());
   }
@@ -405,9 +422,11 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
                 runs.push_back({sqlite3_column_int64(st, 0), text(st, 1), text(st, 2), text(st, 3), text(st, 4), text(st, 5)});
               });
       const std::string origin = fs::path(in).filename().string();
+      const bool src_detectors = has_table(db, "src", "detector_runs");  // schema version 5
       // Every child row of src's run `from` under main's run `to`.
       auto copy_children = [&](std::int64_t to, std::int64_t from) {
         for (const char* table : kChildTables) {
+          if (!src_detectors && std::string(table).rfind("detector_", 0) == 0) continue;
           const std::string cols = joined(columns(db, "main", table, true));
           db.run(std::string("INSERT INTO main.") + table + " (run_id, " + cols + ") SELECT ?, " + cols + " FROM src." + table +
                      " WHERE run_id = ?",
@@ -435,6 +454,25 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
                                (existing_status != r.status || rows_of("src", r.id) > rows_of("main", existing));
           if (!further) {
             ++stats.already;
+            // Scores of a detector out lacks for this run, or scored earlier: the input's replace them.
+            if (src_detectors) {
+              std::vector<std::string> detectors;
+              db.rows("SELECT s.detector FROM src.detector_runs s WHERE s.run_id = ?1 AND NOT EXISTS (SELECT 1 FROM"
+                      " main.detector_runs m WHERE m.run_id = ?2 AND m.detector = s.detector AND m.scored_at >= s.scored_at)"
+                      " ORDER BY s.detector",
+                      {r.id, existing}, [&](sqlite3_stmt* st) { detectors.push_back(text(st, 0)); });
+              for (const std::string& d : detectors) {
+                // Its cars' and steps' rows go with it (ON DELETE CASCADE).
+                db.run("DELETE FROM main.detector_runs WHERE run_id = ? AND detector = ?", {existing, d});
+                for (const char* table : kDetectorTables) {
+                  const std::string cols = joined(columns(db, "main", table, true));
+                  db.run(std::string("INSERT INTO main.") + table + " (run_id, " + cols + ") SELECT ?, " + cols + " FROM src." +
+                             table + " WHERE run_id = ? AND detector = ?",
+                         {existing, r.id, d});
+                }
+                ++stats.detector_scores;
+              }
+            }
             continue;
           }
           for (const char* table : kChildTables) db.run(std::string("DELETE FROM main.") + table + " WHERE run_id = ?", {existing});

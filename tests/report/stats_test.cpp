@@ -234,5 +234,73 @@ TEST(Stats, PercentileBootstrapCoversTheTrueMean) {
   EXPECT_LT(coverage, 0.985);
 }
 
+// Detection: the ROC area against scipy's Mann-Whitney U / (n1 n2), on samples with many ties
+// (scores rounded to tenths, as the action check's zeros tie), and by hand.
+TEST(Stats, RocAucIsMannWhitneyUOverThePairs) {
+  // By hand: positives {2, 0.5}, negatives {0, 0, 0.5, 0}: 2 beats all 4, 0.5 beats 3 and ties 1.
+  EXPECT_DOUBLE_EQ(roc_auc({0, 0, 0.5, 2, 0.5, 0}, {0, 0, 0, 1, 1, 0}), 7.5 / 8);
+  EXPECT_TRUE(std::isnan(roc_auc({1, 2}, {1, 1})));
+  EXPECT_TRUE(std::isnan(roc_auc({1, 2}, {0, 0})));
+  EXPECT_THROW(roc_auc({1, 2}, {0}), std::invalid_argument);
+  std::string code = "import scipy.stats as s\n";
+  std::vector<std::pair<std::vector<double>, std::vector<std::uint8_t>>> cases;
+  for (int c = 0; c < 6; ++c) {
+    SplitMix64 rng(100 + static_cast<std::uint64_t>(c));
+    std::vector<double> x;
+    std::vector<std::uint8_t> y;
+    std::vector<double> pos, neg;
+    const int n = 20 + 37 * c;
+    for (int i = 0; i < n; ++i) {
+      const bool p = rng.below(4) == 0;
+      const double v = std::round(static_cast<double>(rng.below(1000)) / 100.0 + (p ? 2.0 : 0.0)) / 10.0;
+      x.push_back(v);
+      y.push_back(p ? 1 : 0);
+      (p ? pos : neg).push_back(v);
+    }
+    code += "print(s.mannwhitneyu(" + py_list(pos) + ", " + py_list(neg) + ").statistic / (" + std::to_string(pos.size()) +
+            " * " + std::to_string(neg.size()) + "))\n";
+    cases.emplace_back(std::move(x), std::move(y));
+  }
+  const auto scipy = numbers(python(code));
+  ASSERT_EQ(scipy.size(), cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) EXPECT_NEAR(roc_auc(cases[i].first, cases[i].second), scipy[i], 1e-12) << i;
+}
+
+TEST(Stats, RocPointsThresholdsAndShares) {
+  // Scores 2 (+), 0.5 (+), 0.5 (-), 0 (-) x 3: one point per distinct score from the top.
+  const std::vector<RocPoint> r = roc_points({0, 0, 0.5, 2, 0.5, 0}, {0, 0, 0, 1, 1, 0});
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_TRUE(std::isinf(r[0].threshold));
+  EXPECT_EQ(r[0].tpr, 0.0);
+  EXPECT_EQ(r[0].fpr, 0.0);
+  EXPECT_EQ(r[1].threshold, 2.0);
+  EXPECT_EQ(r[1].tpr, 0.5);
+  EXPECT_EQ(r[1].fpr, 0.0);
+  EXPECT_EQ(r[2].threshold, 0.5);
+  EXPECT_EQ(r[2].tpr, 1.0);
+  EXPECT_EQ(r[2].fpr, 0.25);
+  EXPECT_EQ(r[3].threshold, 0.0);
+  EXPECT_EQ(r[3].tpr, 1.0);
+  EXPECT_EQ(r[3].fpr, 1.0);
+  // Thinning keeps both ends and the points that moved at least the resolution.
+  std::vector<RocPoint> dense;
+  for (int i = 0; i <= 1000; ++i) dense.push_back({1000.0 - i, i / 1000.0, i / 1000.0});
+  const std::vector<RocPoint> thin = thinned(dense, 0.0995);
+  ASSERT_EQ(thin.size(), 11u);
+  EXPECT_EQ(thin.front().tpr, 0.0);
+  EXPECT_EQ(thin.back().tpr, 1.0);
+  EXPECT_NEAR(thin[5].tpr, 0.5, 1e-12);
+  // The threshold catching 90%: of 10 positives the 9th largest; of 2 both (the smaller); ties flag more.
+  EXPECT_EQ(threshold_catching({10, 9, 8, 7, 6, 5, 4, 3, 2, 1}, 0.9), 2.0);
+  EXPECT_EQ(threshold_catching({2, 0.5}, 0.9), 0.5);
+  EXPECT_EQ(threshold_catching({3, 3, 3, 1}, 0.5), 3.0);
+  EXPECT_EQ(threshold_catching({5}, 1.0), 5.0);
+  EXPECT_TRUE(std::isnan(threshold_catching({}, 0.9)));
+  EXPECT_THROW(threshold_catching({1}, 0.0), std::invalid_argument);
+  EXPECT_EQ(share_at_or_above({0, 0, 0.5, 0}, 0.5), 0.25);
+  EXPECT_EQ(share_at_or_above({0.25, 1, 0, 0, 0, 0}, 0.5), 1.0 / 6);
+  EXPECT_TRUE(std::isnan(share_at_or_above({}, 0.5)));
+}
+
 }  // namespace
 }  // namespace starling::report

@@ -1143,6 +1143,22 @@ void populate(const std::string& path) {
       store.flush();
     }
     store.end_run(RunStatus::Completed);
+    // `starling detect`'s scores of it: the steps with a next pose (10 and 11); the target's
+    // attacked step 11 scores highest.
+    for (const char* detector : {"neighbour", "action"}) {
+      DetectorScores d;
+      d.detector = detector;
+      d.settings = "radius = 10\n";
+      for (int ep = 0; ep < 4; ++ep) {
+        for (int k = 0; k < 6; ++k) {
+          const bool hit = attacked && k == 0;
+          d.cars.push_back({ep, k, hit ? 1.5 : 0.25 * k, 2, hit, hit});
+          d.steps.push_back({ep, 10, k, 0.25 * k});
+          d.steps.push_back({ep, 11, k, hit ? 1.5 : 0.125 * k});
+        }
+      }
+      store.write_detector_scores(store.run_id(), d);
+    }
   }
   RunInfo train = info("train", 12);
   train.run_name = "x-ippo-benign-s12";
@@ -1225,7 +1241,7 @@ TEST(store, DocEveryTableViewAndColumnIsDocumented) {
   const auto objects =
       db.rows("SELECT name FROM sqlite_master WHERE type IN ('table', 'view', 'index')"
               " AND name NOT LIKE 'sqlite_%'");
-  ASSERT_EQ(objects.size(), 16u);  // 9 tables, 3 views, 4 indexes
+  ASSERT_EQ(objects.size(), 19u);  // 12 tables, 3 views, 4 indexes
   for (const auto& object : objects) {
     const std::string& name = object.at(0).s;
     EXPECT_NE(doc.find("`" + name + "`"), std::string::npos) << name << " undocumented";
