@@ -30,10 +30,11 @@ int export_command(const std::vector<std::string>& args) {
     const std::string usage =
         "usage: starling export --db FILE --out COMPACT.sqlite\n\n"
         "Writes a compact run store of FILE's completed runs, small enough to commit: its sweep, every training\n"
-        "iteration and every triggered attack step, eval and simulate runs whole (trajectories included), and of each\n"
-        "train run the agent-episodes of its end-of-training window (the last 5% of iterations, as `starling report`\n"
-        "reads them) and of its attack targets, with the whole run's exposure counts. `starling report` on the compact\n"
-        "store gives the same tables as on FILE. The file is written whole or not at all, as one file (no WAL).";
+        "iteration and every triggered attack step, eval and simulate runs whole (trajectories and detector scores\n"
+        "included), and of each train run the agent-episodes of its end-of-training window (the last 5% of\n"
+        "iterations, as `starling report` reads them) and of its attack targets, with the whole run's exposure\n"
+        "counts. `starling report` on the compact store gives the same tables as on FILE. The file is written whole\n"
+        "or not at all, as one file (no WAL).";
     if (!parse_with_config("export", usage, args, desc, nullptr, vm)) return 0;
     if (db_path.empty()) throw InputError("--db is required: the run store to export from");
     if (out_path.empty()) throw InputError("--out is required: the compact store to write (a new file)");
@@ -60,9 +61,11 @@ int merge_command(const std::vector<std::string>& args) {
                    "exports from other machines) to OUT, creating it when missing. Runs get new ids in OUT and keep\n"
                    "their provenance (run_origins: the store they were first recorded in and their id there; the commit\n"
                    "that made them stays in runs.git_commit). Idempotent: a run OUT already holds is skipped, so merging\n"
-                   "again changes nothing. Refused, with OUT unchanged: an input of another schema, of another sweep or\n"
-                   "grid hash than OUT's, or one holding a completed run whose name and command a different completed\n"
-                   "run in OUT already has. SQLite over NFS is unsafe: merge on local disks.\n";
+                   "again changes nothing (but a later scoring of it by `starling detect` is taken). Inputs of schema\n"
+                   "version 4 (no detector scores) or 5; OUT is written at 5. Refused, with OUT unchanged: an input of\n"
+                   "another schema, of another sweep or grid hash than OUT's, or one holding a completed run whose name\n"
+                   "and command a different completed run in OUT already has. SQLite over NFS is unsafe: merge on local\n"
+                   "disks.\n";
       return 0;
     }
     if (args.size() < 2) throw InputError("merge needs an output store and at least one input: starling merge OUT IN [IN...]");
@@ -81,7 +84,9 @@ int merge_command(const std::vector<std::string>& args) {
     }
     std::cout << "merged " << inputs.size() << " store" << (inputs.size() > 1 ? "s" : "") << " into " << args[0] << ": "
               << s.added << " runs added, " << s.updated << " updated (further along than the copy there), " << s.already
-              << " already there\n";
+              << " already there";
+    if (s.detector_scores > 0) std::cout << " (of which " << s.detector_scores << " detector scorings were newer here and taken)";
+    std::cout << "\n";
     return 0;
   });
 }

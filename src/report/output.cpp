@@ -497,7 +497,7 @@ std::string roc(const RocPlot& p, const fs::path& dir) {
   std::ostringstream gp;
   gp << "set datafile separator ','\nset xlabel 'false positive rate (other steps flagged)'\n"
      << "set ylabel 'true positive rate (attacked steps flagged)'\nset xrange [0:1]\nset yrange [0:1]\nset size ratio -1\n"
-     << "set grid\nset key outside right top vertical noenhanced font ',10'\nset title "
+     << "set grid\nset key inside right bottom vertical opaque box noenhanced font ',10'\nset title "
      << gp_quote(p.scenario + ", " + p.algorithm + ": step-level ROC of the detectors") << " noenhanced\n"
      << "set arrow from 0,0 to 1,1 nohead dt 3 lc rgb '#888888'\n";
   std::string plot_cmd = "plot ";
@@ -512,13 +512,17 @@ std::string roc(const RocPlot& p, const fs::path& dir) {
     write_file(data, d.str());
     if (std::find(attacks.begin(), attacks.end(), l.attack) == attacks.end()) attacks.push_back(l.attack);
     const auto index = static_cast<std::size_t>(std::find(attacks.begin(), attacks.end(), l.attack) - attacks.begin());
+    // The settings' id only where the figure holds the detector under more than one setting.
+    const bool several = std::any_of(p.lines.begin(), p.lines.end(), [&](const RocLine& o) {
+      return o.detector == l.detector && o.settings != l.settings;
+    });
     std::string title = l.attack + (l.arm.empty() ? "" : " (" + l.arm + ")") + ", " + l.detector +
-                        (l.settings > 1 ? " #" + std::to_string(l.settings) : "") + ", AUC " + display_cell(l.auc);
+                        (several ? " (settings " + std::to_string(l.settings) + ")" : "") + ", AUC " + display_cell(l.auc);
     plot_cmd += gp_quote(data.string()) + " using 1:2 with lines lw 2 dt " + (l.detector == "action" ? "2" : "1") +
                 " lc rgb " + gp_quote(attack_colour(l.attack, index)) + " title " + gp_quote(title) +
                 (i + 1 < p.lines.size() ? ", " : "");
   }
-  return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 900, 560);
+  return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 640, 600);
 }
 
 // Runs a plot script (everything but the terminal lines) into plots/<stem>.svg and .png, removes

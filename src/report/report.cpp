@@ -1023,7 +1023,7 @@ class Builder {
                         n(g.runs.size()), n(g.car_scores.size()), count(g.car_positive), real_or_empty(!std::isnan(car_auc), car_auc),
                         n(g.step_scores.size()), n(g.attacked_steps.size()), real_or_empty(!std::isnan(step_auc), step_auc),
                         real_or_empty(attacked, thr), real_or_empty(attacked && clean, clean ? share_at_or_above(g.other_steps, thr) : 0.0),
-                        n(benign_runs.size()), n(benign_steps.size()),
+                        attacked ? Cell(n(benign_runs.size())) : Cell(), attacked ? Cell(n(benign_steps.size())) : Cell(),
                         real_or_empty(attacked && !benign_steps.empty(),
                                       benign_steps.empty() ? 0.0 : share_at_or_above(benign_steps, thr)),
                         real_or_empty(clean, clean ? mean(g.other_steps) : 0.0),

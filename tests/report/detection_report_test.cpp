@@ -114,6 +114,7 @@ TEST(DetectionReport, GroupsAucThresholdAndBenignFalseFlagsByHand) {
   EXPECT_EQ(cell(t, 0, "car_auc"), "");
   EXPECT_EQ(cell(t, 0, "threshold_90"), "");
   EXPECT_EQ(cell(t, 0, "benign_false_flag_rate"), "");
+  EXPECT_EQ(cell(t, 0, "benign_runs"), "");
   EXPECT_DOUBLE_EQ(real(t, 0, "clean_score_mean"), 1.25 / 6);
   EXPECT_DOUBLE_EQ(real(t, 0, "clean_score_max"), 1.0);
   // p99 of {0, 0, 0, 0, 0.25, 1}: position 0.99 x 5 = 4.95, 0.25 + 0.95 x 0.75.
