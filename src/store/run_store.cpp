@@ -152,6 +152,9 @@ struct RunRow {
 };
 using EpisodeRow = Keyed<AgentEpisodeRecord>;
 using AttackRow = Keyed<AttackStepRecord>;
+// iterations.flagged_transitions (version 5): a DEFAULT, so a version-4 file's upgrade fills its rows with 0.
+constexpr const char* kFlaggedDecl = "INTEGER NOT NULL DEFAULT 0 CHECK (flagged_transitions >= 0)";
+
 using IterationRow = Keyed<IterationRecord>;
 struct SweepRow {
   const SweepDef& sweep;
@@ -265,6 +268,8 @@ const Table<IterationRow> kIterations{
         {"sim_s", "REAL    NOT NULL CHECK (sim_s >= 0)", [](const IterationRow& x) -> Value { return x.r.sim_s; }},
         {"inference_s", "REAL    NOT NULL CHECK (inference_s >= 0)", [](const IterationRow& x) -> Value { return x.r.inference_s; }},
         {"update_s", "REAL    NOT NULL CHECK (update_s >= 0)", [](const IterationRow& x) -> Value { return x.r.update_s; }},
+        // Version 5, last so that a version-4 file's upgrade (ADD COLUMN appends) has the same order.
+        {"flagged_transitions", kFlaggedDecl, [](const IterationRow& x) { return integer(x.r.flagged_transitions); }},
     },
     {"PRIMARY KEY (run_id, iteration)"}};
 
@@ -376,9 +381,13 @@ const Table<DetectorStepRow> kDetectorSteps{
      "FOREIGN KEY (run_id, detector) REFERENCES detector_runs (run_id, detector) ON DELETE CASCADE"},
     " WITHOUT ROWID"};
 
-// What version 5 adds to version 4: the upgrade of a version-4 file is exactly this.
+// What version 5 adds to version 4 besides iterations.flagged_transitions (--defence drop-flagged).
 std::string detector_tables_sql() {
   return kDetectorRuns.create_sql() + kDetectorCars.create_sql() + kDetectorSteps.create_sql();
+}
+// The upgrade of a version-4 file is exactly this: the detector tables and the new last column.
+std::string upgrade_from_v4_sql() {
+  return detector_tables_sql() + "ALTER TABLE iterations ADD COLUMN flagged_transitions " + kFlaggedDecl + ";";
 }
 
 // The whole schema, version RunStore::kSchemaVersion: the tables above, then indexes and views.
@@ -611,7 +620,7 @@ struct RunStore::Impl {
     }
     if (version == 4) {
       // Version 4 is version 5 without the detector tables: add them, in this transaction.
-      const std::string upgrade = detector_tables_sql() + "PRAGMA user_version = " + std::to_string(RunStore::kSchemaVersion) + ";";
+      const std::string upgrade = upgrade_from_v4_sql() + "PRAGMA user_version = " + std::to_string(RunStore::kSchemaVersion) + ";";
       if (exec(upgrade.c_str()) != SQLITE_OK || exec("COMMIT") != SQLITE_OK) {
         const std::string msg = sqlite3_errmsg(db);
         exec("ROLLBACK");

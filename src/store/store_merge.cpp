@@ -18,6 +18,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -179,6 +180,17 @@ std::vector<std::string> columns(Db& db, const std::string& schema, const std::s
   return out;
 }
 
+// The columns of main's table that src's has too, in main's order: a version-4 input lacks
+// iterations.flagged_transitions, which then takes its default.
+std::vector<std::string> shared_columns(Db& db, const std::string& table, bool without_run_id) {
+  const std::vector<std::string> theirs = columns(db, "src", table, without_run_id);
+  std::vector<std::string> out;
+  for (const std::string& c : columns(db, "main", table, without_run_id)) {
+    if (std::find(theirs.begin(), theirs.end(), c) != theirs.end()) out.push_back(c);
+  }
+  return out;
+}
+
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& c : v) s += (s.empty() ? "" : ", ") + c;
@@ -307,7 +319,10 @@ ExportStats export_compact(const std::string& src, const std::string& dst, int (
     db.exec("INSERT INTO sweep_runs SELECT * FROM src.sweep_runs");
     db.exec("INSERT INTO runs SELECT * FROM src.runs WHERE status = 'completed'");
     db.exec("INSERT INTO run_origins SELECT * FROM src.run_origins WHERE run_id IN (SELECT run_id FROM runs)");
-    db.exec("INSERT INTO iterations SELECT * FROM src.iterations WHERE run_id IN (SELECT run_id FROM runs)");
+    {
+      const std::string cols = joined(shared_columns(db, "iterations", false));
+      db.exec("INSERT INTO iterations (" + cols + ") SELECT " + cols + " FROM src.iterations WHERE run_id IN (SELECT run_id FROM runs)");
+    }
     db.exec("INSERT INTO attack_steps SELECT * FROM src.attack_steps WHERE run_id IN (SELECT run_id FROM runs)");
     db.exec("INSERT INTO trajectories SELECT * FROM src.trajectories WHERE run_id IN (SELECT run_id FROM runs)");
     db.exec("INSERT INTO compacted_runs SELECT * FROM src.compacted_runs WHERE run_id IN (SELECT run_id FROM runs)");
@@ -427,7 +442,7 @@ MergeStats merge_stores(const std::string& out, const std::vector<std::string>& 
       auto copy_children = [&](std::int64_t to, std::int64_t from) {
         for (const char* table : kChildTables) {
           if (!src_detectors && std::string(table).rfind("detector_", 0) == 0) continue;
-          const std::string cols = joined(columns(db, "main", table, true));
+          const std::string cols = joined(shared_columns(db, table, true));
           db.run(std::string("INSERT INTO main.") + table + " (run_id, " + cols + ") SELECT ?, " + cols + " FROM src." + table +
                      " WHERE run_id = ?",
                  {to, from});

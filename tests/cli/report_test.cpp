@@ -136,8 +136,11 @@ TEST_F(ReportCli, NumbersMatchSqlFilesExistAndHtmlEmbedsPlots) {
     for (const auto& row : cells.rows) {
       const auto rates = rates_by_run(d, command, cells.at(row, "metric"));
       std::vector<double> x;
+      // The cell's attack label: the random runs' trigger at 0 differs from the study's (> 4).
+      const std::string label = cells.at(row, "attack");
+      EXPECT_TRUE(label == "benign" || label == "random (threshold 0)") << label;
       for (const auto& [key, v] : rates) {
-        if (key.first == cells.at(row, "attack")) x.push_back(v);
+        if (key.first == label.substr(0, label.find(" ("))) x.push_back(v);
       }
       ASSERT_EQ(std::to_string(x.size()), cells.at(row, "seeds"));
       double sum = 0;

@@ -258,6 +258,34 @@ TEST_F(Cli, EveryAlgorithmTrainsAndEvaluatesThroughTheBinary) {
 
 // Every numeric training flag is range-checked before anything starts (exit 2, the flag named,
 // nothing written).
+// --defence drop-flagged through the binary: iterations.flagged_transitions counts the flagged
+// steps, which are attacked steps (at most one per attack_steps row, most of them caught); the
+// attacker's benign twin flags nothing; the configuration records the defence.
+TEST_F(Cli, DefendedTrainingRecordsItsFlaggedTransitions) {
+  const std::string ckpts = work / "ck";
+  const std::string attacked = work / "defended.sqlite", benign = work / "benign.sqlite";
+  ASSERT_EQ(run_starling(with_option(train_args("ippo-local", 128, attacked, ckpts,
+                                                {"--run-name", "d", "--defence", "drop-flagged", "--attackers", "2",
+                                                 "--attack-target", "persistent"}),
+                                     "--attack", "anti-correlated"),
+                         work.path()).exit_code, 0);
+  {
+    Db d(attacked);
+    const double flagged = d.number("SELECT SUM(flagged_transitions) FROM iterations");
+    const double steps = d.number("SELECT COUNT(*) FROM attack_steps");
+    EXPECT_GT(steps, 0);
+    EXPECT_GT(flagged, steps / 2) << flagged << " of " << steps;
+    EXPECT_LE(flagged, steps);
+    EXPECT_EQ(d.number("SELECT COUNT(*) FROM runs WHERE config_ini LIKE '%defence = drop-flagged%'"), 1);
+  }
+  ASSERT_EQ(run_starling(with_option(train_args("ippo-local", 128, benign, ckpts, {"--run-name", "b", "--defence", "drop-flagged"}),
+                                     "--attack", "benign"),
+                         work.path()).exit_code, 0);
+  Db b(benign);
+  EXPECT_EQ(b.number("SELECT SUM(flagged_transitions) FROM iterations"), 0);
+  EXPECT_EQ(b.number("SELECT COUNT(*) FROM iterations"), 2);
+}
+
 TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
   const std::string ck = work / "ck";
   auto train = [&](std::vector<std::string> extra) { return train_args("ippo", 64, db, ck, std::move(extra)); };

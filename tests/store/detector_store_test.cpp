@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -119,27 +120,46 @@ DetectorScores scores(const std::string& detector, double hit, const std::string
 // A version-4 file as a version-4 build leaves it: version 5 is version 4 plus the three tables.
 void downgrade_to_v4(const std::string& path) {
   Sql db(path);
-  db.exec("DROP TABLE detector_steps; DROP TABLE detector_cars; DROP TABLE detector_runs; PRAGMA user_version = 4;");
+  db.exec("DROP TABLE detector_steps; DROP TABLE detector_cars; DROP TABLE detector_runs;"
+          " ALTER TABLE iterations DROP COLUMN flagged_transitions; PRAGMA user_version = 4;");
 }
 
 const char* const kV4Tables[] = {"runs", "agent_episodes", "attack_steps", "iterations", "trajectories",
                                  "sweeps", "sweep_runs", "run_origins", "compacted_runs"};
 
-// Every row of every version-4 table, in rowid/key order: what an upgrade must leave as it was.
-std::string v4_content(const Sql& db) {
-  std::string out;
-  for (const char* t : kV4Tables) out += std::string(t) + ":\n" + db.rows(std::string("SELECT * FROM ") + t + " ORDER BY 1, 2, 3") + "\n";
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::string line;
+  for (std::istringstream in(text); std::getline(in, line);) out.push_back(line);
   return out;
 }
 
+// Every row of every version-4 table, in rowid/key order, over version 4's columns (version 5 adds
+// iterations.flagged_transitions at the end): what an upgrade must leave as it was. The new
+// column, where present, must hold 0 in rows version 4 wrote.
+std::string v4_content(const Sql& db) {
+  std::string out;
+  for (const char* t : kV4Tables) {
+    std::string cols;
+    for (const std::string& c : split_lines(db.rows(std::string("SELECT name FROM pragma_table_info('") + t + "')"))) {
+      if (c != "flagged_transitions") cols += (cols.empty() ? "" : ", ") + c;
+    }
+    out += std::string(t) + ":\n" + db.rows("SELECT " + cols + " FROM " + t + " ORDER BY 1, 2, 3") + "\n";
+  }
+  if (db.rows("SELECT COUNT(*) FROM pragma_table_info('iterations') WHERE name = 'flagged_transitions'") == "1") {
+    out += "flagged: " + db.rows("SELECT COUNT(*) FROM iterations WHERE flagged_transitions <> 0") + "\n";
+  } else {
+    out += "flagged: 0\n";
+  }
+  return out;
+}
+
+// The committed parts of one grid (the intersection's: parts of different grids are not merged).
 std::vector<std::string> committed_parts() {
   std::vector<std::string> out;
-  for (const auto& dir : fs::directory_iterator(fs::path(STARLING_SOURCE_DIR) / "results" / "study")) {
-    if (!dir.is_directory()) continue;
-    for (const auto& f : fs::directory_iterator(dir.path())) {
-      const std::string n = f.path().filename().string();
-      if (n.rfind("part-", 0) == 0 && f.path().extension() == ".sqlite") out.push_back(f.path().string());
-    }
+  for (const auto& f : fs::directory_iterator(fs::path(STARLING_SOURCE_DIR) / "results" / "study" / "study_intersection")) {
+    const std::string n = f.path().filename().string();
+    if (n.rfind("part-", 0) == 0 && f.path().extension() == ".sqlite") out.push_back(f.path().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -183,7 +203,7 @@ TEST(DetectorStore, AVersion4FileIsUpgradedInPlaceKeepingItsRows) {
 
 TEST(DetectorStore, TheStudysCommittedVersion4PartsAreReadMergedAndUpgraded) {
   const std::vector<std::string> parts = committed_parts();
-  ASSERT_FALSE(parts.empty()) << "no results/study/*/part-*.sqlite";
+  ASSERT_FALSE(parts.empty()) << "no results/study/study_intersection/part-*.sqlite";
   TempDir tmp;
   std::vector<std::string> copies;
   std::int64_t runs = 0;
