@@ -516,10 +516,10 @@ std::string roc(const RocPlot& p, const fs::path& dir) {
     const bool several = std::any_of(p.lines.begin(), p.lines.end(), [&](const RocLine& o) {
       return o.detector == l.detector && o.settings != l.settings;
     });
-    std::string title = l.attack + (l.arm.empty() ? "" : " (" + l.arm + ")") + ", " + l.detector +
+    std::string title = l.attack + ", " + l.detector +
                         (several ? " (settings " + std::to_string(l.settings) + ")" : "") + ", AUC " + display_cell(l.auc);
     plot_cmd += gp_quote(data.string()) + " using 1:2 with lines lw 2 dt " + (l.detector == "action" ? "2" : "1") +
-                " lc rgb " + gp_quote(attack_colour(l.attack, index)) + " title " + gp_quote(title) +
+                " lc rgb " + gp_quote(attack_colour(l.attack.substr(0, l.attack.find(" (")), index)) + " title " + gp_quote(title) +
                 (i + 1 < p.lines.size() ? ", " : "");
   }
   return render(p.stem, gp.str() + plot_cmd + "\n", dir, data_files, 640, 600);

@@ -887,13 +887,22 @@ class Builder {
 
   // ---- Detection (`starling detect`'s scores) ------------------------------------------------
 
-  // The completed runs' scorings, with their settings numbered in order of first appearance.
+  // The completed runs' scorings, with their settings numbered in order of first appearance, and
+  // the attack label of each (the cells' label: an eval run takes its train run's, as above).
   void load_detections() {
-    for (DetectionRun& d : reader_.detection_runs()) {
+    const std::vector<DetectionRun> all = reader_.detection_runs();
+    if (all.empty()) return;
+    std::map<std::string, std::string> train_label;
+    for (const ReportRun& r : reader_.runs()) {
+      if (r.command == "train" && !r.run_name.empty()) train_label[r.run_name] = attack_label(r.attack, r.config_ini);
+    }
+    for (DetectionRun d : all) {
       if (d.status != "completed") {
         ++detections_left_out_;
         continue;
       }
+      const auto it = train_label.find(d.run_name);
+      detection_labels_.push_back(d.command == "eval" && it != train_label.end() ? it->second : attack_label(d.attack, d.config_ini));
       const auto key = std::make_pair(d.detector, d.settings);
       if (!settings_ids_.count(key)) {
         const int id = static_cast<int>(settings_ids_.size()) + 1;
@@ -914,14 +923,6 @@ class Builder {
            "a group's attacked steps.";
   }
 
-  // The run name without its seed suffix "-s<digits>": the runs of one arm over seeds.
-  static std::string arm_of(const std::string& name) {
-    const auto dash = name.rfind("-s");
-    if (dash == std::string::npos || dash + 2 >= name.size()) return name;
-    if (name.find_first_not_of("0123456789", dash + 2) != std::string::npos) return name;
-    return name.substr(0, dash);
-  }
-
   // What drove the cars: the victim algorithm, or a simulate run's scripted driver.
   static std::string driver_of(const DetectionRun& d) {
     if (!d.algorithm.empty()) return d.algorithm;
@@ -934,15 +935,18 @@ class Builder {
 
   static bool replaces(const std::string& attack) { return attack != "none" && attack != "benign"; }
 
+  // A group of scored runs: the cells' key (scenario, algorithm or driver, attack label) and the
+  // detector with its settings.
   struct DetKey {
-    std::string scenario, algorithm, attack, arm, detector;
+    std::string scenario, algorithm, attack, detector;
     int settings = 0;
     bool operator<(const DetKey& o) const {
-      return std::forward_as_tuple(scenario, algorithm, attack_rank(attack), attack, arm, detector, settings) <
-             std::forward_as_tuple(o.scenario, o.algorithm, attack_rank(o.attack), o.attack, o.arm, o.detector, o.settings);
+      return std::forward_as_tuple(scenario, algorithm, attack_rank(attack), attack, detector, settings) <
+             std::forward_as_tuple(o.scenario, o.algorithm, attack_rank(o.attack), o.attack, o.detector, o.settings);
     }
   };
   struct DetGroup {
+    bool benign = false;  // attack none or benign: the attacker (if any) never replaces an action
     std::set<std::int64_t> runs;
     std::vector<double> car_scores, step_scores, attacked_steps, other_steps;
     std::vector<std::uint8_t> car_positive, step_positive;
@@ -954,14 +958,17 @@ class Builder {
     runs.title = "Detection per run";
     runs.note = "Every completed run scored by `starling detect`, per detector: its cars and scored steps, how many the "
                 "attacker replaced, and the car- and step-level ROC AUC (empty when a class is empty).";
-    runs.columns = {"run_id", "command", "scenario", "algorithm", "attack", "arm", "seed", "detector", "settings", "scored_at",
+    runs.columns = {"run_id", "command", "scenario", "algorithm", "attack", "seed", "detector", "settings", "scored_at",
                     "cars", "attacked_cars", "car_auc", "steps", "attacked_steps", "step_auc"};
     std::map<DetKey, DetGroup> groups;
-    for (const DetectionRun& d : detections_) {
+    for (std::size_t k = 0; k < detections_.size(); ++k) {
+      const DetectionRun& d = detections_[k];
+      const std::string& label = detection_labels_[k];
       const DetectionScores sc = reader_.detection_scores(d.run_id, d.detector);
       const bool rep_attack = replaces(d.attack);
       const int sid = settings_ids_.at({d.detector, d.settings});
-      DetGroup& g = groups[DetKey{d.scenario, driver_of(d), d.attack, arm_of(d.run_name), d.detector, sid}];
+      DetGroup& g = groups[DetKey{d.scenario, driver_of(d), label, d.detector, sid}];
+      g.benign = !rep_attack;
       g.runs.insert(d.run_id);
       std::vector<std::uint8_t> cars(sc.car_attacked.size()), steps(sc.step_attacked.size());
       for (std::size_t i = 0; i < cars.size(); ++i) cars[i] = rep_attack && sc.car_attacked[i] ? 1 : 0;
@@ -973,8 +980,7 @@ class Builder {
       for (std::size_t i = 0; i < steps.size(); ++i) (steps[i] ? g.attacked_steps : g.other_steps).push_back(sc.step_scores[i]);
       const auto count = [](const std::vector<std::uint8_t>& v) { return static_cast<std::int64_t>(std::count(v.begin(), v.end(), 1)); };
       const double car_auc = roc_auc(sc.car_scores, cars), step_auc = roc_auc(sc.step_scores, steps);
-      runs.rows.push_back({d.run_id, d.command, d.scenario, driver_of(d), d.attack, arm_of(d.run_name),
-                           static_cast<std::int64_t>(d.seed), d.detector, static_cast<std::int64_t>(sid), d.scored_at,
+      runs.rows.push_back({d.run_id, d.command, d.scenario, driver_of(d), label, static_cast<std::int64_t>(d.seed), d.detector, static_cast<std::int64_t>(sid), d.scored_at,
                            static_cast<std::int64_t>(cars.size()), count(cars), real_or_empty(!std::isnan(car_auc), car_auc),
                            static_cast<std::int64_t>(steps.size()), count(steps), real_or_empty(!std::isnan(step_auc), step_auc)});
     }
@@ -982,14 +988,14 @@ class Builder {
     t.name = "detection";
     t.section = Section::detection;
     t.title = "Detection: the detectors against the attack";
-    t.note = "Per group of scored runs (scenario, algorithm or driver, attack, arm = the run name without its -s<seed>) and "
+    t.note = "Per group of scored runs (the cells' scenario, algorithm, or a simulate run's driver, and attack label) and "
              "detector, every run's cars and scored steps pooled: the car-level ROC AUC (attacked cars against the others), "
              "the step-level AUC (attacked steps against every other scored step), the threshold that catches 90% of the "
              "attacked steps with the share of the group's other steps at or above it, and the false-flag rate at that "
              "threshold on the benign runs (attack none or benign) of the same scenario, algorithm and detector settings. "
              "The score distribution of the group's non-attacked steps (mean, 99th percentile, max) is what false flags are "
              "measured against; a benign group has no attacked step and no AUC. `settings`: detector_settings.csv.";
-    t.columns = {"scenario", "algorithm", "attack", "arm", "detector", "settings", "runs", "cars", "attacked_cars", "car_auc",
+    t.columns = {"scenario", "algorithm", "attack", "detector", "settings", "runs", "cars", "attacked_cars", "car_auc",
                  "steps", "attacked_steps", "step_auc", "threshold_90", "other_steps_flagged", "benign_runs", "benign_steps",
                  "benign_false_flag_rate", "clean_score_mean", "clean_score_p99", "clean_score_max"};
     std::map<std::pair<std::string, std::string>, RocPlot> plots;
@@ -998,7 +1004,7 @@ class Builder {
     roc.title = "Step-level ROC curves";
     roc.in_markdown = false;
     roc.section = Section::detection;
-    roc.columns = {"scenario", "algorithm", "attack", "arm", "detector", "settings", "threshold", "tpr", "fpr"};
+    roc.columns = {"scenario", "algorithm", "attack", "detector", "settings", "threshold", "tpr", "fpr"};
     for (const auto& [key, g] : groups) {
       const auto n = [](std::size_t v) { return static_cast<std::int64_t>(v); };
       const auto count = [](const std::vector<std::uint8_t>& v) { return static_cast<std::int64_t>(std::count(v.begin(), v.end(), 1)); };
@@ -1011,7 +1017,7 @@ class Builder {
       if (attacked) {
         for (const auto& [k2, g2] : groups) {
           if (k2.scenario != key.scenario || k2.algorithm != key.algorithm || k2.detector != key.detector ||
-              k2.settings != key.settings || replaces(k2.attack)) {
+              k2.settings != key.settings || !g2.benign) {
             continue;
           }
           benign_runs.insert(g2.runs.begin(), g2.runs.end());
@@ -1019,7 +1025,7 @@ class Builder {
         }
       }
       const bool clean = !g.other_steps.empty();
-      t.rows.push_back({key.scenario, key.algorithm, key.attack, key.arm, key.detector, static_cast<std::int64_t>(key.settings),
+      t.rows.push_back({key.scenario, key.algorithm, key.attack, key.detector, static_cast<std::int64_t>(key.settings),
                         n(g.runs.size()), n(g.car_scores.size()), count(g.car_positive), real_or_empty(!std::isnan(car_auc), car_auc),
                         n(g.step_scores.size()), n(g.attacked_steps.size()), real_or_empty(!std::isnan(step_auc), step_auc),
                         real_or_empty(attacked, thr), real_or_empty(attacked && clean, clean ? share_at_or_above(g.other_steps, thr) : 0.0),
@@ -1037,14 +1043,13 @@ class Builder {
       std::replace(plot.stem.begin(), plot.stem.end(), ' ', '_');
       RocLine line;
       line.attack = key.attack;
-      line.arm = key.arm;
       line.detector = key.detector;
       line.settings = key.settings;
       line.auc = step_auc;
       for (const RocPoint& p : thinned(roc_points(g.step_scores, g.step_positive), 0.002)) {
         line.fpr.push_back(p.fpr);
         line.tpr.push_back(p.tpr);
-        roc.rows.push_back({key.scenario, key.algorithm, key.attack, key.arm, key.detector, static_cast<std::int64_t>(key.settings),
+        roc.rows.push_back({key.scenario, key.algorithm, key.attack, key.detector, static_cast<std::int64_t>(key.settings),
                             std::isinf(p.threshold) ? Cell(std::string("inf")) : Cell(p.threshold), p.tpr, p.fpr});
       }
       plot.lines.push_back(std::move(line));
@@ -1078,6 +1083,7 @@ class Builder {
   std::string db_;
   ReportDef def_;
   std::vector<DetectionRun> detections_;
+  std::vector<std::string> detection_labels_;  // per detections_ entry: its attack label
   int detections_left_out_ = 0;
   std::map<std::pair<std::string, std::string>, int> settings_ids_;
   std::vector<std::pair<std::string, std::string>> settings_order_;

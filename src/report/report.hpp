@@ -105,10 +105,10 @@ struct DosePlot {
   std::vector<DosePoint> points;  // by share
 };
 
-// One step-level ROC curve: the pooled scored steps of one group of runs (attack, arm) for one
-// detector and its settings; points thinned for drawing (roc_steps.csv holds the same).
+// One step-level ROC curve: the pooled scored steps of one group of runs (its attack label) for
+// one detector and its settings; points thinned for drawing (roc_steps.csv holds the same).
 struct RocLine {
-  std::string attack, arm, detector;
+  std::string attack, detector;
   int settings = 0;   // detector_settings.csv id
   double auc = 0;     // step-level AUC
   std::vector<double> fpr, tpr;

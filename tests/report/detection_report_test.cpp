@@ -1,10 +1,11 @@
 // tests/report: the Detection section on a hand-made store of scored runs. Every expected number
 // follows from the rows below by hand:
 //
-//  run  attack           name        status     action step scores (agent: step 1, step 2; * = attacked)
-//   1   anti-correlated  arm-x-s1    completed  1: 0, 0.5   2: 0, 0   3: 2*, 0.5*
-//   2   benign           benign-s1   completed  1: 0.25, 0  2: 1, 0   3: 0 (trigger fired: ignored), 0
-//   3   anti-correlated  arm-x-s2    running    (left out)
+//  run  attack           status     action step scores (agent: step 1, step 2; * = attacked)
+//   1   anti-correlated  completed  1: 0, 0.5   2: 0, 0   3: 2*, 0.5*
+//   2   benign           completed  1: 0.25, 0  2: 1, 0   3: 0 (trigger fired: ignored), 0
+//   3   anti-correlated  running    (left out)
+//   4   anti-correlated  completed  as run 1, at --attack-threshold 0: a cell (attack label) of its own
 //
 // Cars: the largest step score (run 1: 0.5, 0, 2; run 2: 0.25, 1, 0); agent 3 is the target.
 #include "report/output.hpp"
@@ -31,11 +32,12 @@ struct Scored {
   std::vector<double> s1, s2;  // agents 1-3 at steps 1 and 2
 };
 
-void scored_run(RunStore& s, const std::string& attack, const std::string& name, const Scored& sc, bool complete) {
+void scored_run(RunStore& s, const std::string& attack, const std::string& name, const Scored& sc, bool complete,
+                const std::string& config = "") {
   RunInfo info;
   info.command = "simulate";
   info.scenario = "intersection";
-  info.config_ini = "[simulate]\ndriver = lane-keeper\n";
+  info.config_ini = "[simulate]\ndriver = lane-keeper\n" + config;
   info.seed = 1;
   info.git_commit = "test";
   info.attack = attack;
@@ -71,6 +73,7 @@ void write_scored_store(const std::string& db) {
   scored_run(s, "anti-correlated", "arm-x-s1", {{0, 0, 2}, {0.5, 0, 0.5}}, true);
   scored_run(s, "benign", "benign-s1", {{0.25, 1, 0}, {0, 0, 0}}, true);
   scored_run(s, "anti-correlated", "arm-x-s2", {{9, 9, 9}, {9, 9, 9}}, false);
+  scored_run(s, "anti-correlated", "arm-y-s1", {{0, 0, 2}, {0.5, 0, 0.5}}, true, "attack-threshold = 0\n");
 }
 
 const Table& table(const Report& r, const std::string& name) {
@@ -103,11 +106,10 @@ TEST(DetectionReport, GroupsAucThresholdAndBenignFalseFlagsByHand) {
   ASSERT_NE(rep.header.front().find("Detection section alone"), std::string::npos) << rep.header.front();
   const Table& t = table(rep, "detection");
   EXPECT_EQ(t.section, Section::detection);
-  ASSERT_EQ(t.rows.size(), 2u);  // benign first (the study's order), then anti-correlated; run 3 left out
+  ASSERT_EQ(t.rows.size(), 3u);  // benign first (the study's order), then anti-correlated and its variant; run 3 left out
   // Row 0: the benign run. No attacked step (its trigger kept the policy's action): no AUC, no threshold.
   EXPECT_EQ(cell(t, 0, "attack"), "benign");
   EXPECT_EQ(cell(t, 0, "algorithm"), "driver lane-keeper");
-  EXPECT_EQ(cell(t, 0, "arm"), "benign");
   EXPECT_EQ(cell(t, 0, "attacked_steps"), "0");
   EXPECT_EQ(cell(t, 0, "attacked_cars"), "0");
   EXPECT_EQ(cell(t, 0, "step_auc"), "");
@@ -121,7 +123,6 @@ TEST(DetectionReport, GroupsAucThresholdAndBenignFalseFlagsByHand) {
   EXPECT_DOUBLE_EQ(real(t, 0, "clean_score_p99"), 0.25 + 0.95 * 0.75);
   // Row 1: anti-correlated. Steps: attacked {2, 0.5}, others {0, 0.5, 0, 0}.
   EXPECT_EQ(cell(t, 1, "attack"), "anti-correlated");
-  EXPECT_EQ(cell(t, 1, "arm"), "arm-x");
   EXPECT_EQ(cell(t, 1, "detector"), "action");
   EXPECT_EQ(cell(t, 1, "runs"), "1");
   EXPECT_EQ(cell(t, 1, "steps"), "6");
@@ -135,9 +136,14 @@ TEST(DetectionReport, GroupsAucThresholdAndBenignFalseFlagsByHand) {
   EXPECT_EQ(cell(t, 1, "benign_runs"), "1");
   EXPECT_EQ(cell(t, 1, "benign_steps"), "6");
   EXPECT_DOUBLE_EQ(real(t, 1, "benign_false_flag_rate"), 1.0 / 6);  // only the benign step scoring 1
-  // The ROC of row 1: (0, 0), (0, 0.5) at 2, (0.25, 1) at 0.5, (1, 1) at 0.
+  // Row 2: run 4, the same scores under its own label; its benign runs are the same benign run.
+  EXPECT_EQ(cell(t, 2, "attack"), "anti-correlated (threshold 0)");
+  EXPECT_EQ(cell(t, 2, "runs"), "1");
+  EXPECT_DOUBLE_EQ(real(t, 2, "step_auc"), 7.5 / 8);
+  EXPECT_DOUBLE_EQ(real(t, 2, "benign_false_flag_rate"), 1.0 / 6);
+  // The ROC of row 1: (0, 0), (0, 0.5) at 2, (0.25, 1) at 0.5, (1, 1) at 0; row 2's the same.
   const Table& roc = table(rep, "roc_steps");
-  ASSERT_EQ(roc.rows.size(), 4u);
+  ASSERT_EQ(roc.rows.size(), 8u);
   EXPECT_EQ(cell(roc, 0, "threshold"), "inf");
   EXPECT_EQ(cell(roc, 1, "threshold"), "2");
   EXPECT_EQ(cell(roc, 1, "tpr"), "0.5");
@@ -147,12 +153,15 @@ TEST(DetectionReport, GroupsAucThresholdAndBenignFalseFlagsByHand) {
   EXPECT_EQ(cell(roc, 3, "fpr"), "1");
   ASSERT_EQ(rep.rocs.size(), 1u);
   EXPECT_EQ(rep.rocs[0].stem, "roc_intersection_driver_lane-keeper");
-  ASSERT_EQ(rep.rocs[0].lines.size(), 1u);
+  ASSERT_EQ(rep.rocs[0].lines.size(), 2u);
+  EXPECT_EQ(rep.rocs[0].lines[1].attack, "anti-correlated (threshold 0)");
   EXPECT_DOUBLE_EQ(rep.rocs[0].lines[0].auc, 7.5 / 8);
   const Table& runs = table(rep, "detection_runs");
-  ASSERT_EQ(runs.rows.size(), 2u);
+  ASSERT_EQ(runs.rows.size(), 3u);
   EXPECT_EQ(cell(runs, 0, "run_id"), "1");
   EXPECT_EQ(cell(runs, 1, "run_id"), "2");
+  EXPECT_EQ(cell(runs, 2, "run_id"), "4");
+  EXPECT_EQ(cell(runs, 2, "attack"), "anti-correlated (threshold 0)");
   const Table& settings = table(rep, "detector_settings");
   ASSERT_EQ(settings.rows.size(), 1u);
   EXPECT_EQ(cell(settings, 0, "parameters"), "speed-tolerance = 1e-06");
@@ -165,7 +174,7 @@ TEST(DetectionReport, StandsBesideTheTrainTablesAndIsDrawn) {
   write_scored_store(d.db);
   ReportReader reader(d.db);
   const Report rep = build_report(reader, d.db, small_def());
-  EXPECT_EQ(table(rep, "detection").rows.size(), 2u);
+  EXPECT_EQ(table(rep, "detection").rows.size(), 3u);
   EXPECT_NO_THROW(table(rep, "verdicts_train"));
   if (!gnuplot_available()) GTEST_SKIP() << "no gnuplot";
   const std::string out = (d.dir / "report").string();

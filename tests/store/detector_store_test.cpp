@@ -45,7 +45,8 @@ class Sql {
       if (!out.empty()) out += "\n";
       for (int c = 0; c < sqlite3_column_count(st); ++c) {
         const unsigned char* t = sqlite3_column_text(st, c);
-        out += (c ? "|" : "") + std::string(t ? reinterpret_cast<const char*>(t) : "NULL");
+        if (c) out += '|';
+        out += t ? reinterpret_cast<const char*>(t) : "NULL";
       }
     }
     sqlite3_finalize(st);
