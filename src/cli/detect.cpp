@@ -172,22 +172,22 @@ void print_summary(std::ostream& out, const std::string& title, const detect::Sc
   std::vector<std::pair<std::string, std::string>> rows;
   const long long attacked_cars = count(cars.positive);
   rows.emplace_back("cars scored", std::to_string(cars.scores.size()) + " (" + std::to_string(attacked_cars) + " attacked)");
-  rows.emplace_back("car-level AUC", auc_text(detect::roc_auc(cars.scores, cars.positive)) +
+  rows.emplace_back("car-level AUC", auc_text(report::roc_auc(cars.scores, cars.positive)) +
                                          (attacked_cars > 0 ? " (attacked cars against the " +
                                                                   std::to_string(cars.scores.size() - static_cast<std::size_t>(attacked_cars)) +
                                                                   " others)"
                                                             : ""));
   rows.emplace_back("steps scored", std::to_string(all.scores.size()) + " (" + std::to_string(attacked.size()) + " attacked)");
   if (!attacked.empty()) {
-    const double t = detect::threshold_for_share(attacked, kCatchShare);
+    const double t = report::threshold_catching(attacked, kCatchShare);
     const auto caught = std::count_if(attacked.begin(), attacked.end(), [&](double v) { return v >= t; });
     const auto flagged = std::count_if(clean.begin(), clean.end(), [&](double v) { return v >= t; });
-    rows.emplace_back("step-level AUC", auc_text(detect::roc_auc(all.scores, all.positive)) + " (attacked steps against the " +
+    rows.emplace_back("step-level AUC", auc_text(report::roc_auc(all.scores, all.positive)) + " (attacked steps against the " +
                                             std::to_string(clean.size()) + " others)");
     rows.emplace_back("threshold catching 90% of attacked steps",
                       sig4(t) + " (flags " + std::to_string(caught) + " of " + std::to_string(attacked.size()) + ")");
     rows.emplace_back("non-attacked steps at or above it", clean.empty() ? std::string("none scored")
-                                                                          : fixed(detect::share_at_or_above(clean, t), 4) + " (" +
+                                                                          : fixed(report::share_at_or_above(clean, t), 4) + " (" +
                                                                                 std::to_string(flagged) + " of " +
                                                                                 std::to_string(clean.size()) + ")");
   } else {

@@ -1,4 +1,4 @@
-// detect: the detectors' scores and their ROC statistics (detectors.hpp).
+// detect: the detectors' scores (detectors.hpp).
 #include "detect/detectors.hpp"
 
 #include "core/errors.hpp"
@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -222,65 +221,6 @@ Scores action_consistency(std::span<const CarStep> steps, const VehicleDef& def,
   }
   out.cars = car_scores(steps, out.steps);
   return out;
-}
-
-std::vector<RocPoint> roc_curve(std::span<const double> scores, std::span<const std::uint8_t> positive) {
-  if (scores.size() != positive.size()) throw InputError("roc_curve: one label per score");
-  std::vector<std::size_t> order(scores.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
-  const double p = static_cast<double>(std::count(positive.begin(), positive.end(), std::uint8_t{1}));
-  const double n = static_cast<double>(scores.size()) - p;
-  std::vector<RocPoint> out{{kInf, 0.0, 0.0}};
-  double tp = 0, fp = 0;
-  for (std::size_t k = 0; k < order.size();) {
-    const double thr = scores[order[k]];
-    while (k < order.size() && scores[order[k]] == thr) {
-      (positive[order[k]] ? tp : fp) += 1;
-      ++k;
-    }
-    out.push_back({thr, p > 0 ? tp / p : 0.0, n > 0 ? fp / n : 0.0});
-  }
-  return out;
-}
-
-double roc_auc(std::span<const double> scores, std::span<const std::uint8_t> positive) {
-  if (scores.size() != positive.size()) throw InputError("roc_auc: one label per score");
-  std::vector<std::size_t> order(scores.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
-  // Mann-Whitney U from average ranks (ties share their mean rank).
-  double rank_sum = 0, p = 0;
-  for (std::size_t k = 0; k < order.size();) {
-    std::size_t e = k;
-    while (e < order.size() && scores[order[e]] == scores[order[k]]) ++e;
-    const double mean_rank = 0.5 * (static_cast<double>(k + 1) + static_cast<double>(e));
-    for (std::size_t i = k; i < e; ++i) {
-      if (positive[order[i]]) {
-        rank_sum += mean_rank;
-        p += 1;
-      }
-    }
-    k = e;
-  }
-  const double n = static_cast<double>(scores.size()) - p;
-  if (p == 0 || n == 0) return std::numeric_limits<double>::quiet_NaN();
-  return (rank_sum - p * (p + 1) / 2) / (p * n);
-}
-
-double threshold_for_share(std::span<const double> positives, double share) {
-  if (positives.empty()) return std::numeric_limits<double>::quiet_NaN();
-  if (!(share > 0 && share <= 1)) throw InputError("threshold_for_share: the share must be in (0, 1]");
-  std::vector<double> v(positives.begin(), positives.end());
-  std::sort(v.begin(), v.end(), std::greater<>());
-  const auto need = static_cast<std::size_t>(std::ceil(share * static_cast<double>(v.size()) - 1e-9));
-  return v[std::max<std::size_t>(need, 1) - 1];
-}
-
-double share_at_or_above(std::span<const double> scores, double threshold) {
-  if (scores.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto k = std::count_if(scores.begin(), scores.end(), [&](double s) { return s >= threshold; });
-  return static_cast<double>(k) / static_cast<double>(scores.size());
 }
 
 }  // namespace starling::detect

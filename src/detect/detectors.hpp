@@ -9,6 +9,7 @@
 // Pure computation over plain structs: no SUMO, no LibTorch, no SQLite. `starling detect` reads
 // recorded trajectories into these structs and writes the scores back through the run store;
 // the trainer's `--defence drop-flagged` calls action_inconsistency on every live car each step.
+// The ROC statistics judging them (against recorded ground truth) are report/stats.hpp's.
 #pragma once
 
 #include "core/setting.hpp"
@@ -132,18 +133,6 @@ struct Scores {
 Scores neighbour_consistency(std::span<const CarStep> steps, const VehicleDef& def, const MonitorDef& m);
 Scores action_consistency(std::span<const CarStep> steps, const VehicleDef& def, const Tolerance& tol = {});
 
-// Receiver operating characteristic of scores against labels (positive = true), one point per
-// distinct threshold from +infinity down (flag when score >= threshold), starting at (0, 0) and
-// ending at (1, 1). AUC by the Mann-Whitney statistic, ties counted one half; NaN when either
-// class is empty.
-struct RocPoint {
-  double threshold = 0, tpr = 0, fpr = 0;
-};
-std::vector<RocPoint> roc_curve(std::span<const double> scores, std::span<const std::uint8_t> positive);
-double roc_auc(std::span<const double> scores, std::span<const std::uint8_t> positive);
-// The largest threshold that flags at least `share` of the positives (score >= threshold); NaN
-// without positives. Then the share of `scores` at or above it.
-double threshold_for_share(std::span<const double> positives, double share);
-double share_at_or_above(std::span<const double> scores, double threshold);
+// Their ROC statistics (curve, AUC, thresholds) are the report's: report/stats.hpp.
 
 }  // namespace starling::detect

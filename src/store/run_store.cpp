@@ -23,6 +23,24 @@
 namespace starling {
 namespace {
 
+// A trajectories row from a statement selecting (env_episode, step, agent_id, x_m, y_m,
+// heading_rad, speed_mps, steering, acceleration, is_target, attacked, neighbour_count) first.
+TrajectoryRecord trajectory_row(sqlite3_stmt* st) {
+  TrajectoryRecord r;
+  r.env_episode = sqlite3_column_int(st, 0);
+  r.step = sqlite3_column_int(st, 1);
+  r.agent_id = sqlite3_column_int64(st, 2);
+  r.x_m = sqlite3_column_double(st, 3);
+  r.y_m = sqlite3_column_double(st, 4);
+  r.heading_rad = sqlite3_column_double(st, 5);
+  r.speed_mps = sqlite3_column_double(st, 6);
+  r.action = Action{sqlite3_column_double(st, 7), sqlite3_column_double(st, 8)};
+  r.is_target = sqlite3_column_int(st, 9) != 0;
+  r.attacked = sqlite3_column_int(st, 10) != 0;
+  r.neighbour_count = sqlite3_column_int(st, 11);
+  return r;
+}
+
 // Indexes and views (after the tables, which are built from their column lists below).
 constexpr const char* kSchemaTail = R"sql(
 -- Written by `starling merge` and `starling export` only (store_merge.cpp).
@@ -827,19 +845,7 @@ std::vector<TrajectoryRecord> RunStore::trajectory(std::int64_t run_id, int env_
   std::vector<TrajectoryRecord> out;
   int rc = SQLITE_ROW;
   while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-    TrajectoryRecord r;
-    r.env_episode = sqlite3_column_int(st, 0);
-    r.step = sqlite3_column_int(st, 1);
-    r.agent_id = sqlite3_column_int64(st, 2);
-    r.x_m = sqlite3_column_double(st, 3);
-    r.y_m = sqlite3_column_double(st, 4);
-    r.heading_rad = sqlite3_column_double(st, 5);
-    r.speed_mps = sqlite3_column_double(st, 6);
-    r.action = Action{sqlite3_column_double(st, 7), sqlite3_column_double(st, 8)};
-    r.is_target = sqlite3_column_int(st, 9) != 0;
-    r.attacked = sqlite3_column_int(st, 10) != 0;
-    r.neighbour_count = sqlite3_column_int(st, 11);
-    out.push_back(r);
+    out.push_back(trajectory_row(st));
   }
   sqlite3_finalize(st);
   if (rc != SQLITE_DONE) s.fail("cannot read the trajectories of run " + std::to_string(run_id));
@@ -980,18 +986,7 @@ std::vector<SampledTrajectoryRecord> RunStore::run_trajectories(std::int64_t run
       [&](sqlite3_stmt* st) { sqlite3_bind_int64(st, 1, run_id); },
       [&](sqlite3_stmt* st) {
         SampledTrajectoryRecord x;
-        TrajectoryRecord& r = x.row;
-        r.env_episode = sqlite3_column_int(st, 0);
-        r.step = sqlite3_column_int(st, 1);
-        r.agent_id = sqlite3_column_int64(st, 2);
-        r.x_m = sqlite3_column_double(st, 3);
-        r.y_m = sqlite3_column_double(st, 4);
-        r.heading_rad = sqlite3_column_double(st, 5);
-        r.speed_mps = sqlite3_column_double(st, 6);
-        r.action = Action{sqlite3_column_double(st, 7), sqlite3_column_double(st, 8)};
-        r.is_target = sqlite3_column_int(st, 9) != 0;
-        r.attacked = sqlite3_column_int(st, 10) != 0;
-        r.neighbour_count = sqlite3_column_int(st, 11);
+        x.row = trajectory_row(st);
         x.has_clean = sqlite3_column_type(st, 12) != SQLITE_NULL;
         if (x.has_clean) x.clean = Action{sqlite3_column_double(st, 12), sqlite3_column_double(st, 13)};
         out.push_back(x);

@@ -1,5 +1,5 @@
-// The detectors' scores on hand-built motions whose answers are known by hand or from the formula,
-// and their ROC statistics against counts done by hand.
+// The detectors' scores on hand-built motions whose answers are known by hand or from the formula
+// (their ROC statistics are tested with the report's, tests/report/stats_test.cpp).
 #include "detect/detectors.hpp"
 
 #include "core/errors.hpp"
@@ -183,29 +183,6 @@ TEST(NeighbourConsistency, ALoneCarAndFarCarsAddNothingAndTheStatisticDecays) {
   steps.push_back(steps.front());
   EXPECT_THROW(neighbour_consistency(steps, def, MonitorDef{}), InputError);
   EXPECT_THROW(neighbour_consistency({}, def, MonitorDef{10.0, 0.0, 0.5}), InputError);
-}
-
-TEST(Roc, CurveAucAndThresholdsByHand) {
-  const std::vector<double> scores{0.9, 0.8, 0.7, 0.6};
-  const std::vector<std::uint8_t> pos{1, 0, 1, 0};
-  // Pairs (positive, negative) ordered right: (0.9, 0.8), (0.9, 0.6), (0.7, 0.6); wrong: (0.7, 0.8).
-  EXPECT_DOUBLE_EQ(roc_auc(scores, pos), 0.75);
-  const std::vector<RocPoint> c = roc_curve(scores, pos);
-  ASSERT_EQ(c.size(), 5u);
-  EXPECT_EQ(c[1].threshold, 0.9);
-  EXPECT_DOUBLE_EQ(c[1].tpr, 0.5);
-  EXPECT_DOUBLE_EQ(c[1].fpr, 0.0);
-  EXPECT_DOUBLE_EQ(c[2].fpr, 0.5);
-  EXPECT_DOUBLE_EQ(c[4].tpr, 1.0);
-  EXPECT_DOUBLE_EQ(c[4].fpr, 1.0);
-  // Ties count one half.
-  EXPECT_DOUBLE_EQ(roc_auc(std::vector<double>{1.0, 1.0}, std::vector<std::uint8_t>{1, 0}), 0.5);
-  EXPECT_TRUE(std::isnan(roc_auc(std::vector<double>{1.0}, std::vector<std::uint8_t>{1})));
-  // 90% of ten positives 10..1: the ninth largest, 2, flags nine of them.
-  const std::vector<double> p{10, 9, 8, 7, 6, 5, 4, 3, 2, 1};
-  EXPECT_EQ(threshold_for_share(p, 0.9), 2.0);
-  EXPECT_EQ(threshold_for_share(p, 1.0), 1.0);
-  EXPECT_DOUBLE_EQ(share_at_or_above(std::vector<double>{0, 0, 1, 3}, 1.0), 0.5);
 }
 
 }  // namespace
