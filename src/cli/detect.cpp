@@ -275,10 +275,12 @@ int detect_command(const std::vector<std::string>& args) {
       throw InputError("--detector must be all, neighbour or action, got '" + detector + "'");
     }
     check_settings(monitor, setting_flag);
+    if (std::filesystem::is_directory(db_path)) {
+      throw InputError("--db '" + db_path + "' is a directory; pass the run store file inside it");
+    }
     if (!std::filesystem::is_regular_file(db_path)) {
-      throw InputError("--db " + db_path + " is not a run store file (" +
-                       (std::filesystem::exists(db_path) ? "not a regular file" : "it does not exist") +
-                       "); pass the store your eval or simulate run recorded into");
+      throw InputError("--db '" + db_path + "' " + (std::filesystem::exists(db_path) ? "is not a regular file" : "does not exist") +
+                       "; pass the store your eval or simulate run recorded into");
     }
     RunStore store(db_path);
     const std::int64_t run_id = resolve_run(store, db_path, run_arg);

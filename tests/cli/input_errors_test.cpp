@@ -250,7 +250,7 @@ TEST_F(Cli, ErrorCheckpointOrDbThatIsADirectorySaysSo) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"replay", "--db", dir.string(), "--run", "1"}, {"runs", "--db", dir.string()},
         {"report", "--db", dir.string()}, {"export", "--db", dir.string(), "--out", work / "x.sqlite"},
-        {"merge", work / "m.sqlite", dir.string()}}) {
+        {"merge", work / "m.sqlite", dir.string()}, {"detect", "--db", dir.string(), "--run", "1"}}) {
     const Result r = expect_error(args, {dir.string() + "' is"});
     EXPECT_EQ(r.err.find("does not exist"), std::string::npos) << r;
   }
