@@ -57,10 +57,10 @@ expect 2 "configs/no_such.ini is not in the tag test-study" tools/study_part.sh 
 mv results/study/TAG "$tmp/TAG"
 expect 2 "results/study/TAG is missing" tools/study_part.sh "$cfg" 10
 mv "$tmp/TAG" results/study/TAG
-# STUDY_RESULTS (the dose grid's results/dose): its own TAG, a folder inside the repository.
-STUDY_RESULTS=results/dose expect 2 "results/dose/TAG is missing" tools/study_part.sh "$cfg" 10
+# STUDY_RESULTS (e.g. the dose grid's results/dose): its own TAG, a folder inside the repository.
+STUDY_RESULTS=results/no_grid expect 2 "results/no_grid/TAG is missing" tools/study_part.sh "$cfg" 10
 STUDY_RESULTS=../elsewhere expect 2 "STUDY_RESULTS '../elsewhere' must be a folder inside the repository" tools/study_part.sh "$cfg" 10
-STUDY_RESULTS=results/dose expect 2 "no committed parts under results/dose/*/part-*.sqlite yet" tools/study_report.sh /bin/true
+STUDY_RESULTS=results/no_grid expect 2 "no committed parts under results/no_grid/*/part-*.sqlite yet" tools/study_report.sh /bin/true
 # Everything right: the (stub) build of the tag fails, named as a failure with its log.
 expect 1 "the build of test-study in $STUDY_WORKTREE failed; see $STUDY_WORKTREE/build.log" tools/study_part.sh "$cfg" 10 0-1
 expect 2 "one argument at most" tools/study_report.sh build/src/starling extra
