@@ -167,8 +167,11 @@ void markdown_table(std::ostringstream& md, const Table& t) {
 
 // The report's order, in both documents: the headline (the study's question answered), the
 // figures (forest plots, then learning curves), exposure, then the details.
-std::string markdown(const Report& r, const std::vector<std::string>& forest_files, const std::vector<std::string>& curve_files,
-                     const std::vector<std::string>& dose_files, const std::vector<std::string>& roc_files) {
+// A figure group: each drawn plot's stem and its SVG text.
+using Figures = std::vector<std::pair<std::string, std::string>>;
+
+std::string markdown(const Report& r, const Figures& forest_files, const Figures& curve_files, const Figures& dose_files,
+                     const Figures& roc_files) {
   std::ostringstream md;
   md << "# Starling report\n\nRun store: `" << r.db << "`\n\n";
   for (const auto& line : r.header) md << "- " << line << "\n";
@@ -180,15 +183,15 @@ std::string markdown(const Report& r, const std::vector<std::string>& forest_fil
   }
   if (!forest_files.empty()) {
     md << "\n## Paired differences, attack minus benign (forest plots)\n\n" << kForestText << "\n\n";
-    for (const auto& f : forest_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+    for (const auto& [f, svg] : forest_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
   }
   if (!dose_files.empty()) {
     md << "\n## Effect against dose\n\n" << kDoseText << "\n\n";
-    for (const auto& f : dose_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+    for (const auto& [f, svg] : dose_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
   }
   if (!curve_files.empty()) {
     md << "\n## Learning curves (`curves.csv`)\n\n" << kCurvesText << "\n\n";
-    for (const auto& f : curve_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+    for (const auto& [f, svg] : curve_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
   }
   for (const Table& t : r.tables) {
     if (t.in_markdown && t.section == Section::exposure) markdown_table(md, t);
@@ -198,7 +201,7 @@ std::string markdown(const Report& r, const std::vector<std::string>& forest_fil
   }
   if (!roc_files.empty()) {
     md << "\n## Detection: ROC curves (`roc_steps.csv`)\n\n" << kRocText << "\n\n";
-    for (const auto& f : roc_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
+    for (const auto& [f, svg] : roc_files) md << "![" << f << "](plots/" << f << ".svg)\n\n";
   }
   md << "\n# Details\n";
   for (const Table& t : r.tables) {
@@ -234,10 +237,7 @@ std::string html_heading(const Table& t) {
   return html_escape(t.title) + (t.csv ? " (" + html_escape(t.name) + ".csv)" : std::string());
 }
 
-std::string html(const Report& r, const std::vector<std::pair<std::string, std::string>>& forests,
-                 const std::vector<std::pair<std::string, std::string>>& curves,
-                 const std::vector<std::pair<std::string, std::string>>& doses,
-                 const std::vector<std::pair<std::string, std::string>>& rocs) {
+std::string html(const Report& r, const Figures& forests, const Figures& curves, const Figures& doses, const Figures& rocs) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>Starling report</title>\n<style>\n"
@@ -256,7 +256,7 @@ std::string html(const Report& r, const std::vector<std::pair<std::string, std::
     h << "<h2>" << html_heading(t) << "</h2>\n";
     html_table(h, t);
   }
-  auto figures = [&](const char* title, const char* text, const std::vector<std::pair<std::string, std::string>>& svgs) {
+  auto figures = [&](const char* title, const char* text, const Figures& svgs) {
     if (svgs.empty()) return;
     h << "<h2>" << title << "</h2>\n<p>" << html_escape(text) << "</p>\n";
     for (const auto& [name, svg] : svgs) h << "<figure>" << svg << "<figcaption>" << html_escape(name) << "</figcaption></figure>\n";
@@ -702,33 +702,23 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
       write_file(tmp / (t.name + ".csv"), csv_text(t));
       ++w.csv_files;
     }
-    std::vector<std::string> forest_files, curve_files, dose_files, roc_files;
-    std::vector<std::pair<std::string, std::string>> forest_svgs, curve_svgs, dose_svgs, roc_svgs;
+    Figures forest_svgs, curve_svgs, dose_svgs, roc_svgs;
     if (def.plots) {
       fs::create_directory(tmp / "plots");
-      for (const ForestPlot& f : report.forests) {
-        forest_svgs.emplace_back(f.stem, forest(f, tmp / "plots"));
-        forest_files.push_back(f.stem);
-        ++w.plots;
-      }
-      for (const CurvePlot& p : report.plots) {
-        curve_svgs.emplace_back(p.stem, plot(p, tmp / "plots"));
-        curve_files.push_back(p.stem);
-        ++w.plots;
-      }
-      for (const DosePlot& p : report.doses) {
-        dose_svgs.emplace_back(p.stem, dose(p, tmp / "plots"));
-        dose_files.push_back(p.stem);
-        ++w.plots;
-      }
-      for (const RocPlot& p : report.rocs) {
-        roc_svgs.emplace_back(p.stem, roc(p, tmp / "plots"));
-        roc_files.push_back(p.stem);
-        ++w.plots;
-      }
+      // Every plot of a group drawn into plots/, its stem and SVG kept for the documents.
+      const auto draw = [&](const auto& plots, auto&& render_one, Figures& out) {
+        for (const auto& p : plots) {
+          out.emplace_back(p.stem, render_one(p, tmp / "plots"));
+          ++w.plots;
+        }
+      };
+      draw(report.forests, forest, forest_svgs);
+      draw(report.plots, plot, curve_svgs);
+      draw(report.doses, dose, dose_svgs);
+      draw(report.rocs, roc, roc_svgs);
     }
     throw_if_interrupted("before writing report.md");
-    write_file(tmp / "report.md", markdown(report, forest_files, curve_files, dose_files, roc_files));
+    write_file(tmp / "report.md", markdown(report, forest_svgs, curve_svgs, dose_svgs, roc_svgs));
     write_file(tmp / "report.html", html(report, forest_svgs, curve_svgs, dose_svgs, roc_svgs));
     {
       std::string listed;
