@@ -553,7 +553,7 @@ int sweep_command(const std::vector<std::string>& args) {
         ("status", po::bool_switch(&status), "list every run's state (done, pending, running, killed, interrupted, failed, gave-up, eval-pending) and exit")
         ("task", po::value(&task), "run only task I of the expanded grid (a Slurm array task: --task \"$SLURM_ARRAY_TASK_ID\")")
         ("tasks", po::value(&tasks_text), "run only these tasks, e.g. 0-11 or 0,4,8-9: one part of the grid, with --out giving the part its own store (merge the parts with `starling merge`)")
-        ("deadline", po::value(&deadline_min), "start no run that cannot finish within MINUTES from now (estimated from the store's completed runs of the same scenario and algorithm, else --throughput); the part then ends cleanly, the rest left pending")
+        ("deadline", po::value(&deadline_min), "start no train run that cannot finish within MINUTES from now (estimated from the store's completed runs of the same scenario and algorithm, else --throughput); the part then ends cleanly, the rest left pending; the eval of a trained run always starts")
         ("throughput", po::value(&throughput), "with --deadline or --estimate: env steps per second to assume where the store has no completed train run of a scenario and algorithm yet")
         ("emit-slurm", po::value(&emit_dir), "write DIR/sweep.sbatch (a Slurm job array, one task per run, each with its own store under <out>/tasks/), DIR/merge.sbatch (merges them into <out>/sweep.sqlite), DIR/submit.sh (submits both) and DIR/tasks.tsv, and exit")
         ("slurm-shared-store", po::bool_switch(&shared_store), "with --emit-slurm: every array task writes to the grid's one store instead (no merge step; only on a file system with working locks, never NFS)")

@@ -367,7 +367,9 @@ PoolResult run_pool(const Grid& g, const std::vector<GridRun>& runs, const std::
           ++pending;
           continue;
         }
-        if (deadline) {
+        // An eval finishes a run whose training is done (a few env episodes): it always starts,
+        // so a part never ends with a trained run it cannot export for want of its eval.
+        if (deadline && a != Action::Eval) {
           const auto it = rates.find({r.scenario, r.algorithm});
           const double rate = it != rates.end() ? it->second : def.throughput;
           // 10% margin; with several jobs at once each run's measured rate already includes sharing the cores.

@@ -205,6 +205,21 @@ TEST(Parts, DeadlineStartsNoRunThatCannotFinishInTime) {
                                  source_dir());
   EXPECT_EQ(ok.exit_code, 0) << ok;
   EXPECT_NE(ok.err.find("2 done"), std::string::npos) << ok;
+  // Two trained runs whose evals are still to do (as when a training ends after the deadline): the
+  // evals start even when no train run could, so the part still ends with evaluated runs.
+  const std::string store = tmp / "d/sweep.sqlite";
+  ASSERT_EQ(std::system(("sqlite3 '" + store + "' \"DELETE FROM agent_episodes WHERE run_id IN (SELECT run_id FROM runs WHERE command = 'eval');"
+                         " DELETE FROM attack_steps WHERE run_id IN (SELECT run_id FROM runs WHERE command = 'eval');"
+                         " DELETE FROM runs WHERE command = 'eval'\"")
+                            .c_str()),
+            0);
+  const Result evals = run_starling({"sweep", grid, "--jobs", "1", "--out", tmp / "d", "--tasks", "0-1", "--deadline", "0.001",
+                                     "--throughput", "10"},
+                                    source_dir());
+  EXPECT_EQ(evals.exit_code, 0) << evals;
+  EXPECT_NE(evals.err.find("2 done"), std::string::npos) << evals;
+  EXPECT_EQ(evals.err.find("left for a later part"), std::string::npos) << evals;
+  EXPECT_EQ(Db(store).one("SELECT COUNT(*) FROM runs WHERE command = 'eval' AND status = 'completed'"), "2");
   // A deadline with nothing to measure and no --throughput: refused before anything is made.
   const Result none = run_starling({"sweep", grid, "--out", tmp / "e", "--deadline", "10"}, source_dir());
   EXPECT_EQ(none.exit_code, 2) << none;
