@@ -47,6 +47,7 @@ void BM_PpoUpdate(benchmark::State& state) {
   const int samples = static_cast<int>(state.range(1));
   LearnerDef def;
   def.algorithm = algorithm;
+  def.precision = state.range(2) != 0 ? Precision::Bf16 : Precision::Fp32;
   def.obs_dim = kObs;
   def.torch_threads = 1;
   Learner learner(def);
@@ -58,12 +59,14 @@ void BM_PpoUpdate(benchmark::State& state) {
   state.counters["FLOP/s"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["samples/s"] = benchmark::Counter(static_cast<double>(samples) * def.ppo.epochs,
                                                    benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(std::string(to_string(algorithm)));
+  state.SetLabel(std::string(to_string(algorithm)) + (state.range(2) != 0 ? " bf16" : " fp32"));
 }
 BENCHMARK(BM_PpoUpdate)
-    ->Args({0, 8192})   // ippo
-    ->Args({2, 8192})   // mfpo
-    ->Args({3, 8192})   // copo
+    ->Args({0, 8192, 0})  // ippo, fp32
+    ->Args({2, 8192, 0})  // mfpo, fp32
+    ->Args({3, 8192, 0})  // copo, fp32
+    ->Args({0, 8192, 1})  // ippo, bf16
+    ->Args({3, 8192, 1})  // copo, bf16
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
