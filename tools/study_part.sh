@@ -15,9 +15,11 @@
 # Environment: STUDY_RESULTS (default results/study: where TAG, the parts and the checkpoints are; the
 #   dose/defence grid of issue 20 uses results/dose, with its own TAG), STUDY_WORKTREE (default:
 #   ../starling-study-<tag> beside this checkout), STUDY_PART_DIR
-#   (default: the worktree's results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume before a run of this
-#   scenario and algorithm has completed in the part; default 300, about a 1M fp32 ippo-local run on one
-#   of two busy cores; a completed run's own rate replaces it), STUDY_JOBS (default 2: the study's runs
+#   (default: the worktree's results/sweeps/<sweep>-part), STUDY_THROUGHPUT (env steps/s to assume
+#   before a run of a scenario and algorithm has completed in the part; default: the slowest of the
+#   part's cells as the committed parts measured them, tools/part_rate.sh; a cell that no committed
+#   part has measured yet needs it set, e.g. 300 for a 1M fp32 ippo-local run on the intersection on
+#   one of two busy cores; a run completed in the part replaces it), STUDY_JOBS (default 2: the study's runs
 #   are fp32 synchronous with one LibTorch thread, one core each), STUDY_CPU_SHARES (optional: put this
 #   part, its build and its runs in a cgroup-v1 cpu group of that weight, e.g. 20000 against the 1024
 #   of every other process, so other work on the machine cannot starve the study; needs root and
@@ -44,6 +46,10 @@ if [ $# -eq 3 ]; then
       die "TASKS '$tasks_arg': the range '$item' runs backwards; write it low-high"
     fi
   done
+fi
+if [ -n "${STUDY_THROUGHPUT+set}" ]; then
+  [[ $STUDY_THROUGHPUT =~ ^[0-9]+([.][0-9]+)?$ ]] && [ -n "${STUDY_THROUGHPUT//[.0]/}" ] ||
+    die "STUDY_THROUGHPUT '$STUDY_THROUGHPUT' must be a positive number of env steps per second (or unset: the committed parts' rate)"
 fi
 results=${STUDY_RESULTS:-results/study}
 [[ $results != /* && $results != *..* ]] || die "STUDY_RESULTS '$results' must be a folder inside the repository (e.g. results/dose)"
@@ -130,6 +136,18 @@ if [ -z "$todo" ]; then
   exit 0
 fi
 
+# The rate the deadline plans with until a run of the part completes: said, or measured by the
+# committed parts (never a guess: a copo run planned at ippo's rate would not finish in time).
+if [ -n "${STUDY_THROUGHPUT:-}" ]; then
+  throughput=$STUDY_THROUGHPUT
+else
+  rc=0
+  throughput=$(tools/part_rate.sh "$committed" "$name" "$(expand "$todo")") || rc=$?
+  [ "$rc" -eq 0 ] ||
+    die "tasks $todo: the committed parts have not measured every scenario and algorithm among them (above); set STUDY_THROUGHPUT=ENV_STEPS_PER_S, the rate to plan their runs with"
+  echo "study_part: planning with $throughput env steps/s, the slowest of these tasks' cells in the committed parts"
+fi
+
 # The part folder lives in the worktree (ignored there) and the sweep runs there with a relative
 # --out, so the runs' recorded configurations name repository-relative paths, not this machine's.
 partdir=${STUDY_PART_DIR:-$wt/results/sweeps/$name-part}
@@ -167,7 +185,7 @@ export_part() {
 }
 status=0
 (cd "$wt" && exec "$bin" sweep "$config" --out "$sweep_out" --jobs "${STUDY_JOBS:-2}" --tasks "$todo" \
-    --deadline "$deadline" --throughput "${STUDY_THROUGHPUT:-300}") &
+    --deadline "$deadline" --throughput "$throughput") &
 sweep_pid=$!
 trap 'kill -TERM "$sweep_pid" 2>/dev/null' TERM INT HUP
 while kill -0 "$sweep_pid" 2>/dev/null; do
@@ -175,6 +193,22 @@ while kill -0 "$sweep_pid" 2>/dev/null; do
   export_part
 done
 wait "$sweep_pid" || status=$?
+# A training that ended after the deadline leaves its eval undone in a tag built before the sweep
+# always started evals: those tasks' evals now (no deadline; their trains are complete).
+stranded=""
+if [ "$status" -eq 0 ]; then
+  stranded=$(sqlite3 "file:$partabs/sweep.sqlite?mode=ro" "
+    SELECT t.task FROM sweep_runs t JOIN sweeps w ON w.sweep_id = t.sweep_id WHERE w.name = '$name'
+      AND EXISTS (SELECT 1 FROM runs r WHERE r.run_name = t.run_name AND r.command = 'train' AND r.status = 'completed')
+      AND NOT EXISTS (SELECT 1 FROM runs r WHERE r.run_name = t.run_name AND r.command = 'eval' AND r.status = 'completed');" 2>/dev/null |
+    paste -sd, -)
+fi
+if [ -n "$stranded" ]; then
+  echo "study_part: tasks $stranded trained past the deadline; running their evals"
+  (cd "$wt" && exec "$bin" sweep "$config" --out "$sweep_out" --jobs "${STUDY_JOBS:-2}" --tasks "$stranded") &
+  sweep_pid=$!
+  wait "$sweep_pid" || status=$?
+fi
 export_part
 [ "$exported" -gt 0 ] || echo "study_part: no run of this part completed; nothing to commit"
 exit "$status"

@@ -12,7 +12,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 git clone -q "$src" "$tmp/repo" || { echo "FAIL: cannot clone $src"; exit 1; }
 cd "$tmp/repo" || exit 1
-cp "$src/tools/study_part.sh" "$src/tools/study_report.sh" tools/
+cp "$src/tools/study_part.sh" "$src/tools/study_report.sh" "$src/tools/part_rate.sh" tools/
 printf '#!/usr/bin/env bash\necho "STUB BUILD" >&2\nexit 3\n' > tools/build.sh
 g() { git -c user.name=test -c user.email=test@example.invalid "$@"; }
 g commit -qam "stub build" && g tag test-study || { echo "FAIL: cannot commit the stub"; exit 1; }
@@ -61,6 +61,52 @@ mv "$tmp/TAG" results/study/TAG
 STUDY_RESULTS=results/no_grid expect 2 "results/no_grid/TAG is missing" tools/study_part.sh "$cfg" 10
 STUDY_RESULTS=../elsewhere expect 2 "STUDY_RESULTS '../elsewhere' must be a folder inside the repository" tools/study_part.sh "$cfg" 10
 STUDY_RESULTS=results/no_grid expect 2 "no committed parts under results/no_grid/*/part-*.sqlite yet" tools/study_report.sh /bin/true
+for v in 0 0.0 -3 abc 1e3 ""; do
+  STUDY_THROUGHPUT=$v expect 2 "STUDY_THROUGHPUT '$v' must be a positive number of env steps per second" tools/study_part.sh "$cfg" 10
+done
+# tools/part_rate.sh, the rate a part plans with: against the same sums computed here by Python
+# from the committed parts (train runs' last env steps over their wall time, per cell, the slowest).
+if command -v sqlite3 > /dev/null && [ -x /usr/bin/python3 ]; then
+  for grid in study_intersection study_bottleneck; do
+    [ -n "$(ls results/study/$grid/part-*.sqlite 2> /dev/null)" ] || continue
+    want=$(/usr/bin/python3 - "results/study/$grid" "$grid" <<'PY'
+import datetime, glob, sqlite3, sys
+folder, name = sys.argv[1], sys.argv[2]
+steps, secs = {}, {}
+for path in sorted(glob.glob(folder + "/part-*.sqlite")):
+    db = sqlite3.connect("file:" + path + "?immutable=1", uri=True)
+    cells = dict(((r, (s, a)) for r, s, a in db.execute(
+        "SELECT t.run_name, t.scenario, t.algorithm FROM sweep_runs t JOIN sweeps w USING (sweep_id) WHERE w.name = ?", (name,))))
+    for run_id, run_name, start, end in db.execute(
+            "SELECT run_id, run_name, started_at, ended_at FROM runs WHERE command = 'train' AND status = 'completed'"):
+        if run_name not in cells:
+            continue
+        last = db.execute("SELECT env_steps FROM iterations WHERE run_id = ? ORDER BY iteration DESC LIMIT 1", (run_id,)).fetchone()
+        t = lambda x: datetime.datetime.fromisoformat(x.replace("Z", "+00:00"))
+        c = cells[run_name]
+        steps[c] = steps.get(c, 0) + last[0]
+        secs[c] = secs.get(c, 0) + (t(end) - t(start)).total_seconds()
+    # the ippo-local cells (tasks 0-11 of the study's grids) are the ones measured
+print("%.1f" % min(steps[c] / secs[c] for c in steps if c[1] == "ippo-local"))
+PY
+)
+    got=$(tools/part_rate.sh "results/study/$grid" "$grid" "0 1 2" 2> /dev/null)
+    if [ "$got" = "$want" ]; then echo "ok: part_rate $grid -> $got"; else echo "FAIL: part_rate $grid -> '$got', want '$want'"; failures=$((failures + 1)); fi
+  done
+  # A task no committed part names (the grid has 24): exit 3, named, no rate.
+  tools/part_rate.sh results/study/study_intersection study_intersection "0,99" > "$tmp/out" 2> "$tmp/err"
+  rc=$?
+  if [ $rc -eq 3 ] && grep -q "task 99 is named by no committed part" "$tmp/err" && [ ! -s "$tmp/out" ]; then
+    echo "ok: part_rate with an unmeasured cell -> 3"
+  else
+    echo "FAIL: part_rate with an unmeasured cell -> $rc"; sed 's/^/    /' "$tmp/err"; failures=$((failures + 1))
+  fi
+  for bad in "x" "1-3" ""; do
+    tools/part_rate.sh results/study/study_intersection study_intersection "$bad" > /dev/null 2>&1
+    rc=$?
+    if [ $rc -eq 2 ]; then echo "ok: part_rate TASKS '$bad' -> 2"; else echo "FAIL: part_rate TASKS '$bad' -> $rc"; failures=$((failures + 1)); fi
+  done
+fi
 # Everything right: the (stub) build of the tag fails, named as a failure with its log.
 expect 1 "the build of test-study in $STUDY_WORKTREE failed; see $STUDY_WORKTREE/build.log" tools/study_part.sh "$cfg" 10 0-1
 expect 2 "one argument at most" tools/study_report.sh build/src/starling extra
