@@ -48,6 +48,7 @@ void BM_PpoUpdate(benchmark::State& state) {
   LearnerDef def;
   def.algorithm = algorithm;
   def.precision = state.range(2) != 0 ? Precision::Bf16 : Precision::Fp32;
+  if (state.range(3) >= 0) def.lcf.iters = static_cast<int>(state.range(3));  // copo: its LCF meta step's passes
   def.obs_dim = kObs;
   def.torch_threads = 1;
   Learner learner(def);
@@ -59,14 +60,17 @@ void BM_PpoUpdate(benchmark::State& state) {
   state.counters["FLOP/s"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["samples/s"] = benchmark::Counter(static_cast<double>(samples) * def.ppo.epochs,
                                                    benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(std::string(to_string(algorithm)) + (state.range(2) != 0 ? " bf16" : " fp32"));
+  state.SetLabel(std::string(to_string(algorithm)) + (state.range(2) != 0 ? " bf16" : " fp32") +
+                 (state.range(3) >= 0 ? " lcf-iters " + std::to_string(state.range(3)) : std::string()));
 }
 BENCHMARK(BM_PpoUpdate)
-    ->Args({0, 8192, 0})  // ippo, fp32
-    ->Args({2, 8192, 0})  // mfpo, fp32
-    ->Args({3, 8192, 0})  // copo, fp32
-    ->Args({0, 8192, 1})  // ippo, bf16
-    ->Args({3, 8192, 1})  // copo, bf16
+    ->Args({0, 8192, 0, -1})  // ippo, fp32
+    ->Args({2, 8192, 0, -1})  // mfpo, fp32
+    ->Args({3, 8192, 0, -1})  // copo, fp32
+    ->Args({3, 8192, 0, 0})   // copo, fp32, without the LCF meta step (its cost is the difference)
+    ->Args({0, 8192, 1, -1})  // ippo, bf16
+    ->Args({3, 8192, 1, -1})  // copo, bf16
+    ->Args({3, 8192, 1, 0})   // copo, bf16, without the LCF meta step
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -11,6 +11,7 @@
 //                  random generator (LcfDraws, the trainer's); both checkpointed
 // docs/learning.md section 3 states every formula and where it differs from CoPO.
 #include "learn/algorithm.hpp"
+#include "learn/copo_meta.hpp"
 #include "learn/flat_adam.hpp"
 #include "learn/learner_core.hpp"
 #include "learn/loss_grad.hpp"
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <istream>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <random>
 
@@ -150,54 +152,23 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   // CoPO's rsample), and one Adam step on the LCF parameters. Minimising lcf_loss raises the
   // first-order change of J_global caused by the PPO step that the LCF distribution weights.
   const std::int64_t lcf_mb = def.lcf.minibatch > 0 ? def.lcf.minibatch : def.ppo.minibatch;
-  // The two gradients come from the taped passes (nets.hpp) and loss_grad.hpp like the PPO
-  // step's: g_new lands in the policy's slice of the flat gradient buffer (parameter order =
-  // old_policy->parameters() order, the same class), g_old in the old policy's own .grads.
-  const auto old_params = lcf.old_policy->parameters();
-  for (auto p : old_params) {
-    if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+  // c = <g_new, g_old> per minibatch from one pass of each policy over the rollout (copo_meta.hpp):
+  // both policies stay fixed through the meta step.
+  std::optional<LcfInnerProducts> inner;
+  if (def.lcf.iters > 0 && b.n > 0) {
+    inner.emplace(*core.policy, *lcf.old_policy,
+                  MetaRows{b.obs, b.actions, b.logp_prox.defined() ? b.logp_prox : b.logp_old, b.behaviour_weight},
+                  def.ppo.clip, def.ppo.dual_clip);
   }
-  std::int64_t old_numel = 0;
-  for (const auto& p : old_params) old_numel += p.numel();
-  if (old_numel != core.flat.policy_numel) throw SimulationError("copo: the old policy's parameters do not match the policy's");
-  MlpTape tape_new, tape_old;
-  std::vector<float> adv_global, adv_own, adv_nb, d_logp_old;
+  std::vector<float> adv_global, adv_own, adv_nb;
   double grad_value_sum = 0.0;
   int meta_steps = 0;
   for (int it = 0; it < def.lcf.iters; ++it) {
     for (const torch::Tensor& idx : minibatch_indices(b.n, lcf_mb, core.gen)) {
       const std::span<const std::int64_t> rows = span_of_index(idx);
-      const torch::Tensor obs = b.obs.index_select(0, idx);
       gather_rows(b.advantages[2], rows, 1, adv_global);
       if (def.ppo.normalize_advantages) normalize(adv_global, adv_global);
-      // g_new = grad J_global: the surrogate's gradient with coef +1, through the new policy.
-      core.flat.grads.zero_();
-      const torch::Tensor mean_new = core.policy->net->forward(obs, &tape_new);
-      double d_ls_new[kActionDim] = {};
-      torch::Tensor d_mean_new;
-      core.surrogate(b, rows, mean_new, adv_global, 1.0, d_mean_new, d_ls_new);
-      core.policy->backward_taped(tape_new, d_mean_new, d_ls_new);
-      // g_old = grad mean(log pi_old(a|s)) through the policy that collected the data.
-      for (auto p : old_params) p.mutable_grad().zero_();
-      const torch::Tensor mean_old = lcf.old_policy->net->forward(obs, &tape_old).contiguous();
-      torch::Tensor d_mean_old = torch::empty_like(mean_old);
-      double d_ls_old[kActionDim] = {};
-      d_logp_old.assign(rows.size(), 1.0f / static_cast<float>(rows.size()));  // d mean / d logp_r
-      // The minibatch's actions as surrogate() gathered them.
-      gaussian_log_prob_backward(span_of(mean_old), core.gathered.actions, span_of(lcf.old_policy->log_std.detach()),
-                                 d_logp_old, mutable_span_of(d_mean_old), d_ls_old);
-      lcf.old_policy->backward_taped(tape_old, d_mean_old, d_ls_old);
-      // c = <g_new, g_old> over the policy's parameters, tensor by tensor (same order, same shapes).
-      double c = 0.0;
-      {
-        const float* g_new = core.flat.grads.data_ptr<float>();
-        std::size_t at = 0;
-        for (const auto& p : old_params) {
-          const auto k = static_cast<std::size_t>(p.numel());
-          c += dot(g_new + at, p.grad().data_ptr<float>(), k);
-          at += k;
-        }
-      }
+      const double c = (*inner)(rows, adv_global);
       if (!std::isfinite(c)) {
         throw SimulationError("non-finite LCF meta-gradient in training iteration " + std::to_string(iteration));
       }

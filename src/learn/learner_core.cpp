@@ -16,6 +16,7 @@ namespace starling::learn {
 LearnerCore::LearnerCore(const LearnerDef& d)
     : def(d), spec(&d.algorithm.spec()), gen(at::detail::createCPUGenerator(d.seed)) {
   def.validate();
+  keep_freed_memory();
   if (def.torch_threads > 0) set_compute_threads(def.torch_threads);
   policy_dim = def.obs_dim + (spec->episode_input ? 1 : 0);
   critic_dim = spec->critic_dim(def.obs_dim, policy_dim);

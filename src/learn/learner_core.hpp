@@ -8,6 +8,7 @@
 //   learner_io.cpp    checkpoint save and load
 //   learner.cpp       the facade (learn/learner.hpp) over these
 //   copo.cpp          CoPO's LCF state (an AlgorithmState) and its meta step
+//   copo_meta.cpp     the meta step's inner products (copo_meta.hpp, also used by the test probe)
 // Included only by those files; nothing outside src/learn sees it.
 #pragma once
 

@@ -9,8 +9,10 @@
 #include "learn/head_kernels.hpp"
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <cstring>
+#include <mutex>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -120,15 +122,12 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x, MlpTape* tape) {
   return out;
 }
 
-void MlpImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_out) {
-  torch::NoGradGuard no_grad;
+torch::Tensor MlpImpl::head_backward(const MlpTape& tape, const torch::Tensor& d_out, float* dw, float* db) {
   const torch::Tensor d = d_out.contiguous();
   const torch::Tensor& x = tape.head_in;
   const auto rows = static_cast<std::size_t>(x.size(0)), width = static_cast<std::size_t>(x.size(1));
   const auto outs = static_cast<std::size_t>(head->weight.size(0));
   torch::Tensor dz = torch::empty(x.sizes(), x.options().dtype(compute));  // d loss / d last pre-activation
-  float* dw = head->weight.mutable_grad().data_ptr<float>();
-  float* db = head->bias.mutable_grad().data_ptr<float>();
   if (compute == torch::kBFloat16) {
     head_tanh_backward_bf16(x.data_ptr<float>(), d.data_ptr<float>(), head->weight.data_ptr<float>(), rows, width, outs,
                             dw, db, reinterpret_cast<std::uint16_t*>(dz.data_ptr<c10::BFloat16>()));
@@ -136,6 +135,24 @@ void MlpImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_out) {
     head_tanh_backward(x.data_ptr<float>(), d.data_ptr<float>(), head->weight.data_ptr<float>(), rows, width, outs, dw,
                        db, dz.data_ptr<float>());
   }
+  return dz;
+}
+
+std::vector<torch::Tensor> MlpImpl::backward_data(const MlpTape& tape, const torch::Tensor& d_out) {
+  torch::NoGradGuard no_grad;
+  std::vector<float> dw(static_cast<std::size_t>(head->weight.numel())), db(static_cast<std::size_t>(head->bias.numel()));
+  std::vector<torch::Tensor> dz(fc.size());
+  dz.back() = head_backward(tape, d_out, dw.data(), db.data());  // the head's gradients are not wanted
+  for (std::size_t l = fc.size() - 1; l > 0; --l) {
+    dz[l - 1] = at::tanh_backward(torch::mm(dz[l], hidden_params(l).first), tape.acts[l]);
+  }
+  return dz;
+}
+
+void MlpImpl::backward_taped(const MlpTape& tape, const torch::Tensor& d_out) {
+  torch::NoGradGuard no_grad;
+  torch::Tensor dz = head_backward(tape, d_out, head->weight.mutable_grad().data_ptr<float>(),
+                                   head->bias.mutable_grad().data_ptr<float>());
   for (std::size_t l = fc.size(); l-- > 0;) {
     fc[l]->weight.mutable_grad().add_(torch::mm(dz.t(), tape.acts[l]));
     fc[l]->bias.mutable_grad().add_(dz.sum(0));
@@ -190,6 +207,16 @@ std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, 
     start += len;
   }
   return out;
+}
+
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // Fixing either threshold turns glibc's dynamic one off: both are set (32 MB is the largest
+    // mmap threshold glibc takes on 64-bit; blocks above it are still mapped and unmapped).
+    ::mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    ::mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+  });
 }
 
 void set_compute_threads(int n) {

@@ -43,6 +43,11 @@ struct MlpImpl : torch::nn::Module {
   // .grad (defined tensors, e.g. views of the learner's flat buffer) given d loss / d output,
   // the same arithmetic as autograd through forward().
   void backward_taped(const MlpTape& tape, const torch::Tensor& d_out);
+  // The same backward without the parameters' gradients: d loss / d pre-activation of every
+  // hidden layer (dz[l], rows x hidden, in `compute` dtype; dz[l] multiplies tape.acts[l] into
+  // fc[l]'s weight gradient), given d loss / d output. CoPO's meta step runs it once per update
+  // over the whole rollout (copo_meta.hpp).
+  std::vector<torch::Tensor> backward_data(const MlpTape& tape, const torch::Tensor& d_out);
   std::vector<torch::nn::Linear> fc;  // the hidden layers, fc[0] = fc1
   torch::nn::Linear head{nullptr};
   // Dtype of the hidden layers' GEMMs and tanh (kBFloat16: Precision::Bf16). The parameters stay
@@ -61,6 +66,9 @@ struct MlpImpl : torch::nn::Module {
   };
   std::vector<CastCache> cast_cache_;
   std::pair<torch::Tensor, torch::Tensor> hidden_params(std::size_t layer);
+  // d loss / d last hidden pre-activation from d loss / d output (the head's backward fused with
+  // the last tanh's), adding the head's parameter gradients into dw and db.
+  torch::Tensor head_backward(const MlpTape& tape, const torch::Tensor& d_out, float* dw, float* db);
 };
 TORCH_MODULE(Mlp);
 
@@ -93,6 +101,13 @@ std::vector<torch::Tensor> minibatch_indices(std::int64_t n, std::int64_t size, 
 // Sets LibTorch's intra-op threads and, when LibTorch runs on OpenBLAS, OpenBLAS's own pool
 // (torch::set_num_threads leaves it alone: an OpenBLAS pthreads build then starts one thread per
 // core for every large enough sgemm and spins them in sched_yield between calls). n >= 1.
+// Once per process (the learner's construction calls it): glibc keeps freed blocks of up to 32 MB
+// in the heap instead of returning them to the kernel. Every update allocates and frees the same
+// large tensors (CoPO's meta step keeps its rollout-wide passes, about 25 MB each at 24k rows);
+// returned and faulted in again they cost 2.6x the page faults and 14% of a copo update
+// (bench/learn_update_bench). The heap then holds the largest update's memory for the run.
+void keep_freed_memory();
+
 void set_compute_threads(int n);
 
 // A tensor view of a float array [rows, cols] (copied, so the caller's buffer may change).

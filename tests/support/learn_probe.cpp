@@ -4,6 +4,7 @@
 #include "support/learn_probe.hpp"
 
 #include "core/errors.hpp"
+#include "learn/copo_meta.hpp"
 #include "learn/flat_adam.hpp"
 #include "learn/loss_grad.hpp"
 #include "learn/nets.hpp"
@@ -272,6 +273,55 @@ TapeComparison compare_taped_mlp(int in, int hidden, int layers, int out, int ro
     r.grad_diff = std::max(r.grad_diff, (g_tape[i] - g_auto[i]).abs().max().item<double>());
     r.grad_scale = std::max(r.grad_scale, g_auto[i].abs().max().item<double>());
   }
+  return r;
+}
+
+LcfInnerComparison compare_lcf_inner_products(int rows, int minibatch, int layers, bool bf16, bool weighted,
+                                              double clip, double dual_clip, std::uint64_t seed) {
+  torch::Generator gen = make_gen(seed);
+  constexpr int kObs = 5, kHidden = 16;
+  GaussianPolicy pol(kObs, kHidden, 2, -0.3, gen, layers), old(kObs, kHidden, 2, -0.5, gen, layers);
+  {
+    torch::NoGradGuard no_grad;
+    for (GaussianPolicy* p : {&pol, &old}) {
+      for (auto& t : (*p)->parameters()) t.add_(0.3 * torch::randn(t.sizes(), gen, torch::kFloat32));
+      if (bf16) (*p)->net->compute = torch::kBFloat16;
+    }
+  }
+  const torch::Tensor obs = torch::randn({rows, kObs}, gen, torch::kFloat32);
+  const torch::Tensor actions = torch::randn({rows, 2}, gen, torch::kFloat32);
+  torch::Tensor logp_ref;
+  {
+    torch::NoGradGuard no_grad;
+    logp_ref = (reference::diag_gaussian_log_prob(pol->mean(obs), pol->log_std, actions) +
+                0.3 * torch::randn({rows}, gen, torch::kFloat32))
+                   .contiguous();
+  }
+  const torch::Tensor weights = weighted ? (0.5 + torch::rand({rows}, gen, torch::kFloat32)).contiguous() : torch::Tensor();
+  const torch::Tensor adv = torch::randn({rows}, gen, torch::kFloat32);
+  const torch::Tensor idx = torch::randperm(rows, gen, torch::kLong).slice(0, 0, minibatch).contiguous();
+  std::vector<float> adv_mb = out_vec(adv.index_select(0, idx));
+  normalize(adv_mb, adv_mb);
+  LcfInnerComparison r;
+  LcfInnerProducts fast(*pol, *old, MetaRows{obs, actions, logp_ref, weights}, clip, dual_clip);
+  r.fast = fast({idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(minibatch)}, adv_mb);
+  // Autograd through the differentiable forwards, in float32 (the exact value a bfloat16 pass
+  // approximates).
+  for (GaussianPolicy* p : {&pol, &old}) (*p)->net->compute = torch::kFloat32;
+  const torch::Tensor obs_mb = obs.index_select(0, idx), act_mb = actions.index_select(0, idx);
+  const torch::Tensor logp_new = reference::diag_gaussian_log_prob(pol->mean(obs_mb), pol->log_std, act_mb);
+  const reference::Surrogate sur =
+      reference::clipped_surrogate(logp_new, logp_ref.index_select(0, idx), vec(adv_mb), clip,
+                                   weighted ? weights.index_select(0, idx) : torch::Tensor(), dual_clip);
+  const std::vector<torch::Tensor> g_new = torch::autograd::grad({-sur.loss}, pol->parameters());
+  const torch::Tensor logp_old = reference::diag_gaussian_log_prob(old->mean(obs_mb), old->log_std, act_mb);
+  const std::vector<torch::Tensor> g_old = torch::autograd::grad({logp_old.mean()}, old->parameters());
+  for (std::size_t k = 0; k < g_new.size(); ++k) {
+    const torch::Tensor prod = g_new[k].to(torch::kDouble) * g_old[k].to(torch::kDouble);
+    r.autograd += prod.sum().item<double>();
+    r.scale += prod.abs().sum().item<double>();
+  }
+  r.clip_fraction = sur.clip_fraction.item<double>();
   return r;
 }
 

@@ -81,6 +81,23 @@ struct TapeComparison {
 };
 TapeComparison compare_taped_mlp(int in, int hidden, int layers, int out, int rows, bool bf16, std::uint64_t seed);
 
+// CoPO's meta-step inner product c = <g_new, g_old> of one seeded minibatch (copo_meta.hpp): by
+// LcfInnerProducts (one pass of each policy over all `rows`, then the minibatch's parameter-
+// gradient products), and by autograd: g_new = grad of J_global = mean(w min(r A, clip(r) A))
+// through the new policy's differentiable forward, g_old = grad of mean(log pi_old) through the
+// old one's, c = sum of their elementwise products. Two seeded policies (obs 5, hidden 16,
+// `layers` hidden layers, their heads perturbed so the means are not ~0), seeded actions, a
+// reference log-prob near the new policy's (so the clip cuts some rows and not others), seeded
+// advantages normalised over the minibatch, the clip, optional behaviour weights and dual clip. Also the
+// fraction of the minibatch's rows the clip cut, and the sum of the products' magnitudes (the
+// scale rounding errors are relative to: c is a sum of terms of both signs). The autograd side
+// always runs in float32, the exact value a bfloat16 pass approximates.
+struct LcfInnerComparison {
+  double fast = 0, autograd = 0, clip_fraction = 0, scale = 0;
+};
+LcfInnerComparison compare_lcf_inner_products(int rows, int minibatch, int layers, bool bf16, bool weighted,
+                                              double clip, double dual_clip, std::uint64_t seed);
+
 // Weights of a freshly initialised network, layer by layer (row-major [out, in]).
 struct Layer {
   int out = 0, in = 0;
