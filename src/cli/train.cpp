@@ -300,7 +300,8 @@ std::string check_resume_matches(const StoredRun& run, std::int64_t run_id, cons
 bool network_row(const SettingInfo& s) { return s.key == "hidden" || s.key == "layers"; }
 bool not_network_row(const SettingInfo& s) { return !network_row(s); }
 
-// The network's shape and precision: train sets them, eval must name the checkpoint's.
+// The network's shape and precision: train sets them; eval reads the shape from the checkpoint
+// (the flags, when given, must agree with it) and may evaluate in another precision.
 void add_network_options(po::options_description& desc, learn::PpoDef& ppo, std::string& precision) {
   desc.add_options()
       ("precision", po::value(&precision)->default_value(precision),
@@ -563,7 +564,8 @@ int eval_command(const std::vector<std::string>& args) {
         ("sample", po::bool_switch(&sample), "sample actions instead of the policy's mean action");
     add_environment_options(flags.section("Scenario and environment"), env_def, scenario_dir, sumo_options);
     add_attack_options(flags.section("Attacker"), attack);
-    add_network_options(flags.section("Network and precision (the checkpoint's)"), train.ppo, precision);
+    add_network_options(flags.section("Network and precision (the shape is read from the checkpoint; given, it must match)"),
+                        train.ppo, precision);
     flags.section("Output").add_options()
         ("record-trajectories", po::bool_switch(&record_trajectories),
          "store every car's pose, speed, executed action and attack flags per step in the trajectories table "
@@ -591,6 +593,18 @@ int eval_command(const std::vector<std::string>& args) {
     }
     algo = stored_algo;
     vm.insert({"algo", po::variable_value(algo, false)});  // runs.config_ini names the algorithm either way
+    // The networks' shape is the checkpoint's too; --hidden and --layers, when given, must agree.
+    for (const auto& [key, stored_value, target] : {std::tuple<const char*, int, int*>{"hidden", stored.hidden, &train.ppo.hidden},
+                                                    {"layers", stored.layers, &train.ppo.layers}}) {
+      if (!vm.at(key).defaulted() && *target != stored_value) {
+        throw InputError(std::string("--") + key + " " + std::to_string(*target) + " does not match checkpoint " + checkpoint +
+                         ", whose networks have " + key + " " + std::to_string(stored_value) + "; drop --" + key +
+                         " (eval reads the shape from the checkpoint) or pass --" + key + " " + std::to_string(stored_value));
+      }
+      *target = stored_value;
+      vm.erase(key);
+      vm.insert({key, po::variable_value(stored_value, false)});
+    }
     // The seed: the checkpoint's run's, unless given (on the command line or in --config).
     std::string seed_source = "--seed";
     if (vm.at("seed").defaulted()) {

@@ -331,7 +331,8 @@ TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
 }
 
 // Every learning setting reaches the run: stored in config_ini (defaults included), the network
-// shape used (eval must name it), the precision and why in runs.precision.
+// shape used (eval reads it from the checkpoint; flags that disagree are refused), the precision
+// and why in runs.precision.
 TEST_F(Cli, LearningSettingsAreRecordedAndTheNetworkShapeIsTheCheckpoints) {
   const std::string ck = work / "ck";
   const Result r = run_starling(train_args("ippo", 64, db, ck, {"--gamma", "0.98", "--hidden", "16", "--layers", "1",
@@ -353,14 +354,23 @@ TEST_F(Cli, LearningSettingsAreRecordedAndTheNetworkShapeIsTheCheckpoints) {
     a.insert(a.end(), shape.begin(), shape.end());
     return a;
   };
-  const Result refused = run_starling(eval({"--hidden", "16"}), work.path());
+  // A shape that disagrees with the checkpoint's: refused, naming the checkpoint's, nothing written.
+  const Result refused = run_starling(eval({"--hidden", "16", "--layers", "2"}), work.path());
   EXPECT_EQ(refused.exit_code, 2) << refused;
-  EXPECT_NE(refused.err.find("hidden 16, layers 1; this run is ippo, obs size 91, hidden 16, layers 2"), std::string::npos)
-      << refused;
+  EXPECT_NE(refused.err.find("--layers 2 does not match checkpoint"), std::string::npos) << refused;
+  EXPECT_NE(refused.err.find("whose networks have layers 1; drop --layers"), std::string::npos) << refused;
   EXPECT_FALSE(fs::exists(work / "eval.sqlite"));
-  const Result e = run_starling(eval({"--hidden", "16", "--layers", "1"}), work.path());
+  // Without the flags eval reads the shape (hidden 16, 1 layer) from the checkpoint and records it.
+  const Result e = run_starling(eval({}), work.path());
   ASSERT_EQ(e.exit_code, 0) << e;
   EXPECT_EQ(Db(work / "eval.sqlite").one("SELECT precision FROM runs"), "fp32 (asked for)");
+  const std::string eval_ini = Db(work / "eval.sqlite").one("SELECT config_ini FROM runs");
+  EXPECT_NE(eval_ini.find("hidden = 16\n"), std::string::npos) << eval_ini;
+  EXPECT_NE(eval_ini.find("layers = 1\n"), std::string::npos) << eval_ini;
+  // The flags agreeing with the checkpoint are accepted.
+  const Result same = run_starling(eval({"--hidden", "16", "--layers", "1"}), work.path());
+  ASSERT_EQ(same.exit_code, 0) << same;
+  EXPECT_EQ(Db(work / "eval.sqlite").one("SELECT COUNT(*) FROM runs"), "2");
 }
 
 TEST_F(Cli, TrainAndEvalRejectBadInputWritingNothing) {
