@@ -91,6 +91,12 @@ set_tests_properties(slurm_single_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90
 add_test(NAME study_scripts_args COMMAND ${STARLING_SOURCE_DIR}/tests/tools/study_scripts_test.sh ${STARLING_SOURCE_DIR})
 set_tests_properties(study_scripts_args PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# tools/detect_checkpoints.sh on one trained and evaluated run of the smoke grid: evaluated again
+# with trajectories under its sweep's eval settings, scored by both detectors, skipped when done.
+add_test(NAME detect_checkpoints COMMAND ${STARLING_SOURCE_DIR}/tests/tools/detect_checkpoints_test.sh
+  $<TARGET_FILE:starling> ${STARLING_SOURCE_DIR})
+set_tests_properties(detect_checkpoints PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+
 # The HTML report of the study's committed parts, opened in headless Chromium: every figure drawn,
 # no script or console error, no page wider than the window, the headline first (docs/report.md).
 add_test(NAME report_in_browser COMMAND ${STARLING_SOURCE_DIR}/tests/tools/report_browser_test.sh
