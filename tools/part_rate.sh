@@ -4,9 +4,11 @@
 # part's own store is new and has measured nothing yet).
 #
 # For each (scenario, algorithm) of the TASKS asked for: the env steps of the committed parts'
-# completed train runs of that cell over their wall time (ended_at - started_at), summed over the
-# runs as `sweep --deadline` sums its own store's (src/sweep/pool.cpp measured_rates). The runs
-# were timed as they ran, beside whatever shared the cores then. Prints one line per cell on
+# completed train runs of that cell over their training time, summed over the runs as `sweep
+# --deadline` sums its own store's (src/sweep/pool.cpp measured_rates). A run's training time is the
+# sum of its iterations' own wall times (each iteration's agent steps over its agent_steps_per_s),
+# not ended_at - started_at, which for a run stopped and resumed would count the time it stood
+# still. The runs were timed as they ran, beside whatever shared the cores then. Prints one line per cell on
 # stderr and, on stdout, the slowest cell's rate (the part's runs are planned at the slowest).
 #
 # Usage: tools/part_rate.sh COMMITTED_DIR SWEEP_NAME TASKS
@@ -35,12 +37,14 @@ for p in "${parts[@]}"; do
     SELECT t.task, t.scenario, t.algorithm FROM sweep_runs t JOIN sweeps w ON w.sweep_id = t.sweep_id
     WHERE w.name = '$name';")$'\n'
   sums+=$(sqlite3 -separator '|' "file:$p?immutable=1" "
-    SELECT t.scenario, t.algorithm, MAX(i.env_steps),
-           (julianday(r.ended_at) - julianday(r.started_at)) * 86400.0
+    WITH it AS (SELECT run_id, env_steps, agent_steps_per_s,
+                       agent_steps - LAG(agent_steps, 1, 0) OVER (PARTITION BY run_id ORDER BY iteration) AS d
+                FROM iterations)
+    SELECT t.scenario, t.algorithm, MAX(it.env_steps), SUM(CASE WHEN it.agent_steps_per_s > 0 THEN it.d / it.agent_steps_per_s END)
     FROM runs r JOIN sweep_runs t ON t.run_name = r.run_name
          JOIN sweeps w ON w.sweep_id = t.sweep_id AND w.name = '$name'
-         JOIN iterations i ON i.run_id = r.run_id
-    WHERE r.command = 'train' AND r.status = 'completed' AND r.ended_at IS NOT NULL
+         JOIN it ON it.run_id = r.run_id
+    WHERE r.command = 'train' AND r.status = 'completed'
     GROUP BY r.run_id;")$'\n'
 done
 awk -F'|' -v want="$tasks" '

@@ -65,27 +65,32 @@ for v in 0 0.0 -3 abc 1e3 ""; do
   STUDY_THROUGHPUT=$v expect 2 "STUDY_THROUGHPUT '$v' must be a positive number of env steps per second" tools/study_part.sh "$cfg" 10
 done
 # tools/part_rate.sh, the rate a part plans with: against the same sums computed here by Python
-# from the committed parts (train runs' last env steps over their wall time, per cell, the slowest).
+# from the committed parts (train runs' last env steps over the sum of their iterations' wall times,
+# each iteration's new agent steps over its agent_steps_per_s; per cell, the slowest).
 if command -v sqlite3 > /dev/null && [ -x /usr/bin/python3 ]; then
   for grid in study_intersection study_bottleneck; do
     [ -n "$(ls results/study/$grid/part-*.sqlite 2> /dev/null)" ] || continue
     want=$(/usr/bin/python3 - "results/study/$grid" "$grid" <<'PY'
-import datetime, glob, sqlite3, sys
+import glob, sqlite3, sys
 folder, name = sys.argv[1], sys.argv[2]
 steps, secs = {}, {}
 for path in sorted(glob.glob(folder + "/part-*.sqlite")):
     db = sqlite3.connect("file:" + path + "?immutable=1", uri=True)
     cells = dict(((r, (s, a)) for r, s, a in db.execute(
         "SELECT t.run_name, t.scenario, t.algorithm FROM sweep_runs t JOIN sweeps w USING (sweep_id) WHERE w.name = ?", (name,))))
-    for run_id, run_name, start, end in db.execute(
-            "SELECT run_id, run_name, started_at, ended_at FROM runs WHERE command = 'train' AND status = 'completed'"):
+    for run_id, run_name in db.execute("SELECT run_id, run_name FROM runs WHERE command = 'train' AND status = 'completed'"):
         if run_name not in cells:
             continue
-        last = db.execute("SELECT env_steps FROM iterations WHERE run_id = ? ORDER BY iteration DESC LIMIT 1", (run_id,)).fetchone()
-        t = lambda x: datetime.datetime.fromisoformat(x.replace("Z", "+00:00"))
+        its = db.execute("SELECT env_steps, agent_steps, agent_steps_per_s FROM iterations WHERE run_id = ? ORDER BY iteration",
+                         (run_id,)).fetchall()
+        wall, before = 0.0, 0
+        for _, agent_steps, rate in its:
+            if rate > 0:
+                wall += (agent_steps - before) / rate
+            before = agent_steps
         c = cells[run_name]
-        steps[c] = steps.get(c, 0) + last[0]
-        secs[c] = secs.get(c, 0) + (t(end) - t(start)).total_seconds()
+        steps[c] = steps.get(c, 0) + its[-1][0]
+        secs[c] = secs.get(c, 0) + wall
     # the ippo-local cells (tasks 0-11 of the study's grids) are the ones measured
 print("%.1f" % min(steps[c] / secs[c] for c in steps if c[1] == "ippo-local"))
 PY
