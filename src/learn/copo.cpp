@@ -156,9 +156,7 @@ UpdateStats copo_update(LearnerCore& core, const Rollout& ro, int iteration, dou
   // both policies stay fixed through the meta step.
   std::optional<LcfInnerProducts> inner;
   if (def.lcf.iters > 0 && b.n > 0) {
-    inner.emplace(*core.policy, *lcf.old_policy,
-                  MetaRows{b.obs, b.actions, b.logp_prox.defined() ? b.logp_prox : b.logp_old, b.behaviour_weight},
-                  def.ppo.clip, def.ppo.dual_clip);
+    inner.emplace(core, *lcf.old_policy, b);
   }
   std::vector<float> adv_global, adv_own, adv_nb;
   double grad_value_sum = 0.0;

@@ -5,23 +5,10 @@
 #include "learn/flat_adam.hpp"
 #include "learn/loss_grad.hpp"
 
-#include <utility>
-
 namespace starling::learn {
 namespace {
 
-std::span<const float> floats(const torch::Tensor& t) { return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())}; }
-std::span<float> mutable_floats(torch::Tensor& t) { return {t.data_ptr<float>(), static_cast<std::size_t>(t.numel())}; }
-
-void gather(const torch::Tensor& src, std::span<const std::int64_t> idx, std::size_t width, std::vector<float>& out) {
-  const float* p = src.data_ptr<float>();
-  out.resize(idx.size() * width);
-  for (std::size_t r = 0; r < idx.size(); ++r) {
-    for (std::size_t k = 0; k < width; ++k) out[r * width + k] = p[static_cast<std::size_t>(idx[r]) * width + k];
-  }
-}
-
-// <a, b> of two float32 tensors of one shape, accumulated in double (flat_adam.hpp dot).
+// <a, b> of two tensors of one shape in float32, accumulated in double (flat_adam.hpp dot).
 double frobenius(const torch::Tensor& a, const torch::Tensor& b) {
   const torch::Tensor x = a.to(torch::kFloat32).contiguous(), y = b.to(torch::kFloat32).contiguous();
   return dot(x.data_ptr<float>(), y.data_ptr<float>(), static_cast<std::size_t>(x.numel()));
@@ -29,29 +16,28 @@ double frobenius(const torch::Tensor& a, const torch::Tensor& b) {
 
 }  // namespace
 
-LcfInnerProducts::Pass LcfInnerProducts::run(GaussianPolicyImpl& policy, const MetaRows& rows) {
+LcfInnerProducts::Pass LcfInnerProducts::run(GaussianPolicyImpl& policy, const Batch& b) {
   torch::NoGradGuard no_grad;
   Pass p;
   p.policy = &policy;
-  p.log_std = policy.log_std.detach().contiguous();
-  p.mean = policy.net->forward(rows.obs, &p.tape).contiguous();
+  p.mean = policy.net->forward(b.obs, &p.tape).contiguous();
   // q_r = d logp_r / d mean_r: the backward of log-probs with d logp = 1 on every row.
   torch::Tensor q = torch::empty_like(p.mean);
   const std::vector<float> ones(static_cast<std::size_t>(p.mean.size(0)), 1.0f);
-  std::vector<double> unused(static_cast<std::size_t>(p.mean.size(1)), 0.0);
-  gaussian_log_prob_backward(floats(p.mean), floats(rows.actions), floats(p.log_std), ones, mutable_floats(q), unused);
+  double unused[kActionDim] = {};
+  gaussian_log_prob_backward(span_of(p.mean), span_of(b.actions), span_of(policy.log_std.detach()), ones,
+                             mutable_span_of(q), unused);
   p.u = policy.net->backward_data(p.tape, q);
   return p;
 }
 
-LcfInnerProducts::LcfInnerProducts(GaussianPolicyImpl& policy, GaussianPolicyImpl& old_policy, MetaRows rows,
-                                   double clip, double dual_clip)
-    : rows_(std::move(rows)), clip_(clip), dual_clip_(dual_clip) {
-  if (policy.net->fc.size() != old_policy.net->fc.size()) {
+LcfInnerProducts::LcfInnerProducts(LearnerCore& core, GaussianPolicyImpl& old_policy, const Batch& b)
+    : core_(core), b_(b) {
+  if (core.policy->net->fc.size() != old_policy.net->fc.size()) {
     throw SimulationError("copo: the collecting policy's layers do not match the policy's");
   }
-  new_ = run(policy, rows_);
-  old_ = run(old_policy, rows_);
+  new_ = run(*core.policy, b);
+  old_ = run(old_policy, b);
 }
 
 std::vector<torch::Tensor> LcfInnerProducts::gradients(const Pass& p, const torch::Tensor& idx, const torch::Tensor& d_logp,
@@ -75,36 +61,24 @@ double LcfInnerProducts::operator()(std::span<const std::int64_t> rows, std::spa
   const auto m = static_cast<std::int64_t>(rows.size());
   if (m == 0 || advantages.size() != rows.size()) throw SimulationError("copo: a meta minibatch without rows or advantages");
   const torch::Tensor idx = torch::from_blob(const_cast<std::int64_t*>(rows.data()), {m}, torch::kLong);
-  const auto dim = static_cast<std::size_t>(new_.mean.size(1));
-  gather(rows_.actions, rows, dim, actions_);
-  gather(rows_.logp_ref, rows, 1, logp_ref_);
-  if (rows_.weights.defined()) {
-    gather(rows_.weights, rows, 1, weights_);
-  } else {
-    weights_.clear();
-  }
-  // The new policy: J_global's d logp per row (the clipped surrogate with coef +1, as the PPO step's).
-  const torch::Tensor mean_new = new_.mean.index_select(0, idx);
-  logp_.resize(rows.size());
-  d_logp_.resize(rows.size());
-  gaussian_log_prob(floats(mean_new), actions_, floats(new_.log_std), logp_);
-  clipped_surrogate_grad(logp_, logp_ref_, advantages, weights_, clip_, dual_clip_, 1.0, d_logp_);
-  torch::Tensor d_mean_new = torch::empty_like(mean_new);
-  std::vector<double> d_ls_new(dim, 0.0), d_ls_old(dim, 0.0);
-  gaussian_log_prob_backward(floats(mean_new), actions_, floats(new_.log_std), d_logp_, mutable_floats(d_mean_new), d_ls_new);
+  // The new policy: J_global's d logp per row, the PPO step's clipped surrogate with coef +1
+  // (it leaves the rows' d logp and actions in core_.gathered).
+  torch::Tensor d_mean_new;
+  double d_ls_new[kActionDim] = {}, d_ls_old[kActionDim] = {};
+  core_.surrogate(b_, rows, new_.mean.index_select(0, idx), advantages, 1.0, d_mean_new, d_ls_new);
   // The collecting policy: mean_B log pi_old, d logp = 1 / |B| per row.
   const torch::Tensor mean_old = old_.mean.index_select(0, idx);
   d_logp_old_.assign(rows.size(), 1.0f / static_cast<float>(m));
   torch::Tensor d_mean_old = torch::empty_like(mean_old);
-  gaussian_log_prob_backward(floats(mean_old), actions_, floats(old_.log_std), d_logp_old_, mutable_floats(d_mean_old),
-                             d_ls_old);
-  const torch::Tensor s_new = torch::from_blob(d_logp_.data(), {m}, torch::kFloat32);
+  gaussian_log_prob_backward(span_of(mean_old), core_.gathered.actions, span_of(old_.policy->log_std.detach()), d_logp_old_,
+                             mutable_span_of(d_mean_old), d_ls_old);
+  const torch::Tensor s_new = torch::from_blob(core_.gathered.d_logp.data(), {m}, torch::kFloat32);
   const torch::Tensor s_old = torch::from_blob(d_logp_old_.data(), {m}, torch::kFloat32);
   const std::vector<torch::Tensor> g_new = gradients(new_, idx, s_new, d_mean_new);
   const std::vector<torch::Tensor> g_old = gradients(old_, idx, s_old, d_mean_old);
   double c = 0.0;
   for (std::size_t k = 0; k < g_new.size(); ++k) c += frobenius(g_new[k], g_old[k]);
-  for (std::size_t j = 0; j < dim; ++j) c += d_ls_new[j] * d_ls_old[j];
+  for (int j = 0; j < kActionDim; ++j) c += d_ls_new[j] * d_ls_old[j];
   return c;
 }
 

@@ -18,7 +18,7 @@
 // gradients and the head's input (about 4.5 KB per row at 2 x 256 in float32).
 #pragma once
 
-#include "learn/nets.hpp"
+#include "learn/learner_core.hpp"
 
 #include <cstdint>
 #include <span>
@@ -26,21 +26,14 @@
 
 namespace starling::learn {
 
-// The rows the meta step draws minibatches from, as the PPO update sees them (Batch's tensors):
-// obs [n, obs_dim], actions [n, 2], logp_ref [n] (log pi of the clip's reference: the behaviour
-// policy, or the proximal one when decoupled) and weights [n] (decoupled PPO's behaviour weights;
-// undefined: none).
-struct MetaRows {
-  torch::Tensor obs, actions, logp_ref, weights;
-};
-
 class LcfInnerProducts {
  public:
-  // One taped forward and one backward of d logp / d mean per policy over every row.
-  LcfInnerProducts(GaussianPolicyImpl& policy, GaussianPolicyImpl& old_policy, MetaRows rows, double clip,
-                   double dual_clip);
-  // c(B) for the minibatch `rows` (indices into the rows), with its global advantages as the
-  // surrogate uses them (normalised by the caller when PpoDef::normalize_advantages).
+  // One taped forward and one backward of d logp / d mean per policy (core.policy, the new one,
+  // and old_policy) over every row of b. The minibatches' surrogate is core.surrogate's (its clip,
+  // dual clip, reference log-probs and behaviour weights); core and b must outlive this.
+  LcfInnerProducts(LearnerCore& core, GaussianPolicyImpl& old_policy, const Batch& b);
+  // c(B) for the minibatch `rows` (indices into b), with its global advantages as the surrogate
+  // uses them (normalised by the caller when PpoDef::normalize_advantages).
   double operator()(std::span<const std::int64_t> rows, std::span<const float> advantages);
 
  private:
@@ -49,18 +42,17 @@ class LcfInnerProducts {
     MlpTape tape;                   // every row's hidden-layer inputs and the head's input
     torch::Tensor mean;             // [n, 2]
     std::vector<torch::Tensor> u;   // [layers] of [n, hidden]: d logp / d pre-activation
-    torch::Tensor log_std;          // [2], float32, contiguous
   };
-  static Pass run(GaussianPolicyImpl& policy, const MetaRows& rows);
+  static Pass run(GaussianPolicyImpl& policy, const Batch& b);
   // The parameter gradients of a minibatch whose rows' d logp are d_logp (d_mean = d_logp q):
-  // per hidden layer the weight and the bias, then the head's weight and bias, all float32.
+  // per hidden layer the weight and the bias, then the head's weight and bias.
   std::vector<torch::Tensor> gradients(const Pass& p, const torch::Tensor& idx, const torch::Tensor& d_logp,
                                        const torch::Tensor& d_mean) const;
 
-  MetaRows rows_;
-  double clip_, dual_clip_;
+  LearnerCore& core_;
+  const Batch& b_;
   Pass new_, old_;
-  std::vector<float> actions_, logp_ref_, weights_, logp_, d_logp_, d_logp_old_;  // one minibatch's
+  std::vector<float> d_logp_old_;  // one minibatch's 1 / |B|
 };
 
 }  // namespace starling::learn

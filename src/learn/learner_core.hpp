@@ -9,7 +9,8 @@
 //   learner.cpp       the facade (learn/learner.hpp) over these
 //   copo.cpp          CoPO's LCF state (an AlgorithmState) and its meta step
 //   copo_meta.cpp     the meta step's inner products (copo_meta.hpp, also used by the test probe)
-// Included only by those files; nothing outside src/learn sees it.
+// Included only by those files (copo_meta.hpp's users: copo.cpp and the test probe,
+// tests/support/learn_probe.cpp); nothing else outside src/learn sees it.
 #pragma once
 
 #include "learn/learner.hpp"

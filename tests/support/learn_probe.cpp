@@ -303,8 +303,36 @@ LcfInnerComparison compare_lcf_inner_products(int rows, int minibatch, int layer
   std::vector<float> adv_mb = out_vec(adv.index_select(0, idx));
   normalize(adv_mb, adv_mb);
   LcfInnerComparison r;
-  LcfInnerProducts fast(*pol, *old, MetaRows{obs, actions, logp_ref, weights}, clip, dual_clip);
-  r.fast = fast({idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(minibatch)}, adv_mb);
+  {
+    // A learner core whose policy is `pol` (its weights copied in) and a batch of these rows:
+    // decoupled (reference log-probs and behaviour weights) when weighted, plain PPO otherwise.
+    LearnerDef def;
+    def.obs_dim = kObs;
+    def.ppo.hidden = kHidden;
+    def.ppo.layers = layers;
+    def.ppo.clip = clip;
+    def.ppo.dual_clip = dual_clip;
+    def.precision = bf16 ? Precision::Bf16 : Precision::Fp32;
+    LearnerCore core(def);
+    {
+      torch::NoGradGuard no_grad;
+      const auto src = pol->parameters();
+      auto dst = core.policy->parameters();
+      for (std::size_t k = 0; k < src.size(); ++k) dst[k].copy_(src[k]);
+    }
+    Batch b;
+    b.n = rows;
+    b.obs = obs;
+    b.actions = actions;
+    if (weighted) {
+      b.logp_prox = logp_ref;
+      b.behaviour_weight = weights;
+    } else {
+      b.logp_old = logp_ref;
+    }
+    LcfInnerProducts fast(core, *old, b);
+    r.fast = fast({idx.data_ptr<std::int64_t>(), static_cast<std::size_t>(minibatch)}, adv_mb);
+  }
   // Autograd through the differentiable forwards, in float32 (the exact value a bfloat16 pass
   // approximates).
   for (GaussianPolicy* p : {&pol, &old}) (*p)->net->compute = torch::kFloat32;
