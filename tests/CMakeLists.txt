@@ -97,6 +97,12 @@ add_test(NAME detect_checkpoints COMMAND ${STARLING_SOURCE_DIR}/tests/tools/dete
   $<TARGET_FILE:starling> ${STARLING_SOURCE_DIR})
 set_tests_properties(detect_checkpoints PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 
+# tools/out_anatomy.py's drivable area against the environment's out decisions (random drivers on
+# the roundabout, one env episode).
+add_test(NAME out_anatomy COMMAND ${STARLING_SOURCE_DIR}/tests/tools/out_anatomy_test.sh
+  $<TARGET_FILE:starling> ${STARLING_SOURCE_DIR})
+set_tests_properties(out_anatomy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+
 # The HTML report of the study's committed parts, opened in headless Chromium: every figure drawn,
 # no script or console error, no page wider than the window, the headline first (docs/report.md).
 add_test(NAME report_in_browser COMMAND ${STARLING_SOURCE_DIR}/tests/tools/report_browser_test.sh

@@ -80,15 +80,44 @@ void DrivableArea::build(const NetGeometry& net, double cell_m) {
       add_bbox(a.cwiseMin(b) - Vec2(r, r), a.cwiseMax(b) + Vec2(r, r), id);
     }
   }
-  for (const auto& poly : net.junction_shapes) {
+  const auto add_polygon = [&](std::vector<Vec2> poly) {
     const int id = -1 - static_cast<int>(polygons_.size());
-    polygons_.push_back(poly);
     Vec2 lo = poly[0], hi = poly[0];
     for (const Vec2& p : poly) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
+    polygons_.push_back(std::move(poly));
     add_bbox(lo, hi, id);
+  };
+  for (const auto& poly : net.junction_shapes) add_polygon(poly);
+  junction_count_ = polygons_.size();
+  // The strips between lane i and lane i + 1 of every normal edge (see the class comment).
+  std::map<std::pair<std::string, int>, const LaneGeometry*> by_index;
+  for (const LaneGeometry& lane : net.lanes) {
+    if (!lane.internal && lane.shape.size() >= 2) by_index[{lane.edge_id, lane.index}] = &lane;
+  }
+  for (const auto& [key, right] : by_index) {
+    const auto it = by_index.find({key.first, key.second + 1});
+    if (it == by_index.end()) continue;
+    const std::vector<Vec2>& a = right->shape;
+    const std::vector<Vec2>& b = it->second->shape;
+    if (a.size() == b.size()) {
+      // Each quad reaches 1 mm past its segment's ends along both lanes, so consecutive quads
+      // overlap: a point on their shared side is inside one of them whatever the rounding.
+      const auto past = [](const Vec2& from, const Vec2& to) {
+        const Vec2 d = to - from;
+        const double n = d.norm();
+        return n > 0 ? Vec2(to + (1e-3 / n) * d) : to;
+      };
+      for (std::size_t i = 1; i < a.size(); ++i) {
+        add_polygon({past(a[i], a[i - 1]), past(a[i - 1], a[i]), past(b[i - 1], b[i]), past(b[i], b[i - 1])});
+      }
+    } else {
+      std::vector<Vec2> band(a.begin(), a.end());
+      band.insert(band.end(), b.rbegin(), b.rend());
+      add_polygon(std::move(band));
+    }
   }
 }
 
@@ -110,7 +139,8 @@ int DrivableArea::junction_at(const Vec2& p) const {
   const auto it = cells_.find(key(p));
   if (it == cells_.end()) return -1;
   for (int id : it->second) {
-    if (id < 0 && point_in_polygon(p, polygons_[static_cast<std::size_t>(-1 - id)])) return -1 - id;
+    if (id < 0 && static_cast<std::size_t>(-1 - id) < junction_count_ &&
+        point_in_polygon(p, polygons_[static_cast<std::size_t>(-1 - id)])) return -1 - id;
   }
   return -1;
 }

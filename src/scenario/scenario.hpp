@@ -67,7 +67,15 @@ struct SpawnSlot {
   double heading_rad = 0;
 };
 
-// Uniform-grid index over lane capsules (segment + half width) and junction polygons.
+// Uniform-grid index over lane capsules (segment + half width), junction polygons and the strips
+// between neighbouring lanes of one edge. The strips close the seams of the capsule union: two
+// lanes of an edge touch along their shared boundary only on paper, and once SUMO's net file has
+// rounded their shapes to 0.01 m a curved edge's capsules leave slivers of a few millimetres
+// between them (measured on the roundabout's ring: up to 3.3 mm on 29% of its lane dividers), in
+// which a car straddling the divider would be off the road. Each strip is the quadrilateral between
+// the two lanes' centre lines over one segment, 1 mm longer at each end so that consecutive quads
+// overlap (the whole band between them when their shapes have different point counts); it reaches
+// into each lane's capsule along its spine, so the road gets no wider.
 class DrivableArea {
  public:
   void build(const NetGeometry& net, double cell_m = 8.0);
@@ -83,7 +91,8 @@ class DrivableArea {
   std::int64_t key(const Vec2& p) const;
   double cell_m_ = 8.0;
   std::vector<Capsule> capsules_;
-  std::vector<std::vector<Vec2>> polygons_;
+  std::vector<std::vector<Vec2>> polygons_;  // the junctions' (junction_count_ first), then the strips
+  std::size_t junction_count_ = 0;
   std::unordered_map<std::int64_t, std::vector<int>> cells_;  // >= 0 capsule, < 0 polygon (-1 - i)
 };
 
