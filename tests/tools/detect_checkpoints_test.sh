@@ -7,15 +7,7 @@
 # a second pass, and refuse a checkpoint no committed eval names before running anything.
 # Usage: tests/tools/detect_checkpoints_test.sh STARLING SOURCE_DIR
 set -uo pipefail
-bin=${1:?usage: detect_checkpoints_test.sh STARLING SOURCE_DIR}
-src=${2:?usage: detect_checkpoints_test.sh STARLING SOURCE_DIR}
-command -v sqlite3 > /dev/null || { echo "skipped: sqlite3 is not installed"; exit 77; }
-export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$src" || exit 1
-failures=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; failures=$((failures + 1)); fi; }
+. "$(dirname "$0")/harness.sh" "$@"
 run=intersection-ippo-local-anti-correlated-s1
 "$bin" sweep configs/smoke.ini --jobs 1 --tasks 2 --out "$tmp/sweep" > "$tmp/sweep.log" 2>&1 ||
   { cat "$tmp/sweep.log"; echo "FAIL: the smoke sweep's task 2"; exit 1; }
@@ -48,5 +40,4 @@ rc=$?
 check "an unnamed checkpoint is refused (exit 2, got $rc)" '[ $rc -eq 2 ] && grep -q "no committed part in .* holds a completed eval named intersection-copo-benign-s1" "$tmp/third.log" && [ "$(q "$out" "SELECT COUNT(*) FROM runs")" = "$before" ]'
 tools/detect_checkpoints.sh "$tmp/no-such-binary" "$tmp/res" smoke "$out" > /dev/null 2>&1
 check "a missing binary is refused (exit 2)" '[ $? -eq 2 ]'
-if [ $failures -gt 0 ]; then echo "$failures failed"; exit 1; fi
-echo "all passed"
+harness_end

@@ -7,15 +7,7 @@
 # area, or the centre-line rule, at each out.
 # Usage: tests/tools/out_anatomy_test.sh STARLING SOURCE_DIR
 set -uo pipefail
-bin=${1:?usage: out_anatomy_test.sh STARLING SOURCE_DIR}
-src=${2:?usage: out_anatomy_test.sh STARLING SOURCE_DIR}
-command -v sqlite3 > /dev/null || { echo "skipped: sqlite3 is not installed"; exit 77; }
-export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$src" || exit 1
-failures=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; failures=$((failures + 1)); fi; }
+. "$(dirname "$0")/harness.sh" "$@"
 "$bin" simulate --scenario sumo_scenarios/roundabout --driver random --episodes 1 --seed 3 \
   --record-trajectories --db "$tmp/r.sqlite" -q > "$tmp/sim.log" 2>&1 || { cat "$tmp/sim.log"; echo "FAIL: simulate"; exit 1; }
 outs=$(sqlite3 "$tmp/r.sqlite" "SELECT COUNT(*) FROM agent_episodes WHERE run_id = 1 AND outcome = 'out' AND is_target = 0")
@@ -35,5 +27,4 @@ check "the centre-line outs ($n_cl) are all on legs" '[ "$n_cl" -ge 1 ] && ! gre
 /usr/bin/python3 tools/out_anatomy.py "$tmp/r.sqlite" 99 sumo_scenarios/roundabout/roundabout.net.xml > "$tmp/bad.txt" 2>&1
 rc=$?
 check "a run without outs is refused by name (exit $rc)" '[ $rc -ne 0 ] && grep -q "run 99" "$tmp/bad.txt"'
-[ "$failures" -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
-echo "all checks passed"
+harness_end
