@@ -706,9 +706,9 @@ Written write_report(const Report& report, const std::string& out_dir, const Wri
     if (def.plots) {
       fs::create_directory(tmp / "plots");
       // Every plot of a group drawn into plots/, its stem and SVG kept for the documents.
-      const auto draw = [&](const auto& plots, auto&& render_one, Figures& out) {
+      const auto draw = [&](const auto& plots, auto&& render_one, Figures& figures) {
         for (const auto& p : plots) {
-          out.emplace_back(p.stem, render_one(p, tmp / "plots"));
+          figures.emplace_back(p.stem, render_one(p, tmp / "plots"));
           ++w.plots;
         }
       };

@@ -1130,7 +1130,12 @@ SELECT t.task, t.run_name, t.scenario, t.algorithm, t.attack, t.seed, t.attempts
        (SELECT i.success_rate FROM iterations i WHERE i.run_id = tr.run_id ORDER BY i.iteration DESC LIMIT 1),
        ev.run_id, ev.status,
        (SELECT MAX(i.env_steps) FROM iterations i WHERE i.run_id = tr.run_id),
-       CASE WHEN tr.status = 'completed' THEN (julianday(tr.ended_at) - julianday(tr.started_at)) * 86400.0 ELSE 0 END
+       CASE WHEN tr.status = 'completed' THEN COALESCE(
+         (SELECT SUM(d.steps / d.rate) FROM (
+            SELECT i.agent_steps - COALESCE(LAG(i.agent_steps) OVER (ORDER BY i.iteration), 0) AS steps,
+                   i.agent_steps_per_s AS rate
+            FROM iterations i WHERE i.run_id = tr.run_id) d WHERE d.rate > 0),
+         (julianday(tr.ended_at) - julianday(tr.started_at)) * 86400.0) ELSE 0 END
 FROM sweep_runs t JOIN sweeps w ON w.sweep_id = t.sweep_id
 LEFT JOIN runs tr ON tr.run_id = (SELECT MAX(run_id) FROM runs WHERE run_name = t.run_name AND command = 'train')
 LEFT JOIN runs ev ON ev.run_id = (SELECT MAX(run_id) FROM runs WHERE run_name = t.run_name AND command = 'eval')

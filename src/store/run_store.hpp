@@ -63,8 +63,10 @@ struct SweepTaskState {
   int last_iteration = -1;       // of the train run's recorded iterations; -1 = none
   double last_success = 0.0;     // that iteration's success rate
   std::int64_t train_env_steps = 0;  // of the train run: MAX(iterations.env_steps)
-  double train_seconds = 0.0;        // completed train run: ended_at - started_at (a resumed run's
-                                     // first start: its downtime included); 0 otherwise
+  double train_seconds = 0.0;        // completed train run: the sum over its iterations of their
+                                     // agent steps over their agent_steps_per_s, so a resumed run's
+                                     // downtime is not counted (ended_at - started_at when no
+                                     // iteration has a rate); 0 otherwise
   std::int64_t eval_run = -1;
   std::string eval_status;
 };

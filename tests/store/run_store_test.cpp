@@ -1355,6 +1355,43 @@ TEST(store, SweepIsRegisteredOnceAndItsStateFollowsTheLatestRunOfEachName) {
   EXPECT_EQ(state[1].attempts, 0);
 }
 
+TEST(store, SweepStateTimesACompletedTrainByItsIterationsNotItsDowntime) {
+  // A run stopped and resumed an hour later: its wall clock spans the hour, its iterations do not.
+  TempDir tmp;
+  const std::string path = tmp.file("sweep.sqlite");
+  RunStore store(path);
+  store.register_sweep(two_task_sweep());
+  RunInfo train = info("train");
+  train.run_name = "x-ippo-benign-s1";
+  const std::int64_t run = store.begin_run(train);
+  // Iterations 1-3: 5000 agent steps each (iteration_row: 5000 x (it + 1) cumulative, so the first
+  // is 10000) at 2000, 1000 and 500 agent steps/s: 10000 / 2000 + 5000 / 1000 + 5000 / 500 = 20 s.
+  const double rates[] = {2000.0, 1000.0, 500.0};
+  for (int it = 1; it <= 3; ++it) {
+    IterationRecord r = iteration_row(it, 0.5);
+    r.agent_steps_per_s = rates[it - 1];
+    store.add(r);
+  }
+  store.flush();
+  store.end_run(RunStatus::Completed);
+  {
+    Db db(path);
+    db.rows("UPDATE runs SET started_at = '2026-01-01T10:00:00Z', ended_at = '2026-01-01T11:00:20Z' WHERE run_id = " +
+            std::to_string(run));
+  }
+  auto state = store.sweep_state("g");
+  EXPECT_NEAR(state[0].train_seconds, 20.0, 1e-9);
+  EXPECT_EQ(state[0].train_env_steps, 4000);
+  // Without any iteration rate (rows of an old store) the wall clock is all there is.
+  {
+    Db db(path);
+    db.rows("UPDATE iterations SET agent_steps_per_s = 0 WHERE run_id = " + std::to_string(run));
+  }
+  state = store.sweep_state("g");
+  EXPECT_NEAR(state[0].train_seconds, 3620.0, 1e-3);
+  EXPECT_EQ(state[1].train_seconds, 0.0);  // no run yet
+}
+
 TEST(store, SweepRefusesAnotherGridAnotherSweepAndForeignRunsChangingNothing) {
   TempDir tmp;
   const std::string path = tmp.file("sweep.sqlite");
