@@ -9,6 +9,7 @@
 
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <thread>
@@ -416,14 +417,38 @@ std::string big_store(const TempDir& tmp) {
 }
 
 // Waits until a file whose name starts with `prefix` appears in dir (the merge's temporary copy).
-bool wait_for_prefix(const fs::path& dir, const std::string& prefix) {
+// True once a file named prefix... is in dir while the child still runs; false when the child
+// ended first (it is left to be reaped) or after about 24 s.
+bool wait_for_prefix(const fs::path& dir, const std::string& prefix, pid_t child) {
   for (int i = 0; i < 12000; ++i) {
     for (const auto& e : fs::directory_iterator(dir)) {
       if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
     }
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(child), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == child) {
+      return false;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return false;
+}
+
+// Starts `starling args...` until one run is caught with its temporary file in dir (on a loaded
+// machine a run can finish between two looks): the child to signal, or pid -1 after 10 tries.
+// A run that finished is reaped and its output removed (remove, if not empty); a merge of a store
+// already merged changes nothing.
+Child start_caught(const std::vector<std::string>& args, const TempDir& tmp, const fs::path& dir,
+                   const std::string& prefix, const fs::path& remove) {
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    const Child c = start_starling(args, source_dir(), tmp / "out", tmp / "err");
+    if (wait_for_prefix(dir, prefix, c.pid)) return c;
+    wait_starling(c);
+    std::error_code ec;
+    if (!remove.empty()) fs::remove(remove, ec);
+  }
+  ADD_FAILURE() << "no run of starling " << args.front() << " was caught with its temporary file " << prefix
+                << "* in " << dir << " (10 tries)";
+  return Child{};
 }
 
 // SIGTERM, SIGINT or SIGHUP during a merge or an export: exit 128 + signal, a message, no
@@ -445,8 +470,9 @@ TEST(Parts, ASignalDuringAMergeOrExportLeavesNothingHalfWritten) {
       fs::remove(tmp / "m/new.sqlite", ec);
       const std::vector<std::string> args = merge ? std::vector<std::string>{"merge", existing, big}
                                                   : std::vector<std::string>{"export", "--db", big, "--out", tmp / "m/new.sqlite"};
-      const Child c = start_starling(args, source_dir(), tmp / "out", tmp / "err");
-      ASSERT_TRUE(wait_for_prefix(tmp / "m", merge ? "existing.sqlite.tmp-" : "new.sqlite.tmp-"));
+      const Child c = start_caught(args, tmp, tmp / "m", merge ? "existing.sqlite.tmp-" : "new.sqlite.tmp-",
+                                   merge ? fs::path() : fs::path(tmp / "m/new.sqlite"));
+      ASSERT_GT(c.pid, 0);
       ::kill(c.pid, sig);
       const Result r = wait_starling(c);
       EXPECT_EQ(r.exit_code, 128 + sig) << r;
@@ -456,8 +482,8 @@ TEST(Parts, ASignalDuringAMergeOrExportLeavesNothingHalfWritten) {
       EXPECT_EQ(store_hash(existing), before);
     }
   }
-  const Child killed = start_starling({"merge", existing, big}, source_dir(), tmp / "out", tmp / "err");
-  ASSERT_TRUE(wait_for_prefix(tmp / "m", "existing.sqlite.tmp-"));
+  const Child killed = start_caught({"merge", existing, big}, tmp, tmp / "m", "existing.sqlite.tmp-", fs::path());
+  ASSERT_GT(killed.pid, 0);
   ::kill(killed.pid, SIGKILL);
   wait_starling(killed);
   EXPECT_GT(listing(tmp / "m").size(), 1u);
