@@ -501,6 +501,8 @@ int train_command(const std::vector<std::string>& args) {
         trainer.save_checkpoint(latest);
         keep_checkpoint(latest, algo, 0, keep_checkpoints);
       }
+      // Each checkpoint as it lands (with --overlap, an iteration's checkpoint lands during the next one).
+      trainer.on_checkpoint([&](int iteration) { keep_checkpoint(latest, algo, iteration, keep_checkpoints); });
       if (!log_csv.empty()) csv.emplace(log_csv, resume ? start.iteration : -1);
       std::cerr << "run " << run_id << (run_name.empty() ? "" : " (" + run_name + ")") << ": " << trainer.total_iterations()
                 << " iterations of " << train.env_steps_per_iteration << " env steps (" << total_steps
@@ -512,7 +514,6 @@ int train_command(const std::vector<std::string>& args) {
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const int done_here = it.iteration - start.iteration;
         const double left = secs / std::max(done_here, 1) * (trainer.total_iterations() - it.iteration);
-        if (trainer.checkpoint_iteration(it.iteration)) keep_checkpoint(latest, algo, it.iteration, keep_checkpoints);
         if (csv) csv->add(it, trainer.record_learning_rate(), secs);
         // A terminal gets one line rewritten in place (\r, then erase to its end); a pipe or file
         // one line per iteration.

@@ -192,6 +192,17 @@ struct Trainer::Impl {
   std::future<std::pair<learn::UpdateStats, double>> job;  // overlap: the update running meanwhile
   double record_lr = 0.0;  // the learning rate of the update whose stats the last record holds (0: none)
   std::unique_ptr<UpdateThread> worker;                     // overlap: where every update runs
+  // Overlap: a checkpoint iteration before the last keeps the pipeline full; its checkpoint is
+  // written on the worker once its update (run during the next collection) is done. The
+  // collector's side of it (trainer state, acting copy's normaliser) is taken at the iteration's end.
+  struct DeferredSave {
+    int iteration = 0;
+    std::string state;
+    learn::RunningNorm norm;
+  };
+  std::optional<DeferredSave> deferred;  // due with the next submitted update
+  int job_saves = 0;                     // the checkpoint iteration the running job writes (0: none)
+  std::function<void(int)> on_checkpoint;  // called on this thread after each checkpoint file lands
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
@@ -428,10 +439,24 @@ struct Trainer::Impl {
     // Overlap: the previous rollout's update runs on a worker thread during this collection.
     if (have_pending) {
       const double lagged = static_cast<double>(prog.iteration - 1) / std::max(1, total_iterations);
-      job = worker->submit([this, iteration, lagged] {
+      std::optional<DeferredSave> save_after = std::move(deferred);
+      deferred.reset();
+      job_saves = save_after ? save_after->iteration : 0;
+      job = worker->submit([this, iteration, lagged, save_after] {
         const auto t = Clock::now();
         learn::UpdateStats u = update_in_context(pending, iteration - 1, lagged, " (on the overlap worker)");
-        return std::make_pair(u, seconds_since(t));
+        const double secs = seconds_since(t);
+        // The checkpoint of the previous iteration: the learner after its update, with that
+        // iteration's trainer state and normaliser (the learner's own is used only here).
+        if (save_after) {
+          with_context([&] { return "checkpoint of training iteration " + std::to_string(save_after->iteration) + " to " +
+                                    def.checkpoint_path + " (on the overlap worker)"; },
+                       [&] {
+                         learner.set_normaliser(save_after->norm);
+                         learner.save(def.checkpoint_path, save_after->state);
+                       });
+        }
+        return std::make_pair(u, secs);
       });
       have_pending = false;
     }
@@ -475,14 +500,17 @@ struct Trainer::Impl {
       record_lr = lr_of(iteration);
     } else {
       record_lr = 0.0;
-      // The update that ran during this collection (none in a run's first iteration, or after a
-      // checkpoint); then this rollout's: now, on a checkpoint iteration (the pipeline drains, so
-      // the checkpoint holds every update), else during the next collection.
+      // The update that ran during this collection (none in a process's first iteration), and
+      // the checkpoint it was due to write; then this rollout's: now, on the last iteration (the
+      // pipeline drains, so the final checkpoint holds every update), else during the next
+      // collection.
       if (job.valid()) {
         std::tie(u, update_s) = job.get();
         record_lr = lr_of(iteration - 1);
+        if (job_saves > 0 && on_checkpoint) on_checkpoint(job_saves);
+        job_saves = 0;
       }
-      if (checkpoint_iteration(iteration)) {
+      if (iteration >= total_iterations) {
         // The pipeline drains: this rollout's update, on the worker as every other, waited for.
         double s = 0.0;
         std::tie(u, s) = worker->submit([this, iteration, progress] {
@@ -543,8 +571,14 @@ struct Trainer::Impl {
     prog.env_steps = it.env_steps;
     prog.agent_steps = it.agent_steps;
     if (!def.checkpoint_path.empty() && checkpoint_iteration(iteration)) {
-      with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path; },
-                   [&] { save(def.checkpoint_path); });
+      if (have_pending) {
+        // Overlap before the last iteration: written with the next iteration's update.
+        deferred = DeferredSave{iteration, state_text(), actor->normaliser()};
+      } else {
+        with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path; },
+                     [&] { save(def.checkpoint_path); });
+        if (on_checkpoint) on_checkpoint(iteration);
+      }
     }
     return it;
   }
@@ -692,6 +726,8 @@ std::vector<AgentEpisodeRecord> Trainer::evaluate(int episodes, bool determinist
 }
 
 void Trainer::save_checkpoint(const std::string& path) const { impl_->save(path); }
+
+void Trainer::on_checkpoint(std::function<void(int)> hook) { impl_->on_checkpoint = std::move(hook); }
 
 bool Trainer::checkpoint_iteration(int iteration) const { return impl_->checkpoint_iteration(iteration); }
 

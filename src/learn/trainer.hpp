@@ -34,7 +34,8 @@ class RunStore;
     "LibTorch threads, at most the machine's hardware threads (1 = reproducible, 0 = LibTorch's default)")            \
   X(overlap, bool, false, "overlap", "", "", any(),                                                                   \
     "true: collect the next rollout while a second thread updates on the last one (one iteration of policy lag, "    \
-    "both cores in one run; checkpoint iterations update synchronously; PPO's clip is then centred on the learner's " \
+    "both cores in one run; a checkpoint is written once its iteration's update is done; the last iteration updates "  \
+    "synchronously; PPO's clip is then centred on the learner's "                                                     \
     "policy with behaviour weights, docs/learning.md); false: synchronous (bit-reproducible with --torch-threads 1)")  \
   X(checkpoint_every, int, 10, "checkpoint-every", "", "iterations", at_least(0),                                      \
     "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
@@ -124,13 +125,19 @@ class Trainer {
 
   // Writes a checkpoint now (atomically: temp file then rename).
   void save_checkpoint(const std::string& path) const;
+  // Called (on the caller's thread, inside run_iteration) with a checkpoint iteration's number
+  // once its checkpoint file is written: synchronous runs and the last iteration write their
+  // own; with overlap the checkpoint of an earlier checkpoint iteration is written by the update
+  // thread after that iteration's update, which runs during the next iteration's collection, and
+  // the hook is called at the end of that next iteration.
+  void on_checkpoint(std::function<void(int)> hook);
   // Whether iteration `iteration` (1-based) is a checkpoint iteration: every checkpoint_every-th
   // and the last (run_iteration then writes checkpoint_path, when set).
   bool checkpoint_iteration(int iteration) const;
   // The learning rate of the update whose losses the last IterationRecord holds (PpoDef::lr,
   // decayed linearly over the run's iterations with lr_anneal): its own iteration's, or with
   // overlap the previous iteration's (0 when the record holds no update: overlap's first
-  // iteration of a process and the one after a checkpoint).
+  // iteration of a process).
   double record_learning_rate() const;
 
   const learn::Learner& learner() const;

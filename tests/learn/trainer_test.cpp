@@ -13,6 +13,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -201,6 +204,79 @@ TEST(Trainer, OverlapLagsTheUpdateByOneIterationAndIsDeterministic) {
   for (std::size_t k = 0; k < a.second.size(); ++k) {
     EXPECT_EQ(a.second[k].episode_return, b.second[k].episode_return) << k;
   }
+}
+
+// TrainDef::overlap across checkpoints: a checkpoint iteration before the last does not drain the
+// pipeline. Its update runs during the next collection and the worker then writes its checkpoint,
+// so every iteration after the first reports an update, the hook sees each checkpoint once, in
+// order, after it landed, and the checkpoint of iteration 2 holds what a run whose last
+// iteration is 2 writes synchronously (the same rollouts and updates), byte for byte.
+TEST(Trainer, OverlapKeepsThePipelineFullAcrossCheckpoints) {
+  EnvDef env_def;
+  env_def.agents = 8;
+  env_def.seed = 3;
+  testing::TestWorld w("intersection", env_def);
+  AttackedEnv seam(*w.env, nullptr);
+  const auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  auto def_of = [&](std::int64_t steps, const std::string& path) {
+    TrainDef def = small_def(learn::parse_algorithm("copo"), steps);  // 40 env steps per iteration
+    def.ppo.lr_anneal = false;  // the two runs' budgets differ; their learning rates must not
+    def.checkpoint_every = 2;
+    def.overlap = true;
+    def.checkpoint_path = path;
+    return def;
+  };
+
+  const std::string five = temp_file("overlap_five.ckpt");
+  Trainer trainer(seam, def_of(200, five), nullptr);
+  std::vector<std::pair<int, int>> landed;  // (iteration running, checkpoint iteration)
+  std::map<int, std::string> files;
+  int running = 0;
+  trainer.on_checkpoint([&](int k) {
+    landed.emplace_back(running, k);
+    files[k] = bytes(five);
+  });
+  std::vector<IterationRecord> its;
+  while (!trainer.done()) {
+    running = trainer.progress().iteration + 1;
+    its.push_back(trainer.run_iteration());
+  }
+  ASSERT_EQ(its.size(), 5u);
+  EXPECT_EQ(its[0].value_loss, 0.0);  // no update had finished during iteration 1
+  for (std::size_t k = 1; k < its.size(); ++k) EXPECT_GT(its[k].value_loss, 0.0) << "iteration " << k + 1;
+  const std::vector<std::pair<int, int>> expected = {{3, 2}, {5, 4}, {5, 5}};
+  EXPECT_EQ(landed, expected);
+
+  const std::string two = temp_file("overlap_two.ckpt");
+  Trainer shorter(seam, def_of(80, two), nullptr);
+  shorter.run();
+  ASSERT_FALSE(files[2].empty());
+  const std::string at2 = temp_file("overlap_at2.ckpt");
+  std::ofstream(at2, std::ios::binary) << files[2];
+
+  // Both checkpoints of iteration 2 hold the same learner (weights, optimiser moments, normaliser,
+  // RNG) and trainer state: resumed synchronously, they record the same iteration 3. (Their bytes
+  // differ: LibTorch numbers the modules of each archive per process.)
+  auto resume_from = [&](const std::string& path) {
+    TrainDef def = def_of(200, temp_file("overlap_resumed.ckpt"));
+    def.overlap = false;
+    def.resume_path = path;
+    Trainer t(seam, def, nullptr);
+    EXPECT_EQ(t.progress().iteration, 2);
+    EXPECT_EQ(t.progress().env_steps, 80);
+    return t.run_iteration();
+  };
+  const IterationRecord deferred = resume_from(at2), drained = resume_from(two);
+  expect_sane(deferred);
+  EXPECT_EQ(deferred.iteration, 3);
+  EXPECT_EQ(deferred.policy_loss, drained.policy_loss);
+  EXPECT_EQ(deferred.value_loss, drained.value_loss);
+  EXPECT_EQ(deferred.mean_return, drained.mean_return);
+  EXPECT_EQ(deferred.lcf_mean, drained.lcf_mean);
+  EXPECT_EQ(deferred.kl_coeff, drained.kl_coeff);
 }
 
 }  // namespace
