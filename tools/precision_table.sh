@@ -5,7 +5,8 @@
 # configuration's seed range and mean, and whether every configuration's mean lies inside the
 # reference configuration's seed range (the first CFG) and the ranges overlap.
 # Usage: tools/precision_table.sh [DIR=results/precision] [CFG...=fp32 bf16 bf16-overlap]
-#   SEEDS="1 2 3" (default); the runs, for each CFG and its flags:
+#   SEEDS="1 2 3" (default), ALGO=ippo (default; the runs' algorithm, as their files name it, e.g. copo
+#   for a before/after check of CoPO's update); the runs, for each CFG and its flags:
 #   ENV_STEPS=100000 RUNS="intersection:ippo:1 intersection:ippo:2 intersection:ippo:3" \
 #     EXTRA="--precision bf16 --overlap true" tools/learning_evidence.sh DIR/bf16-overlap
 set -euo pipefail
@@ -14,15 +15,17 @@ shift || true
 cfgs=("$@")
 [ ${#cfgs[@]} -gt 0 ] || cfgs=(fp32 bf16 bf16-overlap)
 seeds=${SEEDS:-"1 2 3"}
+algo=${ALGO:-ippo}
+[[ $algo =~ ^[a-z0-9-]+$ ]] || { echo "precision_table: ALGO '$algo' must be an algorithm name, e.g. ippo or copo" >&2; exit 2; }
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
-"$py" - "$dir" "$seeds" "${cfgs[@]}" <<'PY'
+"$py" - "$dir" "$seeds" "$algo" "${cfgs[@]}" <<'PY'
 import os, sqlite3, sys
-d, seeds, cfgs = sys.argv[1], [int(s) for s in sys.argv[2].split()], sys.argv[3:]
+d, seeds, algo, cfgs = sys.argv[1], [int(s) for s in sys.argv[2].split()], sys.argv[3], sys.argv[4:]
 runs = {}
 for c in cfgs:
     for s in seeds:
-        path = os.path.join(d, c, f"intersection_ippo_s{s}.sqlite")
+        path = os.path.join(d, c, f"intersection_{algo}_s{s}.sqlite")
         if not os.path.isfile(path):
             sys.exit(f"precision_table: no {path} (run tools/learning_evidence.sh for {c}, seed {s})")
         db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
