@@ -85,7 +85,14 @@ fi
 [ -f "$wt/$config" ] || die "$config is not in the tag $tag (git show $tag --stat)"
 # Always (incrementally) built: a worktree moved to a new tag must not run its old binary.
 echo "study_part: building $tag in $wt (build log: $wt/build.log)"
-"$wt/tools/build.sh" > /dev/null || fail "the build of $tag in $wt failed; see $wt/build.log"
+# With ccache installed, the worktree's compiles hit what main's build (or another tag's) already
+# compiled: paths under the worktree's parent folder are hashed relative to the build folder.
+cmake_args=()
+if command -v ccache > /dev/null; then
+  cmake_args=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$wt")}
+fi
+"$wt/tools/build.sh" "${cmake_args[@]}" > /dev/null || fail "the build of $tag in $wt failed; see $wt/build.log"
 bin=$wt/build/src/starling
 want="#define STARLING_GIT_COMMIT \"$(git rev-parse --short=12 "$tag^{commit}")\""
 grep -qxF "$want" "$wt/build/generated/git_commit.hpp" ||
