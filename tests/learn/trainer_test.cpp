@@ -210,7 +210,8 @@ TEST(Trainer, OverlapLagsTheUpdateByOneIterationAndIsDeterministic) {
 // pipeline. Its update runs during the next collection and the worker then writes its checkpoint,
 // so every iteration after the first reports an update, the hook sees each checkpoint once, in
 // order, after it landed, and the checkpoint of iteration 2 holds what a run whose last
-// iteration is 2 writes synchronously (the same rollouts and updates), byte for byte.
+// iteration is 2 writes when it drains (the same rollouts and updates): resumed, the two record
+// the same iteration 3.
 TEST(Trainer, OverlapKeepsThePipelineFullAcrossCheckpoints) {
   EnvDef env_def;
   env_def.agents = 8;
