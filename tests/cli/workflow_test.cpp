@@ -132,6 +132,24 @@ TEST_F(Cli, KeepCheckpointsKeepsTheLastK) {
                          work.path()).exit_code, 0);
   EXPECT_EQ(names_in(ck + "/all"), (std::set<std::string>{"latest-ippo.ckpt", "latest-ippo.ckpt.lock", "iter-000000-ippo.ckpt",
                                                           "iter-000002-ippo.ckpt", "iter-000004-ippo.ckpt"}));
+  // --overlap: the checkpoint of iterations 1-3 lands during the next iteration (its update runs
+  // then), the last one's at once; each is kept as it lands, the right bytes under each name.
+  if (std::thread::hardware_concurrency() >= 2) {
+    const Result o = run_starling(tiny_train({"--db", db, "--checkpoint-dir", ck, "--run-name", "overlap", "--keep-checkpoints",
+                                              "0", "--overlap", "true"}),
+                                  work.path());
+    ASSERT_EQ(o.exit_code, 0) << o;
+    std::set<std::string> want{"latest-ippo.ckpt", "latest-ippo.ckpt.lock"};
+    std::set<std::string> contents;
+    for (int k = 0; k <= 4; ++k) {
+      const std::string name = "iter-00000" + std::to_string(k) + "-ippo.ckpt";
+      want.insert(name);
+      contents.insert(read_text(ck + "/overlap/" + name));
+    }
+    EXPECT_EQ(names_in(ck + "/overlap"), want);
+    EXPECT_EQ(contents.size(), 5u) << "two kept checkpoints hold the same bytes";
+    EXPECT_EQ(read_text(ck + "/overlap/iter-000004-ippo.ckpt"), read_text(ck + "/overlap/latest-ippo.ckpt"));
+  }
   ASSERT_EQ(run_starling(tiny_train({"--db", db, "--checkpoint-dir", ck, "--run-name", "one"}), work.path()).exit_code, 0);
   EXPECT_EQ(names_in(ck + "/one"), (std::set<std::string>{"latest-ippo.ckpt", "latest-ippo.ckpt.lock"}));
   // A kept checkpoint evaluates like any other.
