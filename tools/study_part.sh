@@ -25,6 +25,9 @@
 #   of every other process, so other work on the machine cannot starve the study; needs root and
 #   /sys/fs/cgroup/cpu. `nice` is not enough: measured on a 2-core VM, a study run at nice -5 got 18%
 #   of a core beside compiles at nice 5, and 83% in a group of weight 20000).
+# The whole script is one compound command, read before any of it runs: a checkout updated while
+# it runs (git pull, a new commit) cannot change what the running script does next.
+{
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -219,3 +222,4 @@ fi
 export_part
 [ "$exported" -gt 0 ] || echo "study_part: no run of this part completed; nothing to commit"
 exit "$status"
+}
