@@ -448,14 +448,7 @@ struct Trainer::Impl {
         const double secs = seconds_since(t);
         // The checkpoint of the previous iteration: the learner after its update, with that
         // iteration's trainer state and normaliser (the learner's own is used only here).
-        if (save_after) {
-          with_context([&] { return "checkpoint of training iteration " + std::to_string(save_after->iteration) + " to " +
-                                    def.checkpoint_path + " (on the overlap worker)"; },
-                       [&] {
-                         learner.set_normaliser(save_after->norm);
-                         learner.save(def.checkpoint_path, save_after->state);
-                       });
-        }
+        if (save_after) write_checkpoint(save_after->iteration, save_after->state, save_after->norm, " (on the overlap worker)");
         return std::make_pair(u, secs);
       });
       have_pending = false;
@@ -575,8 +568,7 @@ struct Trainer::Impl {
         // Overlap before the last iteration: written with the next iteration's update.
         deferred = DeferredSave{iteration, state_text(), actor->normaliser()};
       } else {
-        with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path; },
-                     [&] { save(def.checkpoint_path); });
+        write_checkpoint(iteration, state_text(), actor->normaliser(), "");
         if (on_checkpoint) on_checkpoint(iteration);
       }
     }
@@ -668,6 +660,16 @@ struct Trainer::Impl {
       s << '\n';
     }
     return s.str();
+  }
+
+  // A scheduled checkpoint to checkpoint_path: the learner with the given trainer state and the
+  // acting normaliser (the learner's own is used only for saving); a failure names the iteration.
+  void write_checkpoint(int iteration, const std::string& state, const learn::RunningNorm& norm, const char* on) {
+    with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path + on; },
+                 [&] {
+                   learner.set_normaliser(norm);
+                   learner.save(def.checkpoint_path, state);
+                 });
   }
 
   void save(const std::string& path) {
