@@ -64,22 +64,32 @@ std::pair<double, double> LearnerCore::step(int iteration, const std::function<v
       at += t.numel();
     }
   }
+  const auto n = static_cast<std::size_t>(flat.grads.numel());
   const auto np = static_cast<std::size_t>(flat.policy_numel);
-  const auto nv = static_cast<std::size_t>(flat.grads.numel()) - np;
+  const auto nv = n - np;
   // The joint norms are finite exactly when every gradient entry is: one check instead of a
   // pass over every gradient. Clipping only rescales gradients, so throwing here still leaves
-  // every parameter unchanged.
-  const double pg = std::sqrt(sum_squares(g, np));
-  const double vg = std::sqrt(sum_squares(g + np, nv));
+  // every parameter unchanged. The two norms are two independent sums (one per half of fork).
+  double pg = 0.0, vg = 0.0;
+  fork([&] { pg = std::sqrt(sum_squares(g, np)); }, [&] { vg = std::sqrt(sum_squares(g + np, nv)); });
   if (!std::isfinite(pg)) throw SimulationError("non-finite policy gradient in training iteration " + std::to_string(iteration));
   if (!std::isfinite(vg)) throw SimulationError("non-finite value gradient in training iteration " + std::to_string(iteration));
   const double max_norm = def.ppo.max_grad_norm;
-  if (max_norm > 0.0 && pg > max_norm) scale(g, np, max_norm / (pg + 1e-6));
-  if (max_norm > 0.0 && vg > max_norm) scale(g + np, nv, max_norm / (vg + 1e-6));
-  // The parameters change in place through their buffer (no autograd graph holds them).
+  const bool clip_policy = max_norm > 0.0 && pg > max_norm, clip_value = max_norm > 0.0 && vg > max_norm;
+  // The parameters change in place through their buffer (no autograd graph holds them). Clipping
+  // and Adam are elementwise, so the buffer's two halves [0, n/2) and [n/2, n) step apart, each
+  // element as one pass over all of them would.
   ++flat.step;
-  adam_step(flat.params.data_ptr<float>(), g, flat.exp_avg.data_ptr<float>(), flat.exp_avg_sq.data_ptr<float>(),
-            static_cast<std::size_t>(flat.params.numel()), flat.lr, 0.9, 0.999, def.ppo.adam_eps, flat.step);
+  float* params = flat.params.data_ptr<float>();
+  float* exp_avg = flat.exp_avg.data_ptr<float>();
+  float* exp_avg_sq = flat.exp_avg_sq.data_ptr<float>();
+  const auto update_range = [&](std::size_t lo, std::size_t hi) {
+    if (clip_policy && lo < np) scale(g + lo, std::min(hi, np) - lo, max_norm / (pg + 1e-6));
+    if (clip_value && hi > np) scale(g + std::max(lo, np), hi - std::max(lo, np), max_norm / (vg + 1e-6));
+    adam_step(params + lo, g + lo, exp_avg + lo, exp_avg_sq + lo, hi - lo, flat.lr, 0.9, 0.999, def.ppo.adam_eps, flat.step);
+  };
+  const std::size_t half = n / 2;
+  fork([&] { update_range(0, half); }, [&] { update_range(half, n); });
   // As an in-place op would: the version counters tell autograd (and the inference cast cache,
   // nets.hpp) that the parameters changed.
   for (const auto& t : flat.tensors) torch::autograd::impl::bump_version(t);
