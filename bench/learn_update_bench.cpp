@@ -11,13 +11,10 @@
 #include "learn/learner.hpp"
 #include "matmul_baseline.hpp"
 #include "learn/rollout.hpp"
-#include "learn/spare_core.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <memory>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -55,45 +52,25 @@ void BM_PpoUpdate(benchmark::State& state) {
   def.obs_dim = kObs;
   def.torch_threads = 1;
   Learner learner(def);
-  // range(4) == 2: the update's halves split with a helper thread (--update-cores 2, learn/spare_core.hpp).
-  const bool split = state.range(4) == 2;
-  SpareCore spare;
-  std::thread helper;
-  if (split) {
-    learner.set_spare_core(&spare);
-    spare.open();
-    helper = std::thread([&spare] { spare.help(); });
-  }
   const Rollout ro = make_rollout(learner, samples);
   double macs = mlp_macs(learner.policy_dim(), 2) + learner.heads() * mlp_macs(learner.critic_dim(), 1);
   const double flops = 6.0 * macs * samples * def.ppo.epochs;
   int it = 0;
   for (auto _ : state) benchmark::DoNotOptimize(learner.update(ro, ++it, 0.0));
-  if (split) {
-    spare.close();
-    helper.join();
-    state.counters["halves helped"] = static_cast<double>(spare.helped());
-  }
   state.counters["FLOP/s"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["samples/s"] = benchmark::Counter(static_cast<double>(samples) * def.ppo.epochs,
                                                    benchmark::Counter::kIsIterationInvariantRate);
   state.SetLabel(std::string(to_string(algorithm)) + (state.range(2) != 0 ? " bf16" : " fp32") +
-                 (state.range(3) >= 0 ? " lcf-iters " + std::to_string(state.range(3)) : std::string()) +
-                 (split ? " update-cores 2" : ""));
+                 (state.range(3) >= 0 ? " lcf-iters " + std::to_string(state.range(3)) : std::string()));
 }
 BENCHMARK(BM_PpoUpdate)
-    ->Args({0, 8192, 0, -1, 1})  // ippo, fp32
-    ->Args({2, 8192, 0, -1, 1})  // mfpo, fp32
-    ->Args({3, 8192, 0, -1, 1})  // copo, fp32
-    ->Args({3, 8192, 0, 0, 1})   // copo, fp32, without the LCF meta step (its cost is the difference)
-    ->Args({0, 8192, 1, -1, 1})  // ippo, bf16
-    ->Args({3, 8192, 1, -1, 1})  // copo, bf16
-    ->Args({3, 8192, 1, 0, 1})   // copo, bf16, without the LCF meta step
-    // The same updates on two cores (--update-cores 2): each against its one-core row above.
-    ->Args({0, 8192, 0, -1, 2})  // ippo, fp32
-    ->Args({3, 8192, 0, -1, 2})  // copo, fp32
-    ->Args({0, 8192, 1, -1, 2})  // ippo, bf16
-    ->Args({3, 8192, 1, -1, 2})  // copo, bf16
+    ->Args({0, 8192, 0, -1})  // ippo, fp32
+    ->Args({2, 8192, 0, -1})  // mfpo, fp32
+    ->Args({3, 8192, 0, -1})  // copo, fp32
+    ->Args({3, 8192, 0, 0})   // copo, fp32, without the LCF meta step (its cost is the difference)
+    ->Args({0, 8192, 1, -1})  // ippo, bf16
+    ->Args({3, 8192, 1, -1})  // copo, bf16
+    ->Args({3, 8192, 1, 0})   // copo, bf16, without the LCF meta step
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

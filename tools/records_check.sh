@@ -12,8 +12,7 @@
 #
 # Writes the dump to OUT.txt; with REFERENCE.txt, compares byte for byte and exits 1 on any
 # difference (the diff's first lines on stderr). Needs sqlite3 and SUMO_HOME. About 1-2 minutes
-# on 2 cores. RECORDS_TRAIN_ARGS (optional): more `starling train` flags for every run, for a
-# change claimed not to move a number, e.g. RECORDS_TRAIN_ARGS="--update-cores 2".
+# on 2 cores.
 set -euo pipefail
 if [[ $# -lt 2 || $# -gt 3 ]]; then
   echo "usage: $0 BINARY OUT.txt [REFERENCE.txt]" >&2
@@ -54,7 +53,7 @@ for algo in ippo ippo-local mfpo copo; do
             --attack anti-correlated --attack-threshold 0 --db "$run/x.sqlite")
     "$bin" train "${common[@]}" --algo "$algo" --precision "$precision" --env-steps 192 \
       --steps-per-iteration 64 --hidden 64 --minibatch 128 --epochs 2 --lcf-iters 2 \
-      --checkpoint-dir "$run/ckpt" ${RECORDS_TRAIN_ARGS:-} > "$run/train.log" 2>&1 ||
+      --checkpoint-dir "$run/ckpt" > "$run/train.log" 2>&1 ||
       { echo "records_check: train $algo $precision failed:" >&2; tail -n 20 "$run/train.log" >&2; exit 1; }
     # The final checkpoint: in the checkpoint folder, or in a run's folder inside it (newer builds).
     ckpt=$(find "$run/ckpt" -name "latest-$algo.ckpt" | head -n 1)

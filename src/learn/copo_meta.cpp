@@ -36,8 +36,8 @@ LcfInnerProducts::LcfInnerProducts(LearnerCore& core, GaussianPolicyImpl& old_po
   if (core.policy->net->fc.size() != old_policy.net->fc.size()) {
     throw SimulationError("copo: the collecting policy's layers do not match the policy's");
   }
-  // The two policies' passes share nothing: one of them may run on the spare core.
-  core.fork([&] { new_ = run(*core.policy, b); }, [&] { old_ = run(old_policy, b); });
+  new_ = run(*core.policy, b);
+  old_ = run(old_policy, b);
 }
 
 std::vector<torch::Tensor> LcfInnerProducts::gradients(const Pass& p, const torch::Tensor& idx, const torch::Tensor& d_logp,
@@ -74,9 +74,8 @@ double LcfInnerProducts::operator()(std::span<const std::int64_t> rows, std::spa
                              mutable_span_of(d_mean_old), d_ls_old);
   const torch::Tensor s_new = torch::from_blob(core_.gathered.d_logp.data(), {m}, torch::kFloat32);
   const torch::Tensor s_old = torch::from_blob(d_logp_old_.data(), {m}, torch::kFloat32);
-  std::vector<torch::Tensor> g_new, g_old;
-  core_.fork([&] { g_new = gradients(new_, idx, s_new, d_mean_new); },
-             [&] { g_old = gradients(old_, idx, s_old, d_mean_old); });
+  const std::vector<torch::Tensor> g_new = gradients(new_, idx, s_new, d_mean_new);
+  const std::vector<torch::Tensor> g_old = gradients(old_, idx, s_old, d_mean_old);
   double c = 0.0;
   for (std::size_t k = 0; k < g_new.size(); ++k) c += frobenius(g_new[k], g_old[k]);
   for (int j = 0; j < kActionDim; ++j) c += d_ls_new[j] * d_ls_old[j];

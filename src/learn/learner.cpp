@@ -87,8 +87,6 @@ UpdateStats Learner::update(const Rollout& rollout, int iteration, double progre
   return impl_->spec->update(*impl_, rollout, iteration, progress);
 }
 
-void Learner::set_spare_core(SpareCore* spare) { impl_->spare = spare; }
-
 void Learner::save(const std::string& path, const std::string& extra) const { impl_->save(path, extra); }
 std::string Learner::load(const std::string& path) { return impl_->load(path); }
 

@@ -20,8 +20,6 @@
 
 namespace starling::learn {
 
-class SpareCore;  // learn/spare_core.hpp
-
 struct LearnerDef {
   Algorithm algorithm;          // a registered algorithm (learn/algorithm.hpp); default ippo
   int obs_dim = 91;             // the environment's observation size (without the CoPO LCF)
@@ -88,11 +86,6 @@ class Learner {
   // the fraction of the run done (lr annealing). Throws SimulationError naming `iteration` on a
   // non-finite loss or gradient, before any parameter is changed by that minibatch.
   UpdateStats update(const Rollout& rollout, int iteration, double progress);
-
-  // Where update() offers half of its work (learn/spare_core.hpp), or nullptr (the default): the
-  // updater does all of it. The records are bit-identical either way; `spare` must outlive the
-  // updates that use it.
-  void set_spare_core(SpareCore* spare);
 
   // Checkpoints: everything the learner owns (networks, optimisers, normaliser, LCF, RNG state)
   // plus `extra`, an opaque string of the caller's state. Written to path + ".tmp", then renamed,

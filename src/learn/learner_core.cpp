@@ -5,7 +5,6 @@
 #include "learn/learner_core.hpp"
 
 #include "core/errors.hpp"
-#include "learn/spare_core.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
 
@@ -48,27 +47,6 @@ void LearnerCore::set_lr(double progress) {
   for (auto& group : optimizer->param_groups()) {
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(flat.lr);
   }
-}
-
-void LearnerCore::fork(const std::function<void()>& a, const std::function<void()>& b) {
-  if (!spare) {
-    a();
-    b();
-    return;
-  }
-  const bool grad_mode = torch::GradMode::is_enabled();
-  const int threads = def.torch_threads;
-  const std::function<void()> placed = [&b, grad_mode, threads] {
-    // OpenMP's thread count is per thread: a helper thread starts with one per core.
-    thread_local int set_threads = -1;
-    if (threads > 0 && set_threads != threads) {
-      set_compute_threads(threads);
-      set_threads = threads;
-    }
-    const torch::AutoGradMode mode(grad_mode);
-    b();
-  };
-  spare->fork(a, placed);
 }
 
 void LearnerCore::flatten() {

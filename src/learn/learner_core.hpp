@@ -98,26 +98,16 @@ struct LearnerCore {
   FlatParams flat;
   MlpTape policy_tape;                 // ppo_epochs' scratch: the taped passes of one minibatch
   std::vector<MlpTape> value_tapes;
-  struct Gathered {                    // the per-row inputs of one minibatch's policy losses
-    std::vector<float> actions, logp, d_logp, logp_ref, weights, mean_ref;
+  struct Gathered {                    // the per-row inputs of one minibatch's losses
+    std::vector<float> actions, logp, d_logp, logp_ref, weights, v_old, returns, mean_ref;
   } gathered;
-  struct HeadScratch {                 // one value head's: its own, so the heads can run on two threads
-    std::vector<float> v_old, returns;
-  };
-  std::vector<HeadScratch> head_scratch;  // [heads]
   std::unique_ptr<AlgorithmState> algorithm_state;  // AlgorithmSpec::make_state's (null: PPO's state only)
   RunningNorm norm;
   double kl_coeff = 0;                 // the adaptive KL penalty's current weight (PpoDef::kl_coeff at start)
-  SpareCore* spare = nullptr;          // Learner::set_spare_core's (null: fork runs both halves here)
 
   explicit LearnerCore(const LearnerDef& d);
 
   void set_lr(double progress);    // the lr schedule (PpoDef::lr_anneal)
-  // Runs a here and b here or on the spare core (learn/spare_core.hpp), both done on return. a
-  // and b must share no tensor they write, no network they run (MlpImpl's cast cache) and no
-  // scratch: then where b ran changes nothing. b runs with the caller's grad mode and, on a
-  // thread of its own, with def.torch_threads LibTorch threads.
-  void fork(const std::function<void()>& a, const std::function<void()>& b);
   // Points every trained parameter and its gradient at the flat buffers, copying the current
   // values in (after construction, and after a checkpoint's load replaced the tensors' storage).
   void flatten();

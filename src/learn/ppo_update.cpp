@@ -64,32 +64,22 @@ std::pair<double, double> LearnerCore::step(int iteration, const std::function<v
       at += t.numel();
     }
   }
-  const auto n = static_cast<std::size_t>(flat.grads.numel());
   const auto np = static_cast<std::size_t>(flat.policy_numel);
-  const auto nv = n - np;
+  const auto nv = static_cast<std::size_t>(flat.grads.numel()) - np;
   // The joint norms are finite exactly when every gradient entry is: one check instead of a
   // pass over every gradient. Clipping only rescales gradients, so throwing here still leaves
-  // every parameter unchanged. The two norms are two independent sums (one per half of fork).
-  double pg = 0.0, vg = 0.0;
-  fork([&] { pg = std::sqrt(sum_squares(g, np)); }, [&] { vg = std::sqrt(sum_squares(g + np, nv)); });
+  // every parameter unchanged.
+  const double pg = std::sqrt(sum_squares(g, np));
+  const double vg = std::sqrt(sum_squares(g + np, nv));
   if (!std::isfinite(pg)) throw SimulationError("non-finite policy gradient in training iteration " + std::to_string(iteration));
   if (!std::isfinite(vg)) throw SimulationError("non-finite value gradient in training iteration " + std::to_string(iteration));
   const double max_norm = def.ppo.max_grad_norm;
-  const bool clip_policy = max_norm > 0.0 && pg > max_norm, clip_value = max_norm > 0.0 && vg > max_norm;
-  // The parameters change in place through their buffer (no autograd graph holds them). Clipping
-  // and Adam are elementwise, so the buffer's two halves [0, n/2) and [n/2, n) step apart, each
-  // element as one pass over all of them would.
+  if (max_norm > 0.0 && pg > max_norm) scale(g, np, max_norm / (pg + 1e-6));
+  if (max_norm > 0.0 && vg > max_norm) scale(g + np, nv, max_norm / (vg + 1e-6));
+  // The parameters change in place through their buffer (no autograd graph holds them).
   ++flat.step;
-  float* params = flat.params.data_ptr<float>();
-  float* exp_avg = flat.exp_avg.data_ptr<float>();
-  float* exp_avg_sq = flat.exp_avg_sq.data_ptr<float>();
-  const auto update_range = [&](std::size_t lo, std::size_t hi) {
-    if (clip_policy && lo < np) scale(g + lo, std::min(hi, np) - lo, max_norm / (pg + 1e-6));
-    if (clip_value && hi > np) scale(g + std::max(lo, np), hi - std::max(lo, np), max_norm / (vg + 1e-6));
-    adam_step(params + lo, g + lo, exp_avg + lo, exp_avg_sq + lo, hi - lo, flat.lr, 0.9, 0.999, def.ppo.adam_eps, flat.step);
-  };
-  const std::size_t half = n / 2;
-  fork([&] { update_range(0, half); }, [&] { update_range(half, n); });
+  adam_step(flat.params.data_ptr<float>(), g, flat.exp_avg.data_ptr<float>(), flat.exp_avg_sq.data_ptr<float>(),
+            static_cast<std::size_t>(flat.params.numel()), flat.lr, 0.9, 0.999, def.ppo.adam_eps, flat.step);
   // As an in-place op would: the version counters tell autograd (and the inference cast cache,
   // nets.hpp) that the parameters changed.
   for (const auto& t : flat.tensors) torch::autograd::impl::bump_version(t);
@@ -177,58 +167,40 @@ void LearnerCore::ppo_epochs(const Batch& b, const torch::Tensor& advantage, int
       gather_rows(advantage, rows, 1, adv);
       if (def.ppo.normalize_advantages) normalize(adv, adv);
       // The networks run taped (no autograd); the losses' gradients with respect to their
-      // outputs come from loss_grad.hpp and go back through the taped passes by hand. Two halves
-      // that share nothing (fork): the policy with the first heads / 2 value heads, and the other
-      // value heads, each with its own tape, scratch and slice of the flat gradient buffer.
-      const torch::Tensor obs = b.obs.index_select(0, idx);
+      // outputs come from loss_grad.hpp and go back through the taped passes by hand.
+      const torch::Tensor mean = policy->net->forward(b.obs.index_select(0, idx), &policy_tape);
+      double d_log_std[kActionDim] = {};
+      torch::Tensor d_mean;
+      const PolicyTerm s = surrogate(b, rows, mean, adv, -1.0, d_mean, d_log_std);
+      // RLlib's KL penalty: kl_coeff x KL(pi_ref || pi) of the minibatch's rows.
+      double kl = 0.0;
+      if (kl_coeff > 0.0) {
+        gather_rows(b.mean_ref, rows, kActionDim, gathered.mean_ref);
+        kl = gaussian_kl_grad(gathered.mean_ref, b.log_std_ref, span_of(mean), span_of(policy->log_std.detach()), kl_coeff,
+                              mutable_span_of(d_mean), d_log_std);
+      }
       const torch::Tensor cobs = b.critic_obs.index_select(0, idx);
-      value_tapes.resize(static_cast<std::size_t>(heads));
-      head_scratch.resize(static_cast<std::size_t>(heads));
-      std::vector<double> head_loss(static_cast<std::size_t>(heads), 0.0);
-      const auto value_head = [&](std::size_t k) {
-        ValueNetImpl& net = *value_nets[k];
-        HeadScratch& hs = head_scratch[k];
-        const torch::Tensor v = net.net->forward(cobs, &value_tapes[k]).contiguous();
-        gather_rows(b.values[k], rows, 1, hs.v_old);
-        gather_rows(b.returns[k], rows, 1, hs.returns);
-        torch::Tensor d_value = torch::empty_like(v);
-        head_loss[k] = clipped_value_loss_grad(span_of(v), hs.v_old, hs.returns, def.ppo.vf_clip, def.ppo.vf_coef,
-                                               mutable_span_of(d_value));
-        net.net->backward_taped(value_tapes[k], d_value);
-      };
-      const auto first_other = static_cast<std::size_t>(heads / 2);  // the first head of the second half
-      PolicyTerm s;
-      double kl = 0.0, entropy = 0.0;
-      const auto [pg, vg] = step(iteration, [&] {
-        fork(
-            [&] {
-              const torch::Tensor mean = policy->net->forward(obs, &policy_tape);
-              double d_log_std[kActionDim] = {};
-              torch::Tensor d_mean;
-              s = surrogate(b, rows, mean, adv, -1.0, d_mean, d_log_std);
-              // RLlib's KL penalty: kl_coeff x KL(pi_ref || pi) of the minibatch's rows.
-              if (kl_coeff > 0.0) {
-                gather_rows(b.mean_ref, rows, kActionDim, gathered.mean_ref);
-                kl = gaussian_kl_grad(gathered.mean_ref, b.log_std_ref, span_of(mean), span_of(policy->log_std.detach()),
-                                      kl_coeff, mutable_span_of(d_mean), d_log_std);
-              }
-              // The entropy enters the loss as -entropy_coef times it; d entropy / d log_std_j = 1.
-              entropy = gaussian_entropy(span_of(policy->log_std.detach()));
-              for (int j = 0; j < kActionDim; ++j) d_log_std[j] -= def.ppo.entropy_coef;
-              policy->backward_taped(policy_tape, d_mean, d_log_std);
-              for (std::size_t k = 0; k < first_other; ++k) value_head(k);
-            },
-            [&] {
-              for (std::size_t k = first_other; k < head_loss.size(); ++k) value_head(k);
-            });
-        // Before step() checks the gradients and before any parameter changes.
-        double vloss_sum = 0.0;
-        for (double l : head_loss) vloss_sum += l;
-        const double loss = s.loss + kl_coeff * kl + def.ppo.vf_coef * vloss_sum - def.ppo.entropy_coef * entropy;
-        if (!std::isfinite(loss)) throw SimulationError("non-finite loss in training iteration " + std::to_string(iteration));
-      });
       double vloss = 0.0;
-      for (double l : head_loss) vloss += l;
+      value_tapes.resize(static_cast<std::size_t>(heads));
+      std::vector<torch::Tensor> d_values(static_cast<std::size_t>(heads));
+      for (int h = 0; h < heads; ++h) {
+        const auto k = static_cast<std::size_t>(h);
+        const torch::Tensor v = value_nets[k]->net->forward(cobs, &value_tapes[k]).contiguous();
+        gather_rows(b.values[k], rows, 1, gathered.v_old);
+        gather_rows(b.returns[k], rows, 1, gathered.returns);
+        d_values[k] = torch::empty_like(v);
+        vloss += clipped_value_loss_grad(span_of(v), gathered.v_old, gathered.returns, def.ppo.vf_clip, def.ppo.vf_coef,
+                                         mutable_span_of(d_values[k]));
+      }
+      // The entropy enters the loss as -entropy_coef times it; d entropy / d log_std_j = 1.
+      const double entropy = gaussian_entropy(span_of(policy->log_std.detach()));
+      for (int j = 0; j < kActionDim; ++j) d_log_std[j] -= def.ppo.entropy_coef;
+      const double loss = s.loss + kl_coeff * kl + def.ppo.vf_coef * vloss - def.ppo.entropy_coef * entropy;
+      if (!std::isfinite(loss)) throw SimulationError("non-finite loss in training iteration " + std::to_string(iteration));
+      const auto [pg, vg] = step(iteration, [&] {
+        policy->backward_taped(policy_tape, d_mean, d_log_std);
+        for (std::size_t k = 0; k < d_values.size(); ++k) value_nets[k]->net->backward_taped(value_tapes[k], d_values[k]);
+      });
       meter.add(s, vloss, entropy, pg, vg, kl);
     }
   }

@@ -7,7 +7,6 @@
 #include "env/environment.hpp"
 #include "learn/ppo_math.hpp"
 #include "learn/rollout.hpp"
-#include "learn/spare_core.hpp"
 #include "seam/attacked_env.hpp"
 #include "store/run_store.hpp"
 
@@ -53,23 +52,8 @@ void TrainDef::validate(SettingNamer name) const {
                      ": more threads than the machine's " + std::to_string(cores) + " hardware threads; pass " +
                      name(setting_row<TrainDef>("torch-threads")) + " " + std::to_string(cores - 1) + " or " + flag + " false");
   }
-  // Two halves of an update each run with torch_threads LibTorch threads.
-  if (update_cores == 2 && (torch_threads == 0 || 2 * torch_threads > cores)) {
-    throw InputError(name(setting_row<TrainDef>("update-cores")) + " 2 runs two halves of each update at once, each with " +
-                     (torch_threads == 0 ? std::string("LibTorch's default of one thread per core")
-                                         : std::to_string(torch_threads) + " LibTorch thread(s)") +
-                     ": more threads than the machine's " + std::to_string(cores) + " hardware threads; pass " +
-                     name(setting_row<TrainDef>("torch-threads")) + " " + std::to_string(std::max(1, cores / 2)) + " or " +
-                     name(setting_row<TrainDef>("update-cores")) + " 1");
-  }
   ppo.validate(name);
   lcf.validate(name);
-}
-
-int TrainDef::resolved_update_cores() const {
-  if (update_cores != 0) return update_cores;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return overlap && torch_threads > 0 && 2 * torch_threads <= cores ? 2 : 1;
 }
 
 learn::LearnerDef TrainDef::learner_def(int obs_dim) const {
@@ -219,11 +203,6 @@ struct Trainer::Impl {
   std::optional<DeferredSave> deferred;  // due with the next submitted update
   int job_saves = 0;                     // the checkpoint iteration the running job writes (0: none)
   std::function<void(int)> on_checkpoint;  // called on this thread after each checkpoint file lands
-  // TrainDef::resolved_update_cores() 2: where the update offers half its work
-  // (learn/spare_core.hpp). Synchronous: `helper` takes it, asleep while no update runs;
-  // overlap: the collector, in help_update(), once its rollout is done.
-  std::unique_ptr<learn::SpareCore> spare;
-  std::thread helper;
 
   Impl(AttackedEnv& s, const TrainDef& t, RunStore* st)
       : seam(s), env(s.env()), def(t), store(st), learner((t.validate(), t.learner_def(s.env().obs_dim()))),
@@ -265,41 +244,11 @@ struct Trainer::Impl {
       actor = actor_copy.get();
       worker = std::make_unique<UpdateThread>();
     }
-    if (def.resolved_update_cores() == 2) {
-      spare = std::make_unique<learn::SpareCore>();
-      learner.set_spare_core(spare.get());
-      if (!def.overlap) {
-        spare->open();
-        helper = std::thread([this] { spare->help(); });
-      }
-    }
     if (!def.resume_path.empty()) load(def.resume_path);
   }
 
   ~Impl() {
     if (job.valid()) job.wait();  // the worker reads `pending` and the learner
-    if (helper.joinable()) {
-      spare->close();
-      helper.join();
-    }
-  }
-
-  // Overlap: an update for the worker, during which the collector may help (help_update) until
-  // the update is done, whether it returns or throws.
-  std::function<std::pair<learn::UpdateStats, double>()> helped(std::function<std::pair<learn::UpdateStats, double>()> f) {
-    if (!spare) return f;
-    spare->open();
-    return [this, f = std::move(f)] {
-      struct Close {
-        learn::SpareCore& s;
-        ~Close() { s.close(); }
-      } close{*spare};
-      return f();
-    };
-  }
-  // Overlap: the collector, its rollout done, takes halves of the running update until it ends.
-  void help_update() {
-    if (spare) spare->help();
   }
 
   // Every spawned agent's input for its agent-episode (deterministic: the distribution's mean).
@@ -493,7 +442,7 @@ struct Trainer::Impl {
       std::optional<DeferredSave> save_after = std::move(deferred);
       deferred.reset();
       job_saves = save_after ? save_after->iteration : 0;
-      job = worker->submit(helped([this, iteration, lagged, save_after] {
+      job = worker->submit([this, iteration, lagged, save_after] {
         const auto t = Clock::now();
         learn::UpdateStats u = update_in_context(pending, iteration - 1, lagged, " (on the overlap worker)");
         const double secs = seconds_since(t);
@@ -501,7 +450,7 @@ struct Trainer::Impl {
         // iteration's trainer state and normaliser (the learner's own is used only here).
         if (save_after) write_checkpoint(save_after->iteration, save_after->state, save_after->norm, " (on the overlap worker)");
         return std::make_pair(u, secs);
-      }));
+      });
       have_pending = false;
     }
     try {
@@ -549,7 +498,6 @@ struct Trainer::Impl {
       // pipeline drains, so the final checkpoint holds every update), else during the next
       // collection.
       if (job.valid()) {
-        help_update();
         std::tie(u, update_s) = job.get();
         record_lr = lr_of(iteration - 1);
         if (job_saves > 0 && on_checkpoint) on_checkpoint(job_saves);
@@ -558,13 +506,11 @@ struct Trainer::Impl {
       if (iteration >= total_iterations) {
         // The pipeline drains: this rollout's update, on the worker as every other, waited for.
         double s = 0.0;
-        auto last = worker->submit(helped([this, iteration, progress] {
-          const auto t1 = Clock::now();
-          learn::UpdateStats v = update_in_context(rollout, iteration, progress, " (on the overlap worker)");
-          return std::make_pair(v, seconds_since(t1));
-        }));
-        help_update();
-        std::tie(u, s) = last.get();
+        std::tie(u, s) = worker->submit([this, iteration, progress] {
+                                 const auto t1 = Clock::now();
+                                 learn::UpdateStats v = update_in_context(rollout, iteration, progress, " (on the overlap worker)");
+                                 return std::make_pair(v, seconds_since(t1));
+                               }).get();
         update_s += s;
         record_lr = lr_of(iteration);
       } else {

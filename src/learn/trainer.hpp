@@ -37,12 +37,6 @@ class RunStore;
     "both cores in one run; a checkpoint is written once its iteration's update is done; the last iteration updates "  \
     "synchronously; PPO's clip is then centred on the learner's "                                                     \
     "policy with behaviour weights, docs/learning.md); false: synchronous (bit-reproducible with --torch-threads 1)")  \
-  X(update_cores, int, 0, "update-cores", "", "", closed(0, 2),                                                     \
-    "cores each update uses: 2 splits every minibatch's passes in two halves (the policy and the first value heads, "  \
-    "the other heads; CoPO's meta step: its two policies) and hands one to the core the collector leaves idle "       \
-    "(synchronous: a helper thread, asleep during collection; --overlap: the collector itself, once its rollout is "  \
-    "done); 1: one thread does all; 0 (default): 2 with --overlap, 1 synchronous (a sweep runs one synchronous run "   \
-    "per core). The records are bit-identical for every value")                                                      \
   X(checkpoint_every, int, 10, "checkpoint-every", "", "iterations", at_least(0),                                      \
     "iterations between checkpoints (0 = only at the end); each checkpoint ends the env episode in progress")
 
@@ -79,8 +73,6 @@ struct TrainDef {
   void validate(SettingNamer name = setting_key) const;
 
   learn::LearnerDef learner_def(int obs_dim) const;
-  // update_cores with 0 resolved: 2 with overlap when two halves of torch_threads fit the cores, else 1.
-  int resolved_update_cores() const;
 };
 
 // Where the run stands; saved in checkpoints.

@@ -307,12 +307,7 @@ TEST_F(Cli, TrainFlagsAreRangeCheckedBeforeAnythingStarts) {
                  {"--overlap true runs the collector's thread beside the update's " + std::to_string(cores) + " LibTorch",
                   "pass --torch-threads " + std::to_string(cores - 1) + " or --overlap false"});
     expect_error(train({"--overlap", "true", "--torch-threads", "0"}), {"LibTorch default of one thread per core"});
-    // --update-cores 2: two halves, each with --torch-threads threads, must fit the cores too.
-    expect_error(train({"--update-cores", "2", "--torch-threads", std::to_string(cores)}),
-                 {"--update-cores 2 runs two halves of each update at once, each with " + std::to_string(cores) + " LibTorch",
-                  "pass --torch-threads " + std::to_string(cores / 2) + " or --update-cores 1"});
   }
-  expect_error(train({"--update-cores", "3"}), {"--update-cores must be in 0..2, got 3"});
   expect_error(with_option(train({}), "--seed", "-1"), {"--seed must be a non-negative integer, got -1"});
   // The PpoDef / LcfDef settings: each bound, the flag named.
   expect_error(train({"--gamma", "0"}), {"--gamma must be in (0, 1], got 0"});

@@ -206,49 +206,6 @@ TEST(Trainer, OverlapLagsTheUpdateByOneIterationAndIsDeterministic) {
   }
 }
 
-// TrainDef::update_cores: the update's halves on a second thread (a helper synchronously, the
-// collector under --overlap) change no record: every iteration's statistics and the evaluation
-// equal the one-thread run's, bit for bit, in both modes.
-TEST(Trainer, UpdateCoresChangeNoRecord) {
-  EnvDef env_def;
-  env_def.agents = 8;
-  env_def.seed = 3;
-  testing::TestWorld w("intersection", env_def);
-  AttackedEnv seam(*w.env, nullptr);
-  auto play = [&](bool overlap, int cores) {
-    TrainDef def = small_def(learn::parse_algorithm("copo"), 160);  // 4 iterations of 40
-    def.ppo.hidden = 128;  // halves long enough for the other thread to take some
-    def.checkpoint_every = 0;
-    def.overlap = overlap;
-    def.update_cores = cores;
-    Trainer trainer(seam, def, nullptr);
-    std::vector<IterationRecord> its;
-    trainer.run([&](const IterationRecord& it) { its.push_back(it); });
-    return std::make_pair(its, trainer.evaluate(1, true));
-  };
-  for (const bool overlap : {false, true}) {
-    const auto one = play(overlap, 1);
-    const auto two = play(overlap, 2);
-    ASSERT_EQ(one.first.size(), 4u);
-    ASSERT_EQ(two.first.size(), 4u);
-    for (std::size_t k = 0; k < 4; ++k) {
-      const std::string what = std::string(overlap ? "overlap" : "synchronous") + ", iteration " + std::to_string(k + 1);
-      EXPECT_EQ(one.first[k].policy_loss, two.first[k].policy_loss) << what;
-      EXPECT_EQ(one.first[k].value_loss, two.first[k].value_loss) << what;
-      EXPECT_EQ(one.first[k].approx_kl, two.first[k].approx_kl) << what;
-      EXPECT_EQ(one.first[k].lcf_mean, two.first[k].lcf_mean) << what;
-      EXPECT_EQ(one.first[k].mean_return, two.first[k].mean_return) << what;
-      EXPECT_EQ(one.first[k].agent_steps, two.first[k].agent_steps) << what;
-    }
-    EXPECT_NE(one.first[3].value_loss, 0.0);
-    ASSERT_EQ(one.second.size(), two.second.size());
-    for (std::size_t k = 0; k < one.second.size(); ++k) {
-      EXPECT_EQ(one.second[k].episode_return, two.second[k].episode_return) << k;
-      EXPECT_EQ(one.second[k].outcome, two.second[k].outcome) << k;
-    }
-  }
-}
-
 // TrainDef::overlap across checkpoints: a checkpoint iteration before the last does not drain the
 // pipeline. Its update runs during the next collection and the worker then writes its checkpoint,
 // so every iteration after the first reports an update, the hook sees each checkpoint once, in
