@@ -662,20 +662,20 @@ struct Trainer::Impl {
     return s.str();
   }
 
-  // A scheduled checkpoint to checkpoint_path: the learner with the given trainer state and the
-  // acting normaliser (the learner's own is used only for saving); a failure names the iteration.
-  void write_checkpoint(int iteration, const std::string& state, const learn::RunningNorm& norm, const char* on) {
-    with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path + on; },
-                 [&] {
-                   learner.set_normaliser(norm);
-                   learner.save(def.checkpoint_path, state);
-                 });
+  // The learner with the given trainer state and the acting normaliser (the learner's own is used
+  // only for saving; synchronous, the acting normaliser is the learner's).
+  void save_to(const std::string& path, const std::string& state, const learn::RunningNorm& norm) {
+    if (&norm != &learner.normaliser()) learner.set_normaliser(norm);
+    learner.save(path, state);
   }
 
-  void save(const std::string& path) {
-    if (actor != &learner) learner.set_normaliser(actor->normaliser());
-    learner.save(path, state_text());
+  // A scheduled checkpoint to checkpoint_path; a failure names the iteration.
+  void write_checkpoint(int iteration, const std::string& state, const learn::RunningNorm& norm, const char* on) {
+    with_context([&] { return "checkpoint of training iteration " + std::to_string(iteration) + " to " + def.checkpoint_path + on; },
+                 [&] { save_to(def.checkpoint_path, state, norm); });
   }
+
+  void save(const std::string& path) { save_to(path, state_text(), actor->normaliser()); }
 
   void load(const std::string& path) {
     const std::string text = learner.load(path);
